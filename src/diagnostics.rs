@@ -1,0 +1,156 @@
+//! Energies, momenta and the non-finite check.
+//!
+//! Energy ledger: E = kinetic + elastic + potential, with velocities and
+//! positions absolute (reference orbit added back); the ledger closes when
+//! E(t) + dissipated(t) - external_work(t) = E(0).
+
+use crate::forces::{gravity, tension};
+use crate::math::Vec3;
+use crate::model::Model;
+use crate::state::State;
+use crate::step::rotation_from;
+
+/// Energy bookkeeping [J].
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Energy {
+    pub kinetic_j: f64,
+    pub elastic_j: f64,
+    /// Gravitational potential (0 without gravity).
+    pub potential_j: f64,
+    /// Dissipated by thread damping (and the tension clamp) since t = 0.
+    pub dissipated_j: f64,
+    /// Work done by host inputs since t = 0.
+    pub external_work_j: f64,
+}
+
+impl Energy {
+    /// Mechanical energy kinetic + elastic + potential.
+    pub fn mechanical_j(&self) -> f64 {
+        self.kinetic_j + self.elastic_j + self.potential_j
+    }
+    /// Conserved total: mechanical + dissipated - external work.
+    pub fn balance_j(&self) -> f64 {
+        self.mechanical_j() + self.dissipated_j - self.external_work_j
+    }
+}
+
+#[inline]
+fn get3(y: &[f64], o: usize) -> Vec3 {
+    Vec3::new(y[o], y[o + 1], y[o + 2])
+}
+
+/// Absolute point positions and velocities (offsets plus nothing: attachments from bodies).
+fn points(model: &Model, y: &[f64]) -> (Vec<Vec3>, Vec<Vec3>) {
+    let lay = &model.layout;
+    let n = model.n_nodes();
+    let mut r = Vec::with_capacity(model.n_points());
+    let mut v = Vec::with_capacity(model.n_points());
+    for i in 0..n {
+        r.push(get3(y, lay.node_r(i)));
+        v.push(get3(y, lay.node_v(i)));
+    }
+    for att in &model.attachments {
+        let c = rotation_from(y, lay.body_q(att.body)).transpose();
+        let w = get3(y, lay.body_w(att.body));
+        r.push(get3(y, lay.body_r(att.body)) + c * att.p_body_m);
+        v.push(get3(y, lay.body_v(att.body)) + c * w.cross(&att.p_body_m));
+    }
+    (r, v)
+}
+
+/// The energy ledger at `state`.
+pub fn energy(model: &Model, state: &State) -> Energy {
+    let y = &state.y;
+    let lay = &model.layout;
+    let (r_ref, v_ref) = state.reference.state_at(state.t_s);
+    let mu = state.reference.mu_m3_s2;
+    let mut e = Energy {
+        dissipated_j: y[lay.dissipated()],
+        external_work_j: y[lay.external_work()],
+        ..Default::default()
+    };
+    for i in 0..model.n_nodes() {
+        let m = model.nodes.mass_kg[i];
+        e.kinetic_j += 0.5 * m * (v_ref + get3(y, lay.node_v(i))).norm_squared();
+        if model.effects.gravity {
+            e.potential_j += m * gravity::potential(&(r_ref + get3(y, lay.node_r(i))), mu, model.effects.j2);
+        }
+    }
+    for (b, body) in model.bodies.iter().enumerate() {
+        let w = get3(y, lay.body_w(b));
+        e.kinetic_j += 0.5 * body.mass_kg * (v_ref + get3(y, lay.body_v(b))).norm_squared();
+        e.kinetic_j += 0.5 * w.dot(&(body.inertia_body * w));
+        if model.effects.gravity {
+            e.potential_j += body.mass_kg * gravity::potential(&(r_ref + get3(y, lay.body_r(b))), mu, model.effects.j2);
+        }
+    }
+    let (r, _) = points(model, y);
+    let s = &model.segments;
+    for k in 0..s.len() {
+        e.elastic_j += tension::elastic_energy(r[s.j[k] as usize] - r[s.i[k] as usize], s.l0_m[k], s.k_n_m[k]);
+    }
+    e
+}
+
+/// Linear momentum [kg m/s] and angular momentum about the reference
+/// point [kg m^2/s], ECI axes, in the relative frame.
+pub fn momentum(model: &Model, y: &[f64]) -> (Vec3, Vec3) {
+    let lay = &model.layout;
+    let (mut p, mut l) = (Vec3::zeros(), Vec3::zeros());
+    for i in 0..model.n_nodes() {
+        let m = model.nodes.mass_kg[i];
+        let (r, v) = (get3(y, lay.node_r(i)), get3(y, lay.node_v(i)));
+        p += m * v;
+        l += m * r.cross(&v);
+    }
+    for (b, body) in model.bodies.iter().enumerate() {
+        let (r, v, w) = (get3(y, lay.body_r(b)), get3(y, lay.body_v(b)), get3(y, lay.body_w(b)));
+        p += body.mass_kg * v;
+        let c = rotation_from(y, lay.body_q(b)).transpose();
+        l += body.mass_kg * r.cross(&v) + c * (body.inertia_body * w);
+    }
+    (p, l)
+}
+
+/// Centre of mass offset [m] and velocity [m/s] in the relative frame.
+pub fn centre_of_mass(model: &Model, y: &[f64]) -> (Vec3, Vec3) {
+    let lay = &model.layout;
+    let (mut r, mut v, mut m_tot) = (Vec3::zeros(), Vec3::zeros(), 0.0);
+    for i in 0..model.n_nodes() {
+        let m = model.nodes.mass_kg[i];
+        r += m * get3(y, lay.node_r(i));
+        v += m * get3(y, lay.node_v(i));
+        m_tot += m;
+    }
+    for (b, body) in model.bodies.iter().enumerate() {
+        r += body.mass_kg * get3(y, lay.body_r(b));
+        v += body.mass_kg * get3(y, lay.body_v(b));
+        m_tot += body.mass_kg;
+    }
+    (r / m_tot, v / m_tot)
+}
+
+/// The first non-finite entry of `y`, named: `net knot (3, 4) velocity[1] = NaN`.
+pub fn check_finite(model: &Model, y: &[f64]) -> Result<(), String> {
+    let Some(k) = y.iter().position(|x| !x.is_finite()) else {
+        return Ok(());
+    };
+    let lay = &model.layout;
+    let n = model.n_nodes();
+    let np = lay.n_particles();
+    let what = if lay.pos().contains(&k) || lay.vel().contains(&k) {
+        let (base, q) = if k < 3 * np { (k, "position") } else { (k - 3 * np, "velocity") };
+        let p = base / 3;
+        let name = if p < n { model.point_name(p) } else { model.bodies[p - n].name() };
+        format!("{name} {q}[{}]", base % 3)
+    } else if lay.quat().contains(&k) {
+        let o = k - lay.quat().start;
+        format!("{} quaternion[{}]", model.bodies[o / 4].name(), o % 4)
+    } else if lay.omega().contains(&k) {
+        let o = k - lay.omega().start;
+        format!("{} omega_body[{}]", model.bodies[o / 3].name(), o % 3)
+    } else {
+        "energy ledger".to_string()
+    };
+    Err(format!("non-finite state: {what} = {}", y[k]))
+}

@@ -1,0 +1,7 @@
+//! Force laws, one file each. Each file has a pure kernel on plain values
+//! and, where it applies to many elements, the loop over the flat arrays.
+
+pub mod external;
+pub mod gravity;
+pub mod gravity_gradient;
+pub mod tension;

@@ -1,0 +1,80 @@
+//! Kick-drift-kick leapfrog (velocity Verlet), the default.
+//!
+//! Substep: h = safety x the stability bound of [`System::stable_step`]
+//! (recomputed at every macro step), shrunk so substeps end on `t_end`.
+//! Positions drift with the half-step velocity; quaternions turn exactly by
+//! the half-step body rates. One force evaluation per substep: the closing
+//! kick evaluates velocity-dependent forces (thread damping) at the
+//! half-step velocity. That keeps the scheme second order for the elastic
+//! and gravity forces and first order in the damping term (error ~ h^2 c/m
+//! per step); extrapolating the velocity instead was tried and loses
+//! stability near the bound.
+
+use super::{Integrator, IntegrationError, SolverState, System, Work, substeps};
+use crate::math::{Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
+
+pub struct Verlet {
+    /// Fraction of the stability bound used (0, 1].
+    pub safety: f64,
+    /// Optional upper bound on the substep [s].
+    pub max_step_s: Option<f64>,
+}
+
+impl Integrator for Verlet {
+    fn advance(
+        &self,
+        sys: &mut dyn System,
+        t: &mut f64,
+        y: &mut [f64],
+        t_end: f64,
+        _solver: &mut SolverState,
+        work: &mut Work,
+    ) -> Result<(), IntegrationError> {
+        let lay = sys.layout();
+        let t0 = *t;
+        let bound = sys.stable_step(t0, y) * self.safety;
+        let h_max = self.max_step_s.map_or(bound, |m| m.min(bound));
+        if !(h_max > 0.0) {
+            return Err(IntegrationError { t_s: t0, message: format!("verlet: stability bound is {h_max} s (non-finite state?)") });
+        }
+        let steps = substeps(t_end - t0, h_max);
+        if steps > 2_000_000_000 {
+            return Err(IntegrationError {
+                t_s: t0,
+                message: format!("verlet: {steps} substeps of {h_max:e} s needed for this step; the scene is too stiff for verlet (try implicit)"),
+            });
+        }
+        let h = (t_end - t0) / steps as f64;
+        let n = y.len();
+        let (pos, vel, quat, omega, ledger) = (lay.pos(), lay.vel(), lay.quat(), lay.omega(), lay.ledger());
+        let mut dy = vec![0.0; n];
+        sys.rhs(t0, y, &mut dy);
+        work.rhs_evals += 1;
+        let kick = |y: &mut [f64], dy: &[f64]| {
+            for i in vel.clone().chain(omega.clone()).chain(ledger.clone()) {
+                y[i] += 0.5 * h * dy[i];
+            }
+        };
+        for s in 0..steps {
+            kick(y, &dy);
+            let np = pos.len();
+            for i in 0..np {
+                y[i] += h * y[vel.start + i];
+            }
+            for b in 0..lay.n_bodies {
+                let o = quat.start + 4 * b;
+                let w = omega.start + 3 * b;
+                let q = quat_from_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]]);
+                let q = quat_advance(&q, Vec3::new(y[w], y[w + 1], y[w + 2]), h);
+                y[o..o + 4].copy_from_slice(&quat_to_xyzw(&q));
+            }
+            let ts = if s + 1 == steps { t_end } else { t0 + (s + 1) as f64 * h };
+            sys.rhs(ts, y, &mut dy);
+            kick(y, &dy);
+        }
+        work.rhs_evals += steps as u64;
+        work.steps += steps as u64;
+        *t = t_end;
+        Ok(())
+    }
+}

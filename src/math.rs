@@ -1,0 +1,51 @@
+//! Vector types, named once, and the quaternion convention.
+//!
+//! Quaternions are stored scalar-last `[x, y, z, w]` (nalgebra's storage
+//! order) and rotate ECI (or the scene's inertial axes) to BODY:
+//! `v_body = q_eci_to_body * v_eci` (i.e. `q v q*`).
+
+pub type Vec3 = nalgebra::Vector3<f64>;
+pub type Mat3 = nalgebra::Matrix3<f64>;
+pub type Quat = nalgebra::UnitQuaternion<f64>;
+
+/// `[x, y, z]` array to vector.
+#[inline]
+pub fn v3(a: [f64; 3]) -> Vec3 {
+    Vec3::new(a[0], a[1], a[2])
+}
+
+/// Scalar-last `[x, y, z, w]` to a unit quaternion (normalised).
+pub fn quat_from_xyzw(q: [f64; 4]) -> Quat {
+    Quat::from_quaternion(nalgebra::Quaternion::new(q[3], q[0], q[1], q[2]))
+}
+
+/// Unit quaternion to scalar-last `[x, y, z, w]`.
+pub fn quat_to_xyzw(q: &Quat) -> [f64; 4] {
+    let c = q.quaternion().coords;
+    [c[0], c[1], c[2], c[3]]
+}
+
+/// Time derivative of `q_eci_to_body` (scalar-last components) for body
+/// rates `omega_body` [rad/s]: with `p = q*` (body to ECI), `p_dot = p (x) w / 2`,
+/// hence `q_dot = -w (x) q / 2` with `w = (omega_body, 0)`.
+#[inline]
+pub fn quat_dot_xyzw(q: [f64; 4], w: Vec3) -> [f64; 4] {
+    let [x, y, z, s] = q;
+    // -(1/2) (w, 0) (x) (v, s) = -(1/2) (s w + w x v, -w.v)
+    let cx = w.y * z - w.z * y;
+    let cy = w.z * x - w.x * z;
+    let cz = w.x * y - w.y * x;
+    [
+        -0.5 * (s * w.x + cx),
+        -0.5 * (s * w.y + cy),
+        -0.5 * (s * w.z + cz),
+        0.5 * (w.x * x + w.y * y + w.z * z),
+    ]
+}
+
+/// Exact rotation of `q_eci_to_body` by constant body rates `omega_body` over `dt` [s].
+pub fn quat_advance(q: &Quat, omega_body: Vec3, dt: f64) -> Quat {
+    // body turns by +omega dt, so ECI->BODY composes with the inverse turn
+    let turn = Quat::from_scaled_axis(-omega_body * dt);
+    turn * q
+}

@@ -1,0 +1,638 @@
+//! Scene -> Model: validate every value once and compile flat arrays.
+//!
+//! Assumptions (documented here, stated again in the presets):
+//! - segment mass rho A l0 is lumped half to each end; a half landing on an
+//!   attachment point adds to that body's mass (its inertia is unchanged);
+//! - a bullet holds its knot at the bullet's centre of mass;
+//! - `damping_n_s_m` is the coefficient of every segment (SPEC 3: with a
+//!   damping ratio, c = 2 xi sqrt(m_s k) = 2 xi sqrt(rho E) A does not
+//!   depend on the discretisation either);
+//! - LVLH velocities are as seen in the rotating LVLH frame; body rates are
+//!   inertial, in body axes.
+
+use super::net::{plane_axes, planar};
+use super::*;
+use crate::math::{Quat, quat_from_xyzw, v3};
+use crate::orbit::{MU_EARTH, R_EARTH, Reference, elements_to_eci, lvlh_axes, lvlh_omega_lvlh};
+use crate::scene::*;
+
+type R<T> = Result<T, SceneError>;
+
+fn finite(path: &str, v: f64) -> R<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(SceneError::value(path, v, "must be a finite number"))
+    }
+}
+
+fn positive(path: &str, v: f64, unit: &str) -> R<f64> {
+    finite(path, v)?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(SceneError::value(path, v, format!("must be > 0 {unit}").trim_end().to_string()))
+    }
+}
+
+fn non_negative(path: &str, v: f64, unit: &str) -> R<f64> {
+    finite(path, v)?;
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(SceneError::value(path, v, format!("must be >= 0 {unit}").trim_end().to_string()))
+    }
+}
+
+fn finite3(path: &str, a: [f64; 3]) -> R<Vec3> {
+    for (k, x) in a.iter().enumerate() {
+        finite(&format!("{path}[{k}]"), *x)?;
+    }
+    Ok(v3(a))
+}
+
+fn unit3(path: &str, a: [f64; 3]) -> R<Vec3> {
+    let v = finite3(path, a)?;
+    v.try_normalize(1e-12)
+        .ok_or_else(|| SceneError::value(path, format!("{a:?}"), "must be a non-zero direction"))
+}
+
+fn inertia(path: &str, i: &Inertia) -> R<Mat3> {
+    let m = match i {
+        Inertia::Diagonal(d) => Mat3::from_diagonal(&finite3(path, *d)?),
+        Inertia::Full(rows) => {
+            let mut m = Mat3::zeros();
+            for (r, row) in rows.iter().enumerate() {
+                for (c, x) in row.iter().enumerate() {
+                    m[(r, c)] = finite(&format!("{path}[{r}][{c}]"), *x)?;
+                }
+            }
+            m
+        }
+    };
+    let scale = m.abs().max();
+    if (m - m.transpose()).abs().max() > 1e-9 * scale {
+        return Err(SceneError::value(path, format!("{i:?}"), "must be symmetric"));
+    }
+    if m.cholesky().is_none() {
+        return Err(SceneError::value(path, format!("{i:?}"), "must be positive definite"));
+    }
+    Ok(m)
+}
+
+/// Axes in which scene vectors are given.
+struct Frames {
+    /// LVLH -> ECI rotation at t = 0 (identity without an orbit).
+    lvlh_to_eci: Mat3,
+    /// LVLH angular velocity in LVLH axes [rad/s].
+    omega_lvlh: Vec3,
+}
+
+impl Frames {
+    /// Offset position and velocity in ECI axes from a vector pair given in `frame`.
+    fn to_eci(&self, frame: Frame, r: Vec3, v: Vec3) -> (Vec3, Vec3) {
+        match frame {
+            Frame::Eci => (r, v),
+            Frame::Lvlh => (self.lvlh_to_eci * r, self.lvlh_to_eci * (v + self.omega_lvlh.cross(&r))),
+        }
+    }
+    fn q_eci_to(&self, frame: Frame) -> Quat {
+        match frame {
+            Frame::Eci => Quat::identity(),
+            Frame::Lvlh => {
+                Quat::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(self.lvlh_to_eci.transpose()))
+            }
+        }
+    }
+}
+
+/// Initial state of a body before it enters `y`.
+struct BodyInit {
+    r: Vec3,
+    v: Vec3,
+    q: Quat,
+    w: Vec3,
+}
+
+/// A segment end before free nodes and attachments are numbered.
+#[derive(Clone, Copy)]
+enum Pt {
+    Free { mass: f64, r: Vec3, v: Vec3, label: NodeLabel },
+    Attached { body: usize, p_body: Vec3 },
+}
+
+struct Builder {
+    pts: Vec<Pt>,
+    /// (end a, end b, l0, k, c, kind)
+    segs: Vec<(usize, usize, f64, f64, f64, SegmentKind)>,
+    bodies: Vec<Body>,
+    inits: Vec<BodyInit>,
+}
+
+impl Builder {
+    fn add_mass(&mut self, p: usize, dm: f64) {
+        match &mut self.pts[p] {
+            Pt::Free { mass, .. } => *mass += dm,
+            Pt::Attached { body, .. } => self.bodies[*body].mass_kg += dm,
+        }
+    }
+
+    /// Position and velocity of a provisional point (offsets, ECI axes).
+    fn point_state(&self, p: usize) -> (Vec3, Vec3) {
+        match self.pts[p] {
+            Pt::Free { r, v, .. } => (r, v),
+            Pt::Attached { body, p_body } => {
+                let b = &self.inits[body];
+                let ct = b.q.inverse();
+                (b.r + ct * p_body, b.v + ct * b.w.cross(&p_body))
+            }
+        }
+    }
+
+    /// A thread of `l0` between two points, with the material's k and c; lumps its mass.
+    fn thread(&mut self, a: usize, b: usize, l0: f64, d: f64, mat: &Material, kind: SegmentKind) {
+        let area = std::f64::consts::PI * d * d / 4.0;
+        let k = mat.youngs_modulus_pa * area / l0;
+        let ms = mat.density_kg_m3 * area * l0;
+        let c = match (mat.damping_ratio, mat.damping_n_s_m) {
+            (Some(xi), _) => 2.0 * xi * (ms * k).sqrt(),
+            (None, Some(c)) => c,
+            (None, None) => 0.0,
+        };
+        self.add_mass(a, 0.5 * ms);
+        self.add_mass(b, 0.5 * ms);
+        self.segs.push((a, b, l0, k, c, kind));
+    }
+}
+
+fn material(path: &str, m: &Material) -> R<()> {
+    positive(&format!("{path}.youngs_modulus_pa"), m.youngs_modulus_pa, "Pa")?;
+    positive(&format!("{path}.density_kg_m3"), m.density_kg_m3, "kg/m^3")?;
+    match (m.damping_ratio, m.damping_n_s_m) {
+        (Some(_), Some(_)) => Err(SceneError::new(
+            path,
+            "give either damping_ratio or damping_n_s_m, not both",
+        )),
+        (Some(x), None) => non_negative(&format!("{path}.damping_ratio"), x, "").map(|_| ()),
+        (None, Some(c)) => non_negative(&format!("{path}.damping_n_s_m"), c, "N s/m").map(|_| ()),
+        (None, None) => Err(SceneError::new(path, "missing damping: give damping_ratio or damping_n_s_m")),
+    }
+}
+
+fn body(path: &str, spec: &BodySpec, role: BodyRole, frames: &Frames) -> R<(Body, BodyInit)> {
+    let mass = positive(&format!("{path}.mass_kg"), spec.mass_kg, "kg")?;
+    let inertia_body = inertia(&format!("{path}.inertia_kg_m2"), &spec.inertia_kg_m2)?;
+    for (k, s) in spec.size_m.iter().enumerate() {
+        positive(&format!("{path}.size_m[{k}]"), *s, "m")?;
+    }
+    finite3(&format!("{path}.tether_point_body_m"), spec.tether_point_body_m)?;
+    let thrust_axis_body = match spec.thrust_axis_body {
+        Some(a) => unit3(&format!("{path}.thrust_axis_body"), a)?,
+        None => Vec3::z(),
+    };
+    let ini = &spec.initial;
+    let r = finite3(&format!("{path}.initial.r_m"), ini.r_m)?;
+    let v = finite3(&format!("{path}.initial.v_m_s"), ini.v_m_s)?;
+    let qa = ini.q_frame_to_body;
+    for (k, x) in qa.iter().enumerate() {
+        finite(&format!("{path}.initial.q_frame_to_body[{k}]"), *x)?;
+    }
+    let qn = qa.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if (qn - 1.0).abs() > 1e-6 {
+        return Err(SceneError::value(
+            format!("{path}.initial.q_frame_to_body"),
+            format!("{qa:?}"),
+            format!("must be a unit quaternion [x, y, z, w] (norm is {qn})"),
+        ));
+    }
+    let w = finite3(&format!("{path}.initial.omega_body_deg_s"), ini.omega_body_deg_s)? * std::f64::consts::PI / 180.0;
+    let (r, v) = frames.to_eci(ini.frame, r, v);
+    let q = quat_from_xyzw(qa) * frames.q_eci_to(ini.frame);
+    let b = Body {
+        role,
+        mass_kg: mass,
+        inv_inertia_body: inertia_body.try_inverse().expect("positive definite"),
+        inertia_body,
+        size_m: v3(spec.size_m),
+        thrust_axis_body,
+    };
+    Ok((b, BodyInit { r, v, q, w }))
+}
+
+fn integrator(spec: &IntegratorSpec) -> R<IntegratorSettings> {
+    if let Some(h) = spec.step_s {
+        positive("integrator.step_s", h, "s")?;
+    }
+    let s = finite("integrator.safety", spec.safety)?;
+    if !(s > 0.0 && s <= 1.0) {
+        return Err(SceneError::value("integrator.safety", s, "must be in (0, 1]"));
+    }
+    let rtol = finite("integrator.rtol", spec.rtol)?;
+    if !(rtol > 0.0 && rtol < 1.0) {
+        return Err(SceneError::value("integrator.rtol", rtol, "must be in (0, 1)"));
+    }
+    positive("integrator.atol_m", spec.atol_m, "m")?;
+    if spec.fixed_step && spec.step_s.is_none() {
+        return Err(SceneError::new("integrator.fixed_step", "fixed_step = true needs integrator.step_s"));
+    }
+    Ok(IntegratorSettings::from(spec))
+}
+
+fn orbit(spec: &OrbitSpec) -> R<(Vec3, Vec3)> {
+    positive("orbit.recenter_distance_m", spec.recenter_distance_m, "m")?;
+    match (&spec.elements, &spec.state_eci) {
+        (Some(_), Some(_)) => Err(SceneError::new("orbit", "give either elements or state_eci, not both")),
+        (None, None) => Err(SceneError::new("orbit", "missing elements or state_eci")),
+        (Some(e), None) => {
+            let a = positive("orbit.elements.a_m", e.a_m, "m")?;
+            let ecc = finite("orbit.elements.e", e.e)?;
+            if !(0.0..1.0).contains(&ecc) {
+                return Err(SceneError::value("orbit.elements.e", ecc, "must be in [0, 1) (closed orbit)"));
+            }
+            if a * (1.0 - ecc) <= R_EARTH {
+                return Err(SceneError::value(
+                    "orbit.elements.a_m",
+                    a,
+                    format!("perigee radius {} m is inside the Earth (R_E = {R_EARTH} m)", a * (1.0 - ecc)),
+                ));
+            }
+            let d = std::f64::consts::PI / 180.0;
+            let ang = |p: &str, x: f64| finite(&format!("orbit.elements.{p}"), x).map(|x| x * d);
+            Ok(elements_to_eci(
+                a,
+                ecc,
+                ang("i_deg", e.i_deg)?,
+                ang("raan_deg", e.raan_deg)?,
+                ang("argp_deg", e.argp_deg)?,
+                ang("nu_deg", e.nu_deg)?,
+                MU_EARTH,
+            ))
+        }
+        (None, Some(s)) => {
+            let r = finite3("orbit.state_eci.r_m", s.r_m)?;
+            let v = finite3("orbit.state_eci.v_m_s", s.v_m_s)?;
+            if r.norm() <= R_EARTH {
+                return Err(SceneError::value(
+                    "orbit.state_eci.r_m",
+                    format!("{:?}", s.r_m),
+                    "must be outside the Earth",
+                ));
+            }
+            if r.cross(&v).norm() == 0.0 {
+                return Err(SceneError::value("orbit.state_eci.v_m_s", format!("{:?}", s.v_m_s), "must not be parallel to r_m"));
+            }
+            Ok((r, v))
+        }
+    }
+}
+
+impl Model {
+    /// Validate `scene` and compile it. Never panics on any input.
+    pub fn build(scene: &Scene) -> R<(Model, Reference)> {
+        let integrator = integrator(&scene.integrator)?;
+
+        // reference orbit, effects, frames
+        let orbit_state = scene.orbit.as_ref().map(orbit).transpose()?;
+        let mut effects = Effects::default();
+        for e in &scene.effects {
+            match e {
+                Effect::Gravity => effects.gravity = true,
+                Effect::J2 => effects.j2 = true,
+                Effect::GravityGradient => effects.gravity_gradient = true,
+            }
+        }
+        if effects.gravity && orbit_state.is_none() {
+            return Err(SceneError::value("effects", "gravity", "needs an [orbit] table (free-space scenes have no gravity)"));
+        }
+        if (effects.j2 || effects.gravity_gradient) && !effects.gravity {
+            return Err(SceneError::value(
+                "effects",
+                if effects.j2 { "j2" } else { "gravity_gradient" },
+                "needs \"gravity\" in effects too",
+            ));
+        }
+        let frames = match orbit_state {
+            Some((r, v)) => Frames { lvlh_to_eci: lvlh_axes(&r, &v).transpose(), omega_lvlh: lvlh_omega_lvlh(&r, &v) },
+            None => Frames { lvlh_to_eci: Mat3::identity(), omega_lvlh: Vec3::zeros() },
+        };
+
+        let mut bld = Builder { pts: vec![], segs: vec![], bodies: vec![], inits: vec![] };
+        let mut roles = Roles::default();
+        let mut body_tether_point = vec![];
+        for (path, spec, role) in [("chaser", &scene.chaser, BodyRole::Chaser), ("target", &scene.target, BodyRole::Target)] {
+            if let Some(spec) = spec {
+                let (b, init) = body(path, spec, role, &frames)?;
+                match role {
+                    BodyRole::Chaser => roles.chaser = Some(bld.bodies.len()),
+                    _ => roles.target = Some(bld.bodies.len()),
+                }
+                body_tether_point.push((bld.bodies.len(), v3(spec.tether_point_body_m)));
+                bld.bodies.push(b);
+                bld.inits.push(init);
+            }
+        }
+        if let Some(t) = &scene.target
+            && t.thrust_axis_body.is_some()
+        {
+            return Err(SceneError::new("target.thrust_axis_body", "only the chaser has a thrust axis"));
+        }
+
+        // net
+        let net_first = bld.pts.len();
+        let mut net_side = 0;
+        if let Some(net) = &scene.net {
+            let size = positive("net.size_m", net.size_m, "m")?;
+            let mesh = positive("net.mesh_m", net.mesh_m, "m")?;
+            let cells = size / mesh;
+            let n_cells = cells.round();
+            if (cells - n_cells).abs() > 1e-9 * cells || n_cells < 2.0 || n_cells as usize % 2 != 0 {
+                return Err(SceneError::value(
+                    "net.mesh_m",
+                    mesh,
+                    format!("net.size_m / net.mesh_m = {cells} must be an even integer >= 2 (the medians need a centre line)"),
+                ));
+            }
+            if n_cells > 2000.0 {
+                return Err(SceneError::value("net.mesh_m", mesh, format!("gives {n_cells} cells a side; at most 2000")));
+            }
+            let mat = net.material();
+            material("net", &mat)?;
+            let th = &net.threads;
+            let d_per = positive("net.threads.perimeter_diameter_m", th.perimeter_diameter_m, "m")?;
+            let d_med = positive("net.threads.median_diameter_m", th.median_diameter_m, "m")?;
+            let d_oth = positive("net.threads.other_diameter_m", th.other_diameter_m, "m")?;
+            let ini = &net.initial;
+            let axis = unit3("net.initial.shoot_axis", ini.shoot_axis)?;
+            let fold = finite("net.initial.fold_scale", ini.fold_scale)?;
+            if !(fold > 0.0 && fold <= 1.0) {
+                return Err(SceneError::value("net.initial.fold_scale", fold, "must be in (0, 1]"));
+            }
+            let centre = finite3("net.initial.center_m", ini.center_m)?;
+            let vel = finite3("net.initial.velocity_m_s", ini.velocity_m_s)?;
+            let geo = match net.topology {
+                Topology::Planar => planar(n_cells as usize + 1, mesh),
+            };
+            net_side = geo.side;
+            let (e1, e2) = plane_axes(&axis);
+            for (k, p) in geo.knots.iter().enumerate() {
+                let r_frame = centre + fold * (p.x * e1 + p.y * e2 + p.z * axis);
+                let (r, v) = frames.to_eci(ini.frame, r_frame, vel);
+                let label = NodeLabel::Net((k / geo.side) as u32, (k % geo.side) as u32);
+                bld.pts.push(Pt::Free { mass: 0.0, r, v, label });
+            }
+            for &(a, b, kind) in &geo.threads {
+                let d = match kind {
+                    SegmentKind::NetPerimeter => d_per,
+                    SegmentKind::NetMedian => d_med,
+                    _ => d_oth,
+                };
+                bld.thread(net_first + a, net_first + b, mesh, d, &mat, kind);
+            }
+            let threads_kg: f64 = (net_first..bld.pts.len())
+                .map(|p| match bld.pts[p] {
+                    Pt::Free { mass, .. } => mass,
+                    Pt::Attached { .. } => 0.0,
+                })
+                .sum();
+            if let Some(total) = net.mass_kg {
+                positive("net.mass_kg", total, "kg")?;
+                if total < threads_kg {
+                    return Err(SceneError::value(
+                        "net.mass_kg",
+                        total,
+                        format!("must be >= the thread mass {threads_kg:.6} kg computed from density and diameters"),
+                    ));
+                }
+                let knot = (total - threads_kg) / geo.knots.len() as f64;
+                for p in net_first..bld.pts.len() {
+                    bld.add_mass(p, knot);
+                }
+            }
+
+            // bullets take over their knots
+            let n_knots = geo.knots.len();
+            for (k, bs) in scene.bullet.iter().enumerate() {
+                let path = format!("bullet[{k}]");
+                let mass = positive(&format!("{path}.mass_kg"), bs.mass_kg, "kg")?;
+                let ib = inertia(&format!("{path}.inertia_kg_m2"), &bs.inertia_kg_m2)?;
+                if bs.node >= n_knots {
+                    return Err(SceneError::value(
+                        format!("{path}.node"),
+                        bs.node,
+                        format!("net knot index out of range: the net has {n_knots} knots (0..={})", n_knots - 1),
+                    ));
+                }
+                if let Some(j) = scene.bullet[..k].iter().position(|o| o.node == bs.node) {
+                    return Err(SceneError::value(format!("{path}.node"), bs.node, format!("knot already held by bullet[{j}]")));
+                }
+                let speed = non_negative(&format!("{path}.speed_m_s"), bs.speed_m_s, "m/s")?;
+                let div = finite(&format!("{path}.divergence_deg"), bs.divergence_deg)?;
+                if !(0.0..90.0).contains(&div) {
+                    return Err(SceneError::value(format!("{path}.divergence_deg"), div, "must be in [0, 90) deg"));
+                }
+                let p = net_first + bs.node;
+                let Pt::Free { mass: knot_mass, .. } = bld.pts[p] else { unreachable!("knots are free") };
+                let local = geo.knots[bs.node];
+                let out = (local.x * e1 + local.y * e2).try_normalize(1e-12).unwrap_or(Vec3::zeros());
+                let dv_frame = speed * (div.to_radians().cos() * axis + div.to_radians().sin() * out);
+                let r_frame = centre + fold * (local.x * e1 + local.y * e2);
+                let (r, v) = frames.to_eci(ini.frame, r_frame, vel + dv_frame);
+                let bi = bld.bodies.len();
+                roles.bullets.push(bi);
+                bld.bodies.push(Body {
+                    role: BodyRole::Bullet(k as u32),
+                    mass_kg: mass + knot_mass,
+                    inv_inertia_body: ib.try_inverse().expect("positive definite"),
+                    inertia_body: ib,
+                    size_m: Vec3::zeros(),
+                    thrust_axis_body: Vec3::z(),
+                });
+                bld.inits.push(BodyInit { r, v, q: frames.q_eci_to(ini.frame), w: Vec3::zeros() });
+                bld.pts[p] = Pt::Attached { body: bi, p_body: Vec3::zeros() };
+            }
+        } else if !scene.bullet.is_empty() {
+            return Err(SceneError::new("bullet", "bullets hold net knots, but the scene has no [net]"));
+        }
+        let net_segments = 0..bld.segs.len();
+
+        // tether
+        let mut tether_segments = net_segments.end..net_segments.end;
+        if let Some(t) = &scene.tether {
+            let len = positive("tether.length_m", t.length_m, "m")?;
+            let d = positive("tether.diameter_m", t.diameter_m, "m")?;
+            if t.segments == 0 || t.segments > 100_000 {
+                return Err(SceneError::value("tether.segments", t.segments, "must be in 1..=100000"));
+            }
+            let mat = t.material();
+            material("tether", &mat)?;
+            if t.from == t.to {
+                return Err(SceneError::value("tether.to", format!("\"{:?}\"", t.to).to_lowercase(), "must differ from tether.from"));
+            }
+            let end = |which: &str, e: TetherEnd, b: &mut Builder| -> R<usize> {
+                let want = |role: Option<usize>, name: &str| {
+                    role.ok_or_else(|| SceneError::value(format!("tether.{which}"), format!("\"{name}\""), format!("the scene has no [{name}]")))
+                };
+                match e {
+                    TetherEnd::Net => {
+                        if net_side == 0 {
+                            return Err(SceneError::value(format!("tether.{which}"), "\"net\"", "the scene has no [net]"));
+                        }
+                        Ok(net_first + (net_side / 2) * net_side + net_side / 2)
+                    }
+                    TetherEnd::Chaser | TetherEnd::Target => {
+                        let (name, bi) = if e == TetherEnd::Chaser {
+                            ("chaser", want(roles.chaser, "chaser")?)
+                        } else {
+                            ("target", want(roles.target, "target")?)
+                        };
+                        let _ = name;
+                        let p_body = body_tether_point.iter().find(|(i, _)| *i == bi).map(|(_, p)| *p).unwrap_or_default();
+                        b.pts.push(Pt::Attached { body: bi, p_body });
+                        Ok(b.pts.len() - 1)
+                    }
+                }
+            };
+            let a = end("from", t.from, &mut bld)?;
+            let b = end("to", t.to, &mut bld)?;
+            let (ra, va) = bld.point_state(a);
+            let (rb, vb) = bld.point_state(b);
+            let span = (rb - ra).norm();
+            if span > len * (1.0 + 1e-9) {
+                return Err(SceneError::value(
+                    "tether.length_m",
+                    len,
+                    format!("the tether ends start {span} m apart: the tether must not start stretched"),
+                ));
+            }
+            let n = t.segments;
+            let l0 = len / n as f64;
+            let mut prev = a;
+            let start = bld.segs.len();
+            for k in 1..=n {
+                let next = if k == n {
+                    b
+                } else {
+                    let s = k as f64 / n as f64;
+                    bld.pts.push(Pt::Free {
+                        mass: 0.0,
+                        r: ra + (rb - ra) * s,
+                        v: va + (vb - va) * s,
+                        label: NodeLabel::Tether(k as u32),
+                    });
+                    bld.pts.len() - 1
+                };
+                bld.thread(prev, next, l0, d, &mat, SegmentKind::Tether);
+                prev = next;
+            }
+            tether_segments = start..bld.segs.len();
+        }
+
+        // number free nodes first, then attachments
+        let mut index = vec![0u32; bld.pts.len()];
+        let mut nodes = Nodes::default();
+        let mut node_state = vec![];
+        for (p, pt) in bld.pts.iter().enumerate() {
+            if let Pt::Free { mass, r, v, label } = *pt {
+                if mass <= 0.0 {
+                    return Err(SceneError::value(
+                        "net",
+                        format!("{label:?}"),
+                        "a free node has zero mass: give the threads a density or the net a mass_kg",
+                    ));
+                }
+                index[p] = nodes.mass_kg.len() as u32;
+                nodes.mass_kg.push(mass);
+                nodes.inv_mass.push(1.0 / mass);
+                nodes.label.push(label);
+                node_state.push((r, v));
+            }
+        }
+        let n_nodes = nodes.mass_kg.len();
+        let mut attachments = vec![];
+        for (p, pt) in bld.pts.iter().enumerate() {
+            if let Pt::Attached { body, p_body } = *pt {
+                index[p] = (n_nodes + attachments.len()) as u32;
+                attachments.push(Attachment { body, p_body_m: p_body });
+            }
+        }
+        let mut segments = Segments::default();
+        for &(a, b, l0, k, c, kind) in &bld.segs {
+            segments.i.push(index[a]);
+            segments.j.push(index[b]);
+            segments.l0_m.push(l0);
+            segments.k_n_m.push(k);
+            segments.c_n_s_m.push(c);
+            segments.kind.push(kind);
+        }
+        roles.net = net_segments;
+        roles.tether = tether_segments;
+        roles.net_side = net_side;
+        roles.net_points = (0..net_side * net_side).map(|k| index[net_first + k]).collect();
+
+        if bld.bodies.is_empty() && n_nodes == 0 {
+            return Err(SceneError::new("scene", "nothing to simulate: no body, tether or net"));
+        }
+
+        let mut stages = vec![];
+        if effects.gravity {
+            stages.push(Stage::Gravity);
+        }
+        if effects.j2 {
+            stages.push(Stage::J2);
+        }
+        if effects.gravity_gradient && !bld.bodies.is_empty() {
+            stages.push(Stage::GravityGradient);
+        }
+        if roles.chaser.is_some() {
+            stages.push(Stage::ChaserInputs);
+        }
+
+        let layout = Layout::new(n_nodes, bld.bodies.len());
+        let mut y0 = vec![0.0; layout.len()];
+        for (i, (r, v)) in node_state.iter().enumerate() {
+            y0[layout.node_r(i)..layout.node_r(i) + 3].copy_from_slice(r.as_slice());
+            y0[layout.node_v(i)..layout.node_v(i) + 3].copy_from_slice(v.as_slice());
+        }
+        for (b, init) in bld.inits.iter().enumerate() {
+            y0[layout.body_r(b)..layout.body_r(b) + 3].copy_from_slice(init.r.as_slice());
+            y0[layout.body_v(b)..layout.body_v(b) + 3].copy_from_slice(init.v.as_slice());
+            let q = crate::math::quat_to_xyzw(&init.q);
+            y0[layout.body_q(b)..layout.body_q(b) + 4].copy_from_slice(&q);
+            y0[layout.body_w(b)..layout.body_w(b) + 3].copy_from_slice(init.w.as_slice());
+        }
+
+        let orbit_model = match (orbit_state, &scene.orbit) {
+            (Some((r, v)), Some(spec)) => Some(OrbitModel {
+                r0_eci_m: r,
+                v0_eci_m_s: v,
+                mu_m3_s2: MU_EARTH,
+                recenter_distance_m: spec.recenter_distance_m,
+            }),
+            _ => None,
+        };
+        let reference = match orbit_model {
+            Some(o) => Reference {
+                t_anchor_s: 0.0,
+                r_eci_m: o.r0_eci_m,
+                v_eci_m_s: o.v0_eci_m_s,
+                mu_m3_s2: if effects.gravity { o.mu_m3_s2 } else { 0.0 },
+            },
+            None => Reference { t_anchor_s: 0.0, r_eci_m: Vec3::zeros(), v_eci_m_s: Vec3::zeros(), mu_m3_s2: 0.0 },
+        };
+        let model = Model {
+            name: scene.name.clone(),
+            nodes,
+            attachments,
+            segments,
+            bodies: bld.bodies,
+            roles,
+            orbit: orbit_model,
+            effects,
+            stages,
+            integrator,
+            layout,
+            y0,
+        };
+        Ok((model, reference))
+    }
+}

@@ -1,0 +1,79 @@
+//! Layout of the state vector `y` that every integrator advances.
+//!
+//! With P = N nodes + B bodies translational particles:
+//! `[ r (3P) | v (3P) | q (4B) | omega_body (3B) | ledger (2) ]`,
+//! nodes before bodies inside `r` and `v`. Positions and velocities are
+//! offsets from the reference orbit in ECI-aligned axes [m, m/s];
+//! quaternions rotate ECI to BODY (scalar last); ledger = [dissipated energy
+//! J, external work J] integrated alongside.
+
+use std::ops::Range;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Layout {
+    pub n_nodes: usize,
+    pub n_bodies: usize,
+}
+
+impl Layout {
+    pub fn new(n_nodes: usize, n_bodies: usize) -> Self {
+        Self { n_nodes, n_bodies }
+    }
+    /// Translational particles (nodes, then bodies).
+    pub fn n_particles(&self) -> usize {
+        self.n_nodes + self.n_bodies
+    }
+    pub fn len(&self) -> usize {
+        6 * self.n_particles() + 7 * self.n_bodies + 2
+    }
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+    /// All translational positions.
+    pub fn pos(&self) -> Range<usize> {
+        0..3 * self.n_particles()
+    }
+    /// All translational velocities.
+    pub fn vel(&self) -> Range<usize> {
+        3 * self.n_particles()..6 * self.n_particles()
+    }
+    pub fn quat(&self) -> Range<usize> {
+        let s = 6 * self.n_particles();
+        s..s + 4 * self.n_bodies
+    }
+    pub fn omega(&self) -> Range<usize> {
+        let s = 6 * self.n_particles() + 4 * self.n_bodies;
+        s..s + 3 * self.n_bodies
+    }
+    pub fn ledger(&self) -> Range<usize> {
+        let s = 6 * self.n_particles() + 7 * self.n_bodies;
+        s..s + 2
+    }
+    /// Offset of node `i`'s position.
+    pub fn node_r(&self, i: usize) -> usize {
+        3 * i
+    }
+    pub fn node_v(&self, i: usize) -> usize {
+        3 * (self.n_particles() + i)
+    }
+    pub fn body_r(&self, b: usize) -> usize {
+        3 * (self.n_nodes + b)
+    }
+    pub fn body_v(&self, b: usize) -> usize {
+        3 * (self.n_particles() + self.n_nodes + b)
+    }
+    pub fn body_q(&self, b: usize) -> usize {
+        6 * self.n_particles() + 4 * b
+    }
+    pub fn body_w(&self, b: usize) -> usize {
+        6 * self.n_particles() + 4 * self.n_bodies + 3 * b
+    }
+    /// Index of the dissipated-energy entry.
+    pub fn dissipated(&self) -> usize {
+        self.ledger().start
+    }
+    /// Index of the external-work entry.
+    pub fn external_work(&self) -> usize {
+        self.ledger().start + 1
+    }
+}

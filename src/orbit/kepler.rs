@@ -1,0 +1,65 @@
+//! Two-body propagation by universal variables (Vallado, Algorithm 8),
+//! valid for elliptic, parabolic and hyperbolic orbits.
+
+use crate::math::Vec3;
+
+/// Stumpff functions c2(psi), c3(psi).
+fn stumpff(psi: f64) -> (f64, f64) {
+    if psi > 1e-6 {
+        let s = psi.sqrt();
+        ((1.0 - s.cos()) / psi, (s - s.sin()) / (s * psi))
+    } else if psi < -1e-6 {
+        let s = (-psi).sqrt();
+        ((1.0 - s.cosh()) / psi, (s.sinh() - s) / (s * -psi))
+    } else {
+        // series: avoids 0/0 near psi = 0
+        (
+            0.5 - psi / 24.0 + psi * psi / 720.0,
+            1.0 / 6.0 - psi / 120.0 + psi * psi / 5040.0,
+        )
+    }
+}
+
+/// State after `dt` [s] on the Kepler orbit through (`r0_m`, `v0_m_s`).
+pub fn propagate_kepler(r0_m: Vec3, v0_m_s: Vec3, dt_s: f64, mu: f64) -> (Vec3, Vec3) {
+    if dt_s == 0.0 {
+        return (r0_m, v0_m_s);
+    }
+    let r0 = r0_m.norm();
+    let sqmu = mu.sqrt();
+    let alpha = 2.0 / r0 - v0_m_s.norm_squared() / mu; // 1/a
+    let rv = r0_m.dot(&v0_m_s) / sqmu;
+    let mut dt = dt_s;
+    if alpha > 0.0 {
+        // whole revolutions change nothing; keeps chi small
+        let period = 2.0 * std::f64::consts::PI / (alpha.powf(1.5) * sqmu);
+        dt -= (dt / period).trunc() * period;
+    }
+    let mut chi = if alpha > 0.0 {
+        sqmu * dt * alpha
+    } else {
+        sqmu * dt / r0
+    };
+    let mut r = r0;
+    let (mut c2, mut c3) = (0.5, 1.0 / 6.0);
+    for _ in 0..100 {
+        let psi = chi * chi * alpha;
+        (c2, c3) = stumpff(psi);
+        r = chi * chi * c2 + rv * chi * (1.0 - psi * c3) + r0 * (1.0 - psi * c2);
+        let f = sqmu * dt - chi * chi * chi * c3 - rv * chi * chi * c2 - r0 * chi * (1.0 - psi * c3);
+        let d = f / r;
+        chi += d;
+        if d.abs() <= 1e-15 * chi.abs().max(1.0) {
+            let psi = chi * chi * alpha;
+            (c2, c3) = stumpff(psi);
+            r = chi * chi * c2 + rv * chi * (1.0 - psi * c3) + r0 * (1.0 - psi * c2);
+            break;
+        }
+    }
+    let psi = chi * chi * alpha;
+    let f = 1.0 - chi * chi * c2 / r0;
+    let g = dt - chi * chi * chi * c3 / sqmu;
+    let gdot = 1.0 - chi * chi * c2 / r;
+    let fdot = sqmu / (r * r0) * chi * (psi * c3 - 1.0);
+    (f * r0_m + g * v0_m_s, fdot * r0_m + gdot * v0_m_s)
+}

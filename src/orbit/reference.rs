@@ -1,0 +1,31 @@
+//! The reference orbit: every node and body is integrated as an offset from
+//! it (Encke). With gravity on it is a Kepler orbit, propagated in closed
+//! form; with gravity off it moves in a straight line. It is re-centred
+//! onto the system's centre of mass when the offsets grow.
+
+use super::propagate_kepler;
+use crate::math::Vec3;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reference {
+    /// Time of the anchor state [s from scene start].
+    pub t_anchor_s: f64,
+    /// Anchor position, ECI [m].
+    pub r_eci_m: Vec3,
+    /// Anchor velocity, ECI [m/s].
+    pub v_eci_m_s: Vec3,
+    /// Gravitational parameter, 0 for a straight-line reference [m^3/s^2].
+    pub mu_m3_s2: f64,
+}
+
+impl Reference {
+    /// Absolute ECI state of the reference at `t_s`.
+    pub fn state_at(&self, t_s: f64) -> (Vec3, Vec3) {
+        let dt = t_s - self.t_anchor_s;
+        if self.mu_m3_s2 > 0.0 {
+            propagate_kepler(self.r_eci_m, self.v_eci_m_s, dt, self.mu_m3_s2)
+        } else {
+            (self.r_eci_m + self.v_eci_m_s * dt, self.v_eci_m_s)
+        }
+    }
+}

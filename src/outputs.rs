@@ -1,0 +1,123 @@
+//! What a host reads at a communication point.
+//!
+//! LVLH here is the chaser's (origin at its centre of mass, X toward the
+//! Earth, Z opposite the orbit normal); relative velocities are as seen in
+//! that rotating frame. Without an orbit, LVLH means the scene's inertial
+//! axes; without a chaser, the reference point is the origin.
+
+use crate::diagnostics::{self, Energy};
+use crate::math::{Vec3, quat_to_xyzw};
+use crate::model::Model;
+use crate::orbit::{lvlh_axes, lvlh_omega_lvlh};
+use crate::state::State;
+use crate::step::rotation_from;
+
+/// Most bullets reported.
+pub const MAX_BULLETS: usize = 8;
+
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Outputs {
+    /// Tension of the tether segment at its `from` end (the chaser) [N].
+    pub tether_tension_n: f64,
+    /// Largest tether segment tension [N].
+    pub tether_tension_max_n: f64,
+    /// Largest net thread tension [N].
+    pub net_tension_max_n: f64,
+    /// Target relative to chaser, chaser LVLH [m].
+    pub rel_r_lvlh_m: [f64; 3],
+    /// [m/s]
+    pub rel_v_lvlh_m_s: [f64; 3],
+    /// [m]
+    pub rel_distance_m: f64,
+    /// Chaser absolute position, ECI [m] (scene axes in free space).
+    pub chaser_r_eci_m: [f64; 3],
+    /// [m/s]
+    pub chaser_v_eci_m_s: [f64; 3],
+    /// ECI -> body, `[x, y, z, w]`.
+    pub chaser_q_eci_to_body: [f64; 4],
+    /// [rad/s]
+    pub chaser_omega_body_rad_s: [f64; 3],
+    pub target_q_eci_to_body: [f64; 4],
+    /// [rad/s]
+    pub target_omega_body_rad_s: [f64; 3],
+    /// Target angular momentum I w, body axes [N m s].
+    pub target_h_body_n_m_s: [f64; 3],
+    /// Bullets relative to the chaser, chaser LVLH [m].
+    pub bullet_r_lvlh_m: [[f64; 3]; MAX_BULLETS],
+    /// Net on target (contact arrives with the contact model) [N].
+    pub contact_force_n: [f64; 3],
+    /// [N m]
+    pub contact_torque_n_m: [f64; 3],
+    pub contact_count: i32,
+    pub contact_impact: bool,
+    pub energy: Energy,
+}
+
+#[inline]
+fn get3(y: &[f64], o: usize) -> Vec3 {
+    Vec3::new(y[o], y[o + 1], y[o + 2])
+}
+
+fn arr(v: Vec3) -> [f64; 3] {
+    [v.x, v.y, v.z]
+}
+
+/// Outputs at `state`; `tension` holds the segment tensions at that state.
+pub fn compute(model: &Model, state: &State, tension: &[f64]) -> Outputs {
+    let y = &state.y;
+    let lay = &model.layout;
+    let mut o = Outputs { energy: diagnostics::energy(model, state), ..Default::default() };
+    let roles = &model.roles;
+    if !roles.tether.is_empty() {
+        o.tether_tension_n = tension[roles.tether.start];
+        o.tether_tension_max_n = tension[roles.tether.clone()].iter().copied().fold(0.0, f64::max);
+    }
+    o.net_tension_max_n = tension[roles.net.clone()].iter().copied().fold(0.0, f64::max);
+
+    let (r_ref, v_ref) = state.reference.state_at(state.t_s);
+    let (d_c, v_c) = match roles.chaser {
+        Some(c) => (get3(y, lay.body_r(c)), get3(y, lay.body_v(c))),
+        None => (Vec3::zeros(), Vec3::zeros()),
+    };
+    let (r_abs, v_abs) = (r_ref + d_c, v_ref + v_c);
+    let (c_lvlh, w_lvlh) = if model.orbit.is_some() {
+        (lvlh_axes(&r_abs, &v_abs), lvlh_omega_lvlh(&r_abs, &v_abs))
+    } else {
+        (crate::math::Mat3::identity(), Vec3::zeros())
+    };
+    let rel = |d: Vec3, v: Vec3| {
+        let r_l = c_lvlh * (d - d_c);
+        (r_l, c_lvlh * (v - v_c) - w_lvlh.cross(&r_l))
+    };
+    if let Some(c) = roles.chaser {
+        o.chaser_r_eci_m = arr(r_abs);
+        o.chaser_v_eci_m_s = arr(v_abs);
+        o.chaser_q_eci_to_body = quat_of(y, lay.body_q(c));
+        o.chaser_omega_body_rad_s = arr(get3(y, lay.body_w(c)));
+    }
+    if let Some(t) = roles.target {
+        let (r_l, v_l) = rel(get3(y, lay.body_r(t)), get3(y, lay.body_v(t)));
+        o.rel_r_lvlh_m = arr(r_l);
+        o.rel_v_lvlh_m_s = arr(v_l);
+        o.rel_distance_m = r_l.norm();
+        o.target_q_eci_to_body = quat_of(y, lay.body_q(t));
+        let w = get3(y, lay.body_w(t));
+        o.target_omega_body_rad_s = arr(w);
+        o.target_h_body_n_m_s = arr(model.bodies[t].inertia_body * w);
+    }
+    for (k, &b) in roles.bullets.iter().take(MAX_BULLETS).enumerate() {
+        o.bullet_r_lvlh_m[k] = arr(rel(get3(y, lay.body_r(b)), get3(y, lay.body_v(b))).0);
+    }
+    o
+}
+
+fn quat_of(y: &[f64], o: usize) -> [f64; 4] {
+    let q = nalgebra::UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(rotation_from(y, o)));
+    let mut a = quat_to_xyzw(&q);
+    // keep the stored sign (w >= 0 is not guaranteed by the matrix round trip)
+    let dot: f64 = (0..4).map(|k| a[k] * y[o + k]).sum();
+    if dot < 0.0 {
+        a.iter_mut().for_each(|x| *x = -*x);
+    }
+    a
+}

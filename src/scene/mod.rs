@@ -1,0 +1,87 @@
+//! Scenes as data: TOML through serde, presets, overrides, loading.
+//!
+//! A scene is parsed here and validated when it is compiled into a
+//! [`crate::model::Model`]; every problem is a [`SceneError`] naming the key.
+
+mod error;
+mod overrides;
+mod types;
+
+pub use error::SceneError;
+pub use overrides::Overrides;
+pub use types::*;
+
+use std::path::{Path, PathBuf};
+
+/// Presets shipped with the library: `(name, TOML text)`.
+pub const PRESETS: &[(&str, &str)] = &[
+    ("deploy", include_str!("presets/deploy.toml")),
+    ("tug", include_str!("presets/tug.toml")),
+    ("iod", include_str!("presets/iod.toml")),
+    ("deorbit", include_str!("presets/deorbit.toml")),
+];
+
+/// The preset used when a host gives no scene.
+pub const DEFAULT_PRESET: &str = "iod";
+
+/// Names of the shipped presets.
+pub fn preset_names() -> Vec<&'static str> {
+    PRESETS.iter().map(|(n, _)| *n).collect()
+}
+
+/// Parse scene TOML; `origin` names the source in error messages.
+pub fn parse(text: &str, origin: &str) -> Result<Scene, SceneError> {
+    let de = toml::Deserializer::parse(text)
+        .map_err(|e| SceneError::new(origin, format!("invalid TOML: {}", one_line(&e.to_string()))))?;
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = one_line(&e.inner().to_string());
+        let path = if path == "." || path.is_empty() {
+            origin.to_string()
+        } else {
+            path
+        };
+        SceneError::new(path, inner)
+    })
+}
+
+/// Load a scene from a preset name or a file path. A relative path is looked
+/// up in `resource_dir` first (the FMU's resources), then the working directory.
+pub fn load(source: &str, resource_dir: Option<&Path>) -> Result<Scene, SceneError> {
+    if let Some((_, text)) = PRESETS.iter().find(|(n, _)| *n == source) {
+        return parse(text, &format!("preset {source}"));
+    }
+    let looks_like_path = source.ends_with(".toml") || source.contains('/');
+    if !looks_like_path {
+        return Err(SceneError::value(
+            "scene",
+            format!("\"{source}\""),
+            format!(
+                "expected a preset ({}) or a path to a .toml file",
+                preset_names().join(", ")
+            ),
+        ));
+    }
+    let path = resolve(source, resource_dir);
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        SceneError::value("scene", path.display(), format!("cannot read the scene file: {e}"))
+    })?;
+    parse(&text, &path.display().to_string())
+}
+
+fn resolve(source: &str, resource_dir: Option<&Path>) -> PathBuf {
+    let p = Path::new(source);
+    if p.is_relative()
+        && let Some(dir) = resource_dir
+    {
+        let candidate = dir.join(p);
+        if candidate.exists() {
+            return candidate;
+        }
+    }
+    p.to_path_buf()
+}
+
+fn one_line(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}

@@ -1,0 +1,410 @@
+//! The scene as data: what a TOML scene file holds, field by field.
+//!
+//! Every physical field names its unit in its key (`_m`, `_kg`, `_deg`, ...).
+//! Unknown keys are errors (`deny_unknown_fields`). Positions and velocities
+//! of bodies are given relative to the reference orbit, in its LVLH frame at
+//! t = 0 (paper's LVLH: X toward the Earth, Z opposite the orbit normal,
+//! Y = Z x X) or in ECI-aligned axes; in a scene without an orbit both mean
+//! the scene's inertial axes.
+
+use serde::Deserialize;
+
+/// A whole scene.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    /// Short name, used in logs and outputs.
+    pub name: String,
+    /// Free text: what the scene shows and where its values come from.
+    #[serde(default)]
+    pub description: String,
+    /// Reference orbit; absent means free space (no gravity possible).
+    pub orbit: Option<OrbitSpec>,
+    /// The effects that are on; anything not listed costs nothing.
+    #[serde(default)]
+    pub effects: Vec<Effect>,
+    pub chaser: Option<BodySpec>,
+    pub target: Option<BodySpec>,
+    pub tether: Option<TetherSpec>,
+    pub net: Option<NetSpec>,
+    /// Bullets, each holding one net node.
+    #[serde(default)]
+    pub bullet: Vec<BulletSpec>,
+    #[serde(default)]
+    pub integrator: IntegratorSpec,
+}
+
+/// Effects a scene can switch on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Effect {
+    /// Point-mass Earth gravity (needs an orbit).
+    Gravity,
+    /// J2 zonal term on top of point-mass gravity.
+    J2,
+    /// Gravity-gradient torque on rigid bodies.
+    GravityGradient,
+}
+
+/// Reference orbit: Keplerian elements or an ECI state, at the scene epoch.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OrbitSpec {
+    /// UTC epoch of t = 0, ISO 8601 (`2022-03-20T15:33:00Z`); informative until SRP needs it.
+    #[serde(default)]
+    pub epoch: Option<String>,
+    pub elements: Option<Elements>,
+    pub state_eci: Option<EciState>,
+    /// Re-centre the reference orbit when the system's centre of mass is
+    /// farther than this from it [m]; default 10 km.
+    #[serde(default = "default_recenter_m")]
+    pub recenter_distance_m: f64,
+}
+
+fn default_recenter_m() -> f64 {
+    10_000.0
+}
+
+/// Classical Keplerian elements.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Elements {
+    /// Semi-major axis [m].
+    pub a_m: f64,
+    /// Eccentricity [-], 0 <= e < 1; default 0.
+    #[serde(default)]
+    pub e: f64,
+    /// Inclination [deg]; default 0.
+    #[serde(default)]
+    pub i_deg: f64,
+    /// Right ascension of the ascending node [deg]; default 0.
+    #[serde(default)]
+    pub raan_deg: f64,
+    /// Argument of perigee [deg]; default 0.
+    #[serde(default)]
+    pub argp_deg: f64,
+    /// True anomaly at epoch [deg]; default 0.
+    #[serde(default)]
+    pub nu_deg: f64,
+}
+
+/// ECI position and velocity.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EciState {
+    /// Position [m].
+    pub r_m: [f64; 3],
+    /// Velocity [m/s].
+    pub v_m_s: [f64; 3],
+}
+
+/// Axes in which an initial state is given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Frame {
+    /// Reference orbit's LVLH at t = 0; velocities as seen in the rotating frame.
+    #[default]
+    Lvlh,
+    /// ECI-aligned axes, relative to the reference orbit.
+    Eci,
+}
+
+/// Inertia: principal moments `[Ixx, Iyy, Izz]` or a full symmetric matrix.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum Inertia {
+    Diagonal([f64; 3]),
+    Full([[f64; 3]; 3]),
+}
+
+/// Initial state of a rigid body relative to the reference orbit.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitialState {
+    /// Axes of `r_m`, `v_m_s` and `q_frame_to_body`; default `lvlh`.
+    #[serde(default)]
+    pub frame: Frame,
+    /// Position of the centre of mass [m]; default 0.
+    #[serde(default)]
+    pub r_m: [f64; 3],
+    /// Velocity [m/s]; default 0.
+    #[serde(default)]
+    pub v_m_s: [f64; 3],
+    /// Attitude, frame to body, scalar last `[x, y, z, w]`; default identity.
+    #[serde(default = "identity_q")]
+    pub q_frame_to_body: [f64; 4],
+    /// Body rates [deg/s]; default 0.
+    #[serde(default)]
+    pub omega_body_deg_s: [f64; 3],
+}
+
+fn identity_q() -> [f64; 4] {
+    [0.0, 0.0, 0.0, 1.0]
+}
+
+impl Default for InitialState {
+    fn default() -> Self {
+        Self {
+            frame: Frame::Lvlh,
+            r_m: [0.0; 3],
+            v_m_s: [0.0; 3],
+            q_frame_to_body: identity_q(),
+            omega_body_deg_s: [0.0; 3],
+        }
+    }
+}
+
+/// Chaser or target: a box-shaped rigid body.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodySpec {
+    /// Mass [kg], > 0.
+    pub mass_kg: f64,
+    /// Inertia about the centre of mass in body axes [kg m^2], positive definite.
+    pub inertia_kg_m2: Inertia,
+    /// Box edge lengths along body x, y, z [m], > 0.
+    pub size_m: [f64; 3],
+    #[serde(default)]
+    pub initial: InitialState,
+    /// Where the tether (or the fixed-point link) attaches, body axes from the centre of mass [m]; default 0.
+    #[serde(default)]
+    pub tether_point_body_m: [f64; 3],
+    /// Chaser only: unit direction of the main thrust in body axes; default `[0, 0, 1]`.
+    #[serde(default)]
+    pub thrust_axis_body: Option<[f64; 3]>,
+}
+
+/// What a tether end is fixed to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TetherEnd {
+    Chaser,
+    Target,
+    /// The net's centre knot.
+    Net,
+}
+
+/// Thread material shared by tether and net (collected from either spec).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Material {
+    pub youngs_modulus_pa: f64,
+    pub density_kg_m3: f64,
+    pub damping_ratio: Option<f64>,
+    pub damping_n_s_m: Option<f64>,
+}
+
+macro_rules! material_of {
+    ($t:ty) => {
+        impl $t {
+            /// The thread material fields of this spec.
+            pub fn material(&self) -> Material {
+                Material {
+                    youngs_modulus_pa: self.youngs_modulus_pa,
+                    density_kg_m3: self.density_kg_m3,
+                    damping_ratio: self.damping_ratio,
+                    damping_n_s_m: self.damping_n_s_m,
+                }
+            }
+        }
+    };
+}
+material_of!(TetherSpec);
+material_of!(NetSpec);
+
+/// The tether: a chain of lumped masses between two ends.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TetherSpec {
+    /// Unstretched length [m], > 0.
+    pub length_m: f64,
+    /// Number of segments, >= 1.
+    pub segments: usize,
+    /// Diameter [m], > 0.
+    pub diameter_m: f64,
+    /// Young's modulus [Pa], > 0.
+    pub youngs_modulus_pa: f64,
+    /// Density [kg/m^3], > 0.
+    pub density_kg_m3: f64,
+    /// Damping ratio xi of each segment (c = 2 xi sqrt(m_s k)) [-], >= 0; give this or `damping_n_s_m`.
+    #[serde(default)]
+    pub damping_ratio: Option<f64>,
+    /// Or the damping coefficient c of every segment [N s/m], >= 0.
+    #[serde(default)]
+    pub damping_n_s_m: Option<f64>,
+    /// First end (the one whose tension is `tether.tension`); default chaser.
+    #[serde(default = "default_from")]
+    pub from: TetherEnd,
+    /// Second end; default target.
+    #[serde(default = "default_to")]
+    pub to: TetherEnd,
+}
+
+fn default_from() -> TetherEnd {
+    TetherEnd::Chaser
+}
+fn default_to() -> TetherEnd {
+    TetherEnd::Target
+}
+
+/// Net topology generator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Topology {
+    /// Square mesh in a plane.
+    Planar,
+}
+
+/// Thread diameters by role [m].
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ThreadClasses {
+    /// Mouth border threads [m].
+    pub perimeter_diameter_m: f64,
+    /// Central row and column (medians) [m].
+    pub median_diameter_m: f64,
+    /// All other threads [m].
+    pub other_diameter_m: f64,
+}
+
+/// Where the net starts and how it moves.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NetInitial {
+    /// Axes of the vectors below; default lvlh.
+    #[serde(default)]
+    pub frame: Frame,
+    /// Net centre [m].
+    #[serde(default)]
+    pub center_m: [f64; 3],
+    /// Shooting direction, normal to the net plane (unit after normalising).
+    pub shoot_axis: [f64; 3],
+    /// Initial size as a fraction of the deployed size (0 < f <= 1): a folded
+    /// net starts shrunk in its plane with slack threads.
+    #[serde(default = "one")]
+    pub fold_scale: f64,
+    /// Velocity of every knot [m/s]; default 0.
+    #[serde(default)]
+    pub velocity_m_s: [f64; 3],
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// The net.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NetSpec {
+    pub topology: Topology,
+    /// Side length of the square net [m], > 0.
+    pub size_m: f64,
+    /// Mesh (thread length between knots) [m], > 0; `size_m / mesh_m` must be an even integer.
+    pub mesh_m: f64,
+    /// Total net mass [kg]: threads from density, the rest spread over the knots. Default: threads only.
+    #[serde(default)]
+    pub mass_kg: Option<f64>,
+    /// Young's modulus [Pa], > 0.
+    pub youngs_modulus_pa: f64,
+    /// Density [kg/m^3], > 0.
+    pub density_kg_m3: f64,
+    /// Damping ratio xi of each segment (c = 2 xi sqrt(m_s k)) [-], >= 0; give this or `damping_n_s_m`.
+    #[serde(default)]
+    pub damping_ratio: Option<f64>,
+    /// Or the damping coefficient c of every segment [N s/m], >= 0.
+    #[serde(default)]
+    pub damping_n_s_m: Option<f64>,
+    pub threads: ThreadClasses,
+    pub initial: NetInitial,
+}
+
+/// A bullet: a small rigid body holding one net knot at its centre of mass.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BulletSpec {
+    /// Mass [kg], > 0.
+    pub mass_kg: f64,
+    /// Inertia in body axes [kg m^2].
+    pub inertia_kg_m2: Inertia,
+    /// Net knot held, row-major index `row * n + col` with n knots a side.
+    pub node: usize,
+    /// Shooting speed relative to the net's initial velocity [m/s], >= 0.
+    pub speed_m_s: f64,
+    /// Angle between the bullet velocity and the shooting axis, outward [deg], in [0, 90).
+    pub divergence_deg: f64,
+}
+
+/// Integration scheme.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Kick-drift-kick leapfrog, substeps from a stiffness bound.
+    #[default]
+    Verlet,
+    /// Classical Runge-Kutta, fixed step.
+    Rk4,
+    /// Dormand-Prince 5(4), adaptive.
+    Dopri5,
+    /// Linearly implicit backward Euler.
+    Implicit,
+}
+
+impl Method {
+    pub const ALL: [Method; 4] = [Method::Verlet, Method::Rk4, Method::Dopri5, Method::Implicit];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Verlet => "verlet",
+            Method::Rk4 => "rk4",
+            Method::Dopri5 => "dopri5",
+            Method::Implicit => "implicit",
+        }
+    }
+}
+
+/// Integrator settings.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IntegratorSpec {
+    /// Scheme; default verlet.
+    #[serde(default)]
+    pub method: Method,
+    /// Fixed step for rk4 and implicit, first step for dopri5, and an upper
+    /// bound for verlet [s]; default 1e-4 s (rk4, implicit), automatic (verlet, dopri5).
+    #[serde(default)]
+    pub step_s: Option<f64>,
+    /// Verlet: fraction of the stability bound used as substep (0, 1]; default 0.9.
+    #[serde(default = "default_safety")]
+    pub safety: f64,
+    /// Dopri5 relative tolerance [-]; default 1e-6.
+    #[serde(default = "default_rtol")]
+    pub rtol: f64,
+    /// Dopri5 absolute tolerance, metres of the relative frame (m/s for velocities) ; default 1e-6.
+    #[serde(default = "default_atol")]
+    pub atol_m: f64,
+    /// Dopri5: use the fixed `step_s` without error control (for convergence studies); default false.
+    #[serde(default)]
+    pub fixed_step: bool,
+}
+
+fn default_safety() -> f64 {
+    0.9
+}
+fn default_rtol() -> f64 {
+    1e-6
+}
+fn default_atol() -> f64 {
+    1e-6
+}
+
+impl Default for IntegratorSpec {
+    fn default() -> Self {
+        Self {
+            method: Method::Verlet,
+            step_s: None,
+            safety: default_safety(),
+            rtol: default_rtol(),
+            atol_m: default_atol(),
+            fixed_step: false,
+        }
+    }
+}

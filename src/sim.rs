@@ -1,0 +1,205 @@
+//! The safe API that hosts drive (the CLI, the FMU adapter, tests):
+//! build from a scene, set inputs, advance to a time, read outputs, save and
+//! restore state. A failed step leaves the state at the last good point.
+
+use crate::diagnostics;
+use crate::forces::external::Inputs;
+use crate::integrators::{self, Integrator, System, implicit::Jacobian};
+use crate::model::{Layout, Model};
+use crate::orbit::Reference;
+use crate::outputs::{self, Outputs};
+use crate::scene::{self, Overrides, Scene, SceneError};
+use crate::state::State;
+use crate::step::{Dynamics, Workspace};
+use std::fmt;
+use std::path::Path;
+
+/// A numerical or usage failure while stepping.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimError {
+    /// Time of the last good state [s].
+    pub t_s: f64,
+    pub message: String,
+}
+
+impl fmt::Display for SimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "at t = {} s: {}", self.t_s, self.message)
+    }
+}
+
+impl std::error::Error for SimError {}
+
+impl System for Dynamics<'_> {
+    fn layout(&self) -> Layout {
+        self.model.layout
+    }
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        Dynamics::rhs(self, t, y, dy)
+    }
+    fn stable_step(&mut self, t: f64, y: &[f64]) -> f64 {
+        (self.ws.ref_r, self.ws.ref_v) = self.reference.state_at(t);
+        Dynamics::stable_step(self, y)
+    }
+    fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut Jacobian) -> bool {
+        Dynamics::jacobian(self, t, y, jac)
+    }
+}
+
+/// A running scene.
+pub struct Simulation {
+    model: Model,
+    initial: State,
+    state: State,
+    ws: Workspace,
+    integrator: Box<dyn Integrator + Send>,
+}
+
+impl Simulation {
+    /// Validate and compile `scene`.
+    pub fn new(scene: &Scene) -> Result<Self, SceneError> {
+        let (model, reference) = Model::build(scene)?;
+        Ok(Self::from_model(model, reference))
+    }
+
+    /// A scene by preset name or path, with overrides applied.
+    pub fn from_source(source: &str, resource_dir: Option<&Path>, overrides: &Overrides) -> Result<Self, SceneError> {
+        let mut scene = scene::load(source, resource_dir)?;
+        overrides.apply(&mut scene)?;
+        Self::new(&scene)
+    }
+
+    pub fn from_model(model: Model, reference: Reference) -> Self {
+        let initial = State::initial(&model, reference);
+        Self {
+            ws: Workspace::for_model(&model),
+            integrator: integrators::for_settings(&model.integrator),
+            state: initial.clone(),
+            initial,
+            model,
+        }
+    }
+
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+    /// Time since scene start [s].
+    pub fn time(&self) -> f64 {
+        self.state.t_s
+    }
+    pub fn inputs(&self) -> &Inputs {
+        &self.state.inputs
+    }
+
+    /// Set the inputs held over the next steps; non-finite values are refused.
+    pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), SimError> {
+        let named = [
+            ("thrust", inputs.thrust_n),
+            ("rcs.force[1]", inputs.rcs_force_body_n.x),
+            ("rcs.force[2]", inputs.rcs_force_body_n.y),
+            ("rcs.force[3]", inputs.rcs_force_body_n.z),
+            ("control.torque[1]", inputs.control_torque_body_n_m.x),
+            ("control.torque[2]", inputs.control_torque_body_n_m.y),
+            ("control.torque[3]", inputs.control_torque_body_n_m.z),
+        ];
+        for (name, v) in named {
+            if !v.is_finite() {
+                return Err(SimError { t_s: self.state.t_s, message: format!("input {name} = {v}: must be finite") });
+            }
+        }
+        for (k, w) in inputs.winch_reeled_m.iter().enumerate() {
+            if !w.is_finite() {
+                return Err(SimError { t_s: self.state.t_s, message: format!("input winch[{}].reeled = {w}: must be finite", k + 1) });
+            }
+        }
+        self.state.inputs = inputs;
+        Ok(())
+    }
+
+    /// Back to the initial state (time 0, inputs zero).
+    pub fn reset(&mut self) {
+        self.state = self.initial.clone();
+    }
+
+    /// Replace the state (e.g. an FMU state restored by the host).
+    pub fn set_state(&mut self, state: State) -> Result<(), SimError> {
+        if state.y.len() != self.model.layout.len() {
+            return Err(SimError {
+                t_s: self.state.t_s,
+                message: format!("state vector length {} does not match the model's {}", state.y.len(), self.model.layout.len()),
+            });
+        }
+        self.state = state;
+        Ok(())
+    }
+
+    /// Advance to `t_end` (> current time). On failure the state stays at the
+    /// last good point and the error names the element and time.
+    pub fn advance_to(&mut self, t_end: f64) -> Result<(), SimError> {
+        let t0 = self.state.t_s;
+        if !(t_end > t0) || !t_end.is_finite() {
+            return Err(SimError { t_s: t0, message: format!("end time {t_end} s must be finite and after the current time {t0} s") });
+        }
+        let saved = self.state.clone();
+        self.recenter();
+        let result = self.integrate(t_end);
+        if let Err(e) = result {
+            self.state = saved;
+            return Err(e);
+        }
+        Ok(())
+    }
+
+    fn integrate(&mut self, t_end: f64) -> Result<(), SimError> {
+        let st = &mut self.state;
+        let mut dynamics = Dynamics {
+            model: &self.model,
+            inputs: &st.inputs,
+            reference: &st.reference,
+            ws: &mut self.ws,
+            evals: 0,
+        };
+        self.integrator
+            .advance(&mut dynamics, &mut st.t_s, &mut st.y, t_end, &mut st.solver, &mut st.work)
+            .map_err(|e| SimError { t_s: e.t_s, message: e.message })?;
+        diagnostics::check_finite(&self.model, &st.y).map_err(|m| SimError { t_s: t_end, message: m })
+    }
+
+    /// Move the reference orbit onto the centre of mass when it is too far.
+    fn recenter(&mut self) {
+        let Some(orbit) = self.model.orbit else { return };
+        let (d_cm, v_cm) = diagnostics::centre_of_mass(&self.model, &self.state.y);
+        if d_cm.norm() <= orbit.recenter_distance_m {
+            return;
+        }
+        let st = &mut self.state;
+        let (r, v) = st.reference.state_at(st.t_s);
+        st.reference = Reference { t_anchor_s: st.t_s, r_eci_m: r + d_cm, v_eci_m_s: v + v_cm, ..st.reference };
+        let lay = self.model.layout;
+        for p in 0..lay.n_particles() {
+            for k in 0..3 {
+                st.y[3 * p + k] -= d_cm[k];
+                st.y[lay.vel().start + 3 * p + k] -= v_cm[k];
+            }
+        }
+        st.recenterings += 1;
+    }
+
+    /// Outputs at the current state (one force evaluation for the tensions).
+    pub fn outputs(&mut self) -> Outputs {
+        let st = &self.state;
+        let mut dy = vec![0.0; st.y.len()];
+        let mut dynamics = Dynamics { model: &self.model, inputs: &st.inputs, reference: &st.reference, ws: &mut self.ws, evals: 0 };
+        dynamics.rhs(st.t_s, &st.y, &mut dy);
+        outputs::compute(&self.model, st, &self.ws.tension)
+    }
+
+    /// Segment tensions at the current state [N].
+    pub fn tensions(&mut self) -> Vec<f64> {
+        self.outputs();
+        self.ws.tension.clone()
+    }
+}

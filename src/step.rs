@@ -1,0 +1,252 @@
+//! One right-hand-side evaluation, as ordered stages:
+//!
+//! 1. kinematics: point positions and velocities (free nodes from `y`,
+//!    attachments from their body's pose);
+//! 2. tension of every segment (always: threads are the model);
+//! 3. the scene's stages, in order ([`Stage`]): gravity, J2, gravity
+//!    gradient, chaser inputs; absent stages are not visited;
+//! 4. attachment forces moved onto their bodies as force and torque;
+//! 5. derivatives: Newton for nodes and bodies, Euler and the quaternion
+//!    kinematics for bodies, and the ledger rates.
+
+use crate::forces::external::{Inputs, chaser_wrench};
+use crate::forces::{gravity, gravity_gradient, tension};
+use crate::math::{Mat3, Vec3, quat_dot_xyzw};
+use crate::model::{Model, Stage};
+use crate::orbit::Reference;
+
+/// Scratch buffers of one evaluation; fully overwritten every call.
+#[derive(Debug, Clone, Default)]
+pub struct Workspace {
+    /// Point positions, offsets from the reference, ECI axes [m].
+    pub r: Vec<Vec3>,
+    /// Point velocities [m/s].
+    pub v: Vec<Vec3>,
+    /// Force on each point [N].
+    pub f: Vec<Vec3>,
+    /// Tension of each segment [N].
+    pub tension: Vec<f64>,
+    /// Force on each body, ECI axes [N].
+    pub body_f: Vec<Vec3>,
+    /// Torque on each body, body axes [N m].
+    pub body_tau: Vec<Vec3>,
+    /// Rotation ECI -> body of each body.
+    pub body_c: Vec<Mat3>,
+    /// Reference orbit state at the evaluation time [m, m/s].
+    pub ref_r: Vec3,
+    pub ref_v: Vec3,
+    /// Power dissipated by threads [W] and done by host inputs [W].
+    pub p_dissipated: f64,
+    pub p_external: f64,
+}
+
+impl Workspace {
+    pub fn for_model(m: &Model) -> Self {
+        let np = m.n_points();
+        let nb = m.bodies.len();
+        Self {
+            r: vec![Vec3::zeros(); np],
+            v: vec![Vec3::zeros(); np],
+            f: vec![Vec3::zeros(); np],
+            tension: vec![0.0; m.segments.len()],
+            body_f: vec![Vec3::zeros(); nb],
+            body_tau: vec![Vec3::zeros(); nb],
+            body_c: vec![Mat3::identity(); nb],
+            ..Default::default()
+        }
+    }
+}
+
+/// The model in motion: what an integrator calls.
+pub struct Dynamics<'a> {
+    pub model: &'a Model,
+    pub inputs: &'a Inputs,
+    pub reference: &'a Reference,
+    pub ws: &'a mut Workspace,
+    /// Right-hand-side evaluations so far.
+    pub evals: u64,
+}
+
+#[inline]
+fn get3(y: &[f64], o: usize) -> Vec3 {
+    Vec3::new(y[o], y[o + 1], y[o + 2])
+}
+#[inline]
+fn put3(y: &mut [f64], o: usize, v: Vec3) {
+    y[o] = v.x;
+    y[o + 1] = v.y;
+    y[o + 2] = v.z;
+}
+
+/// Rotation matrix ECI -> body from the scalar-last quaternion at `y[o..o+4]`
+/// (normalised on the fly: RK stages are not unit).
+#[inline]
+pub fn rotation_from(y: &[f64], o: usize) -> Mat3 {
+    let q = nalgebra::Quaternion::new(y[o + 3], y[o], y[o + 1], y[o + 2]);
+    nalgebra::UnitQuaternion::from_quaternion(q).to_rotation_matrix().into_inner()
+}
+
+impl Dynamics<'_> {
+    /// Stage 1: point kinematics and body rotations from `y`.
+    pub fn kinematics(&mut self, y: &[f64]) {
+        let m = self.model;
+        let lay = &m.layout;
+        let n = m.n_nodes();
+        let ws = &mut *self.ws;
+        for i in 0..n {
+            ws.r[i] = get3(y, lay.node_r(i));
+            ws.v[i] = get3(y, lay.node_v(i));
+        }
+        for b in 0..m.bodies.len() {
+            ws.body_c[b] = rotation_from(y, lay.body_q(b));
+        }
+        for (a, att) in m.attachments.iter().enumerate() {
+            let b = att.body;
+            let ct = ws.body_c[b].transpose();
+            let w = get3(y, lay.body_w(b));
+            ws.r[n + a] = get3(y, lay.body_r(b)) + ct * att.p_body_m;
+            ws.v[n + a] = get3(y, lay.body_v(b)) + ct * w.cross(&att.p_body_m);
+        }
+    }
+
+    /// Evaluate `dy = f(t, y)`.
+    pub fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.evals += 1;
+        let m = self.model;
+        let lay = m.layout;
+        let n = m.n_nodes();
+        let nb = m.bodies.len();
+        (self.ws.ref_r, self.ws.ref_v) = self.reference.state_at(t);
+        self.kinematics(y);
+
+        let ws = &mut *self.ws;
+        ws.f.iter_mut().for_each(|f| *f = Vec3::zeros());
+        ws.body_f.iter_mut().for_each(|f| *f = Vec3::zeros());
+        ws.body_tau.iter_mut().for_each(|f| *f = Vec3::zeros());
+        ws.p_external = 0.0;
+
+        // stage 2: threads
+        ws.p_dissipated = tension::apply(&m.segments, &ws.r, &ws.v, &mut ws.f, &mut ws.tension);
+
+        // stage 3: the scene's effects
+        let mu = self.reference.mu_m3_s2;
+        for stage in &m.stages {
+            match stage {
+                Stage::Gravity => {
+                    for i in 0..n {
+                        ws.f[i] += m.nodes.mass_kg[i] * gravity::point_mass_difference(&ws.ref_r, &ws.r[i], mu);
+                    }
+                    for b in 0..nb {
+                        let d = get3(y, lay.body_r(b));
+                        ws.body_f[b] += m.bodies[b].mass_kg * gravity::point_mass_difference(&ws.ref_r, &d, mu);
+                    }
+                }
+                Stage::J2 => {
+                    for i in 0..n {
+                        ws.f[i] += m.nodes.mass_kg[i] * gravity::j2(&(ws.ref_r + ws.r[i]), mu);
+                    }
+                    for b in 0..nb {
+                        let r = ws.ref_r + get3(y, lay.body_r(b));
+                        ws.body_f[b] += m.bodies[b].mass_kg * gravity::j2(&r, mu);
+                    }
+                }
+                Stage::GravityGradient => {
+                    for b in 0..nb {
+                        let r = ws.ref_r + get3(y, lay.body_r(b));
+                        ws.body_tau[b] +=
+                            gravity_gradient::torque_body(&r, &ws.body_c[b], &m.bodies[b].inertia_body, mu);
+                    }
+                }
+                Stage::ChaserInputs => {
+                    if let Some(c) = m.roles.chaser {
+                        let (f, tau) = chaser_wrench(self.inputs, &m.bodies[c].thrust_axis_body, &ws.body_c[c]);
+                        ws.body_f[c] += f;
+                        ws.body_tau[c] += tau;
+                        let v_abs = ws.ref_v + get3(y, lay.body_v(c));
+                        ws.p_external += f.dot(&v_abs) + tau.dot(&get3(y, lay.body_w(c)));
+                    }
+                }
+            }
+        }
+
+        // stage 4: attachments push their bodies
+        for (a, att) in m.attachments.iter().enumerate() {
+            let f = ws.f[n + a];
+            let b = att.body;
+            ws.body_f[b] += f;
+            ws.body_tau[b] += att.p_body_m.cross(&(ws.body_c[b] * f));
+        }
+
+        // stage 5: derivatives
+        for i in 0..n {
+            put3(dy, lay.node_r(i), ws.v[i]);
+            put3(dy, lay.node_v(i), ws.f[i] * m.nodes.inv_mass[i]);
+        }
+        for (b, body) in m.bodies.iter().enumerate() {
+            let w = get3(y, lay.body_w(b));
+            put3(dy, lay.body_r(b), get3(y, lay.body_v(b)));
+            put3(dy, lay.body_v(b), ws.body_f[b] / body.mass_kg);
+            let o = lay.body_q(b);
+            let qd = quat_dot_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]], w);
+            dy[o..o + 4].copy_from_slice(&qd);
+            let iw = body.inertia_body * w;
+            put3(dy, lay.body_w(b), body.inv_inertia_body * (ws.body_tau[b] - w.cross(&iw)));
+        }
+        dy[lay.dissipated()] = ws.p_dissipated;
+        dy[lay.external_work()] = ws.p_external;
+    }
+
+    /// Largest stable leapfrog step [s] for the current configuration:
+    /// Gershgorin bound on M^-1 K, omega_max^2 <= max_p (2 sum_s k_s) / m_p,
+    /// with the damping correction h < 2 (sqrt(1 + z^2) - z) / omega_max.
+    /// An attached point uses the body's effective mass along the segment.
+    pub fn stable_step(&mut self, y: &[f64]) -> f64 {
+        let m = self.model;
+        self.kinematics(y);
+        let np = m.n_points();
+        let n = m.n_nodes();
+        // per point: sum of k, sum of c
+        let mut ksum = vec![0.0; np];
+        let mut csum = vec![0.0; np];
+        let mut meff = vec![f64::INFINITY; np];
+        let seg = &m.segments;
+        for s in 0..seg.len() {
+            let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
+            // geometric stiffness T/l is added for taut segments
+            let ws = &*self.ws;
+            let (t, _, _) = tension::kelvin_voigt(
+                ws.r[j] - ws.r[i],
+                ws.v[j] - ws.v[i],
+                seg.l0_m[s],
+                seg.k_n_m[s],
+                seg.c_n_s_m[s],
+            );
+            let k = seg.k_n_m[s] + t / seg.l0_m[s];
+            for (p, q) in [(i, j), (j, i)] {
+                ksum[p] += k;
+                csum[p] += seg.c_n_s_m[s];
+                if p >= n {
+                    let att = &m.attachments[p - n];
+                    let body = &m.bodies[att.body];
+                    let u = (self.ws.r[q] - self.ws.r[p]).try_normalize(1e-300).unwrap_or(Vec3::x());
+                    let ub = self.ws.body_c[att.body] * u;
+                    let arm = att.p_body_m.cross(&ub);
+                    let inv = 1.0 / body.mass_kg + arm.dot(&(body.inv_inertia_body * arm));
+                    meff[p] = meff[p].min(1.0 / inv);
+                }
+            }
+        }
+        let mut h = f64::INFINITY;
+        for p in 0..np {
+            if ksum[p] == 0.0 {
+                continue;
+            }
+            let mass = if p < n { m.nodes.mass_kg[p] } else { meff[p] };
+            let w2 = 2.0 * ksum[p] / mass;
+            let w = w2.sqrt();
+            let zeta = csum[p] / (mass * w); // 2 * c_total / (2 m w)
+            h = h.min(2.0 * ((1.0 + zeta * zeta).sqrt() - zeta) / w);
+        }
+        h
+    }
+}
