@@ -73,7 +73,8 @@ pub fn energy(model: &Model, state: &State) -> Energy {
         let m = model.nodes.mass_kg[i];
         e.kinetic_j += 0.5 * m * (v_ref + get3(y, lay.node_v(i))).norm_squared();
         if model.effects.gravity {
-            e.potential_j += m * gravity::potential(&(r_ref + get3(y, lay.node_r(i))), mu, model.effects.j2);
+            e.potential_j +=
+                m * gravity::potential(&(r_ref + get3(y, lay.node_r(i))), mu, model.effects.j2);
         }
     }
     for (b, body) in model.bodies.iter().enumerate() {
@@ -81,13 +82,18 @@ pub fn energy(model: &Model, state: &State) -> Energy {
         e.kinetic_j += 0.5 * body.mass_kg * (v_ref + get3(y, lay.body_v(b))).norm_squared();
         e.kinetic_j += 0.5 * w.dot(&(body.inertia_body * w));
         if model.effects.gravity {
-            e.potential_j += body.mass_kg * gravity::potential(&(r_ref + get3(y, lay.body_r(b))), mu, model.effects.j2);
+            e.potential_j += body.mass_kg
+                * gravity::potential(&(r_ref + get3(y, lay.body_r(b))), mu, model.effects.j2);
         }
     }
     let (r, _) = points(model, y);
     let s = &model.segments;
     for k in 0..s.len() {
-        e.elastic_j += tension::elastic_energy(r[s.j[k] as usize] - r[s.i[k] as usize], s.l0_m[k], s.k_n_m[k]);
+        e.elastic_j += tension::elastic_energy(
+            r[s.j[k] as usize] - r[s.i[k] as usize],
+            s.l0_m[k],
+            s.k_n_m[k],
+        );
     }
     e
 }
@@ -104,7 +110,11 @@ pub fn momentum(model: &Model, y: &[f64]) -> (Vec3, Vec3) {
         l += m * r.cross(&v);
     }
     for (b, body) in model.bodies.iter().enumerate() {
-        let (r, v, w) = (get3(y, lay.body_r(b)), get3(y, lay.body_v(b)), get3(y, lay.body_w(b)));
+        let (r, v, w) = (
+            get3(y, lay.body_r(b)),
+            get3(y, lay.body_v(b)),
+            get3(y, lay.body_w(b)),
+        );
         p += body.mass_kg * v;
         let c = rotation_from(y, lay.body_q(b)).transpose();
         l += body.mass_kg * r.cross(&v) + c * (body.inertia_body * w);
@@ -139,9 +149,17 @@ pub fn check_finite(model: &Model, y: &[f64]) -> Result<(), String> {
     let n = model.n_nodes();
     let np = lay.n_particles();
     let what = if lay.pos().contains(&k) || lay.vel().contains(&k) {
-        let (base, q) = if k < 3 * np { (k, "position") } else { (k - 3 * np, "velocity") };
+        let (base, q) = if k < 3 * np {
+            (k, "position")
+        } else {
+            (k - 3 * np, "velocity")
+        };
         let p = base / 3;
-        let name = if p < n { model.point_name(p) } else { model.bodies[p - n].name() };
+        let name = if p < n {
+            model.point_name(p)
+        } else {
+            model.bodies[p - n].name()
+        };
         format!("{name} {q}[{}]", base % 3)
     } else if lay.quat().contains(&k) {
         let o = k - lay.quat().start;

@@ -66,13 +66,22 @@ fn arr(v: Vec3) -> [f64; 3] {
 pub fn compute(model: &Model, state: &State, tension: &[f64]) -> Outputs {
     let y = &state.y;
     let lay = &model.layout;
-    let mut o = Outputs { energy: diagnostics::energy(model, state), ..Default::default() };
+    let mut o = Outputs {
+        energy: diagnostics::energy(model, state),
+        ..Default::default()
+    };
     let roles = &model.roles;
     if !roles.tether.is_empty() {
         o.tether_tension_n = tension[roles.tether.start];
-        o.tether_tension_max_n = tension[roles.tether.clone()].iter().copied().fold(0.0, f64::max);
+        o.tether_tension_max_n = tension[roles.tether.clone()]
+            .iter()
+            .copied()
+            .fold(0.0, f64::max);
     }
-    o.net_tension_max_n = tension[roles.net.clone()].iter().copied().fold(0.0, f64::max);
+    o.net_tension_max_n = tension[roles.net.clone()]
+        .iter()
+        .copied()
+        .fold(0.0, f64::max);
 
     let (r_ref, v_ref) = state.reference.state_at(state.t_s);
     let (d_c, v_c) = match roles.chaser {
@@ -112,7 +121,9 @@ pub fn compute(model: &Model, state: &State, tension: &[f64]) -> Outputs {
 }
 
 fn quat_of(y: &[f64], o: usize) -> [f64; 4] {
-    let q = nalgebra::UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(rotation_from(y, o)));
+    let q = nalgebra::UnitQuaternion::from_rotation_matrix(
+        &nalgebra::Rotation3::from_matrix_unchecked(rotation_from(y, o)),
+    );
     let mut a = quat_to_xyzw(&q);
     // keep the stored sign (w >= 0 is not guaranteed by the matrix round trip)
     let dot: f64 = (0..4).map(|k| a[k] * y[o + k]).sum();

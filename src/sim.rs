@@ -63,7 +63,11 @@ impl Simulation {
     }
 
     /// A scene by preset name or path, with overrides applied.
-    pub fn from_source(source: &str, resource_dir: Option<&Path>, overrides: &Overrides) -> Result<Self, SceneError> {
+    pub fn from_source(
+        source: &str,
+        resource_dir: Option<&Path>,
+        overrides: &Overrides,
+    ) -> Result<Self, SceneError> {
         let mut scene = scene::load(source, resource_dir)?;
         overrides.apply(&mut scene)?;
         Self::new(&scene)
@@ -107,12 +111,18 @@ impl Simulation {
         ];
         for (name, v) in named {
             if !v.is_finite() {
-                return Err(SimError { t_s: self.state.t_s, message: format!("input {name} = {v}: must be finite") });
+                return Err(SimError {
+                    t_s: self.state.t_s,
+                    message: format!("input {name} = {v}: must be finite"),
+                });
             }
         }
         for (k, w) in inputs.winch_reeled_m.iter().enumerate() {
             if !w.is_finite() {
-                return Err(SimError { t_s: self.state.t_s, message: format!("input winch[{}].reeled = {w}: must be finite", k + 1) });
+                return Err(SimError {
+                    t_s: self.state.t_s,
+                    message: format!("input winch[{}].reeled = {w}: must be finite", k + 1),
+                });
             }
         }
         self.state.inputs = inputs;
@@ -129,7 +139,11 @@ impl Simulation {
         if state.y.len() != self.model.layout.len() {
             return Err(SimError {
                 t_s: self.state.t_s,
-                message: format!("state vector length {} does not match the model's {}", state.y.len(), self.model.layout.len()),
+                message: format!(
+                    "state vector length {} does not match the model's {}",
+                    state.y.len(),
+                    self.model.layout.len()
+                ),
             });
         }
         self.state = state;
@@ -141,7 +155,12 @@ impl Simulation {
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SimError> {
         let t0 = self.state.t_s;
         if !(t_end > t0) || !t_end.is_finite() {
-            return Err(SimError { t_s: t0, message: format!("end time {t_end} s must be finite and after the current time {t0} s") });
+            return Err(SimError {
+                t_s: t0,
+                message: format!(
+                    "end time {t_end} s must be finite and after the current time {t0} s"
+                ),
+            });
         }
         let saved = self.state.clone();
         self.recenter();
@@ -163,21 +182,41 @@ impl Simulation {
             evals: 0,
         };
         self.integrator
-            .advance(&mut dynamics, &mut st.t_s, &mut st.y, t_end, &mut st.solver, &mut st.work)
-            .map_err(|e| SimError { t_s: e.t_s, message: e.message })?;
-        diagnostics::check_finite(&self.model, &st.y).map_err(|m| SimError { t_s: t_end, message: m })
+            .advance(
+                &mut dynamics,
+                &mut st.t_s,
+                &mut st.y,
+                t_end,
+                &mut st.solver,
+                &mut st.work,
+            )
+            .map_err(|e| SimError {
+                t_s: e.t_s,
+                message: e.message,
+            })?;
+        diagnostics::check_finite(&self.model, &st.y).map_err(|m| SimError {
+            t_s: t_end,
+            message: m,
+        })
     }
 
     /// Move the reference orbit onto the centre of mass when it is too far.
     fn recenter(&mut self) {
-        let Some(orbit) = self.model.orbit else { return };
+        let Some(orbit) = self.model.orbit else {
+            return;
+        };
         let (d_cm, v_cm) = diagnostics::centre_of_mass(&self.model, &self.state.y);
         if d_cm.norm() <= orbit.recenter_distance_m {
             return;
         }
         let st = &mut self.state;
         let (r, v) = st.reference.state_at(st.t_s);
-        st.reference = Reference { t_anchor_s: st.t_s, r_eci_m: r + d_cm, v_eci_m_s: v + v_cm, ..st.reference };
+        st.reference = Reference {
+            t_anchor_s: st.t_s,
+            r_eci_m: r + d_cm,
+            v_eci_m_s: v + v_cm,
+            ..st.reference
+        };
         let lay = self.model.layout;
         for p in 0..lay.n_particles() {
             for k in 0..3 {
@@ -192,7 +231,13 @@ impl Simulation {
     pub fn outputs(&mut self) -> Outputs {
         let st = &self.state;
         let mut dy = vec![0.0; st.y.len()];
-        let mut dynamics = Dynamics { model: &self.model, inputs: &st.inputs, reference: &st.reference, ws: &mut self.ws, evals: 0 };
+        let mut dynamics = Dynamics {
+            model: &self.model,
+            inputs: &st.inputs,
+            reference: &st.reference,
+            ws: &mut self.ws,
+            evals: 0,
+        };
         dynamics.rhs(st.t_s, &st.y, &mut dy);
         outputs::compute(&self.model, st, &self.ws.tension)
     }

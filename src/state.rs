@@ -67,7 +67,13 @@ impl State {
         f(&mut b, self.solver.h_next_s);
         f(&mut b, self.solver.err_prev);
         let w = &self.work;
-        for x in [w.rhs_evals, w.steps, w.rejected, w.factorizations, self.recenterings] {
+        for x in [
+            w.rhs_evals,
+            w.steps,
+            w.rejected,
+            w.factorizations,
+            self.recenterings,
+        ] {
             u(&mut b, x);
         }
         b
@@ -77,16 +83,18 @@ impl State {
     pub fn decode(bytes: &[u8], expected_len: usize) -> Result<State, String> {
         let mut pos = 0usize;
         let mut take = || -> Result<[u8; 8], String> {
-            let s = bytes
-                .get(pos..pos + 8)
-                .ok_or_else(|| format!("state payload truncated at byte {pos} of {}", bytes.len()))?;
+            let s = bytes.get(pos..pos + 8).ok_or_else(|| {
+                format!("state payload truncated at byte {pos} of {}", bytes.len())
+            })?;
             pos += 8;
             Ok(s.try_into().expect("8 bytes"))
         };
         let t_s = f64::from_le_bytes(take()?);
         let n = u64::from_le_bytes(take()?) as usize;
         if n != expected_len {
-            return Err(format!("state vector length {n} does not match this model's {expected_len}"));
+            return Err(format!(
+                "state vector length {n} does not match this model's {expected_len}"
+            ));
         }
         let mut y = Vec::with_capacity(n);
         for _ in 0..n {
@@ -107,16 +115,34 @@ impl State {
         let h_next_s = fv()?;
         let err_prev = fv()?;
         let mut uv = || -> Result<u64, String> { Ok(u64::from_le_bytes(take()?)) };
-        let work = Work { rhs_evals: uv()?, steps: uv()?, rejected: uv()?, factorizations: uv()? };
+        let work = Work {
+            rhs_evals: uv()?,
+            steps: uv()?,
+            rejected: uv()?,
+            factorizations: uv()?,
+        };
         let recenterings = uv()?;
         if pos != bytes.len() {
-            return Err(format!("state payload has {} trailing bytes", bytes.len() - pos));
+            return Err(format!(
+                "state payload has {} trailing bytes",
+                bytes.len() - pos
+            ));
         }
         Ok(State {
             t_s,
             y,
-            reference: Reference { t_anchor_s, r_eci_m: r, v_eci_m_s: v, mu_m3_s2: mu },
-            inputs: Inputs { thrust_n, rcs_force_body_n: rcs, control_torque_body_n_m: tau, winch_reeled_m: winch },
+            reference: Reference {
+                t_anchor_s,
+                r_eci_m: r,
+                v_eci_m_s: v,
+                mu_m3_s2: mu,
+            },
+            inputs: Inputs {
+                thrust_n,
+                rcs_force_body_n: rcs,
+                control_torque_body_n_m: tau,
+                winch_reeled_m: winch,
+            },
             solver: SolverState { h_next_s, err_prev },
             work,
             recenterings,

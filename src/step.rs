@@ -83,7 +83,9 @@ fn put3(y: &mut [f64], o: usize, v: Vec3) {
 #[inline]
 pub fn rotation_from(y: &[f64], o: usize) -> Mat3 {
     let q = nalgebra::Quaternion::new(y[o + 3], y[o], y[o + 1], y[o + 2]);
-    nalgebra::UnitQuaternion::from_quaternion(q).to_rotation_matrix().into_inner()
+    nalgebra::UnitQuaternion::from_quaternion(q)
+        .to_rotation_matrix()
+        .into_inner()
 }
 
 impl Dynamics<'_> {
@@ -134,11 +136,13 @@ impl Dynamics<'_> {
             match stage {
                 Stage::Gravity => {
                     for i in 0..n {
-                        ws.f[i] += m.nodes.mass_kg[i] * gravity::point_mass_difference(&ws.ref_r, &ws.r[i], mu);
+                        ws.f[i] += m.nodes.mass_kg[i]
+                            * gravity::point_mass_difference(&ws.ref_r, &ws.r[i], mu);
                     }
                     for b in 0..nb {
                         let d = get3(y, lay.body_r(b));
-                        ws.body_f[b] += m.bodies[b].mass_kg * gravity::point_mass_difference(&ws.ref_r, &d, mu);
+                        ws.body_f[b] +=
+                            m.bodies[b].mass_kg * gravity::point_mass_difference(&ws.ref_r, &d, mu);
                     }
                 }
                 Stage::J2 => {
@@ -153,13 +157,21 @@ impl Dynamics<'_> {
                 Stage::GravityGradient => {
                     for b in 0..nb {
                         let r = ws.ref_r + get3(y, lay.body_r(b));
-                        ws.body_tau[b] +=
-                            gravity_gradient::torque_body(&r, &ws.body_c[b], &m.bodies[b].inertia_body, mu);
+                        ws.body_tau[b] += gravity_gradient::torque_body(
+                            &r,
+                            &ws.body_c[b],
+                            &m.bodies[b].inertia_body,
+                            mu,
+                        );
                     }
                 }
                 Stage::ChaserInputs => {
                     if let Some(c) = m.roles.chaser {
-                        let (f, tau) = chaser_wrench(self.inputs, &m.bodies[c].thrust_axis_body, &ws.body_c[c]);
+                        let (f, tau) = chaser_wrench(
+                            self.inputs,
+                            &m.bodies[c].thrust_axis_body,
+                            &ws.body_c[c],
+                        );
                         ws.body_f[c] += f;
                         ws.body_tau[c] += tau;
                         let v_abs = ws.ref_v + get3(y, lay.body_v(c));
@@ -190,7 +202,11 @@ impl Dynamics<'_> {
             let qd = quat_dot_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]], w);
             dy[o..o + 4].copy_from_slice(&qd);
             let iw = body.inertia_body * w;
-            put3(dy, lay.body_w(b), body.inv_inertia_body * (ws.body_tau[b] - w.cross(&iw)));
+            put3(
+                dy,
+                lay.body_w(b),
+                body.inv_inertia_body * (ws.body_tau[b] - w.cross(&iw)),
+            );
         }
         dy[lay.dissipated()] = ws.p_dissipated;
         dy[lay.external_work()] = ws.p_external;
@@ -228,7 +244,9 @@ impl Dynamics<'_> {
                 if p >= n {
                     let att = &m.attachments[p - n];
                     let body = &m.bodies[att.body];
-                    let u = (self.ws.r[q] - self.ws.r[p]).try_normalize(1e-300).unwrap_or(Vec3::x());
+                    let u = (self.ws.r[q] - self.ws.r[p])
+                        .try_normalize(1e-300)
+                        .unwrap_or(Vec3::x());
                     let ub = self.ws.body_c[att.body] * u;
                     let arm = att.p_body_m.cross(&ub);
                     let inv = 1.0 / body.mass_kg + arm.dot(&(body.inv_inertia_body * arm));

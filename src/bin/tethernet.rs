@@ -33,12 +33,18 @@ fn run(args: &[String]) -> Result<(), String> {
         let Some(name) = k.strip_prefix("--") else {
             return Err(format!("unexpected argument `{k}`\n{USAGE}"));
         };
-        let v = rest.next().ok_or_else(|| format!("--{name} needs a value"))?;
+        let v = rest
+            .next()
+            .ok_or_else(|| format!("--{name} needs a value"))?;
         opts.insert(name.to_string(), v.clone());
     }
     let num = |name: &str, default: Option<f64>| -> Result<f64, String> {
         match opts.get(name) {
-            Some(v) => v.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| format!("--{name} = {v}: expected a finite number")),
+            Some(v) => v
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("--{name} = {v}: expected a finite number")),
             None => default.ok_or_else(|| format!("--{name} is required\n{USAGE}")),
         }
     };
@@ -48,17 +54,34 @@ fn run(args: &[String]) -> Result<(), String> {
             tethernet::scene::Method::ALL
                 .into_iter()
                 .find(|x| x.name() == m)
-                .ok_or_else(|| format!("--method = {m}: expected verlet, rk4, dopri5 or implicit"))?,
+                .ok_or_else(|| {
+                    format!("--method = {m}: expected verlet, rk4, dopri5 or implicit")
+                })?,
         );
     }
-    let mut sim = Simulation::from_source(scene_arg, None, &overrides).map_err(|e| e.to_string())?;
+    let mut sim =
+        Simulation::from_source(scene_arg, None, &overrides).map_err(|e| e.to_string())?;
     match cmd {
         "check" => {
             let m = sim.model();
             println!("scene `{}`: valid", m.name);
-            println!("  nodes {}, attachments {}, segments {}, bodies {}", m.n_nodes(), m.attachments.len(), m.segments.len(), m.bodies.len());
-            println!("  total mass {:.6} kg, state length {}", m.total_mass_kg(), m.layout.len());
-            println!("  stages {:?}, integrator {}", m.stages, m.integrator.method.name());
+            println!(
+                "  nodes {}, attachments {}, segments {}, bodies {}",
+                m.n_nodes(),
+                m.attachments.len(),
+                m.segments.len(),
+                m.bodies.len()
+            );
+            println!(
+                "  total mass {:.6} kg, state length {}",
+                m.total_mass_kg(),
+                m.layout.len()
+            );
+            println!(
+                "  stages {:?}, integrator {}",
+                m.stages,
+                m.integrator.method.name()
+            );
             println!("  presets: {}", scene::preset_names().join(", "));
             Ok(())
         }
@@ -68,18 +91,23 @@ fn run(args: &[String]) -> Result<(), String> {
             if !(until > 0.0 && every > 0.0) {
                 return Err("--until and --every must be > 0".into());
             }
-            let out = opts.get("out").ok_or_else(|| format!("--out is required\n{USAGE}"))?;
+            let out = opts
+                .get("out")
+                .ok_or_else(|| format!("--out is required\n{USAGE}"))?;
             let mut inputs = *sim.inputs();
             inputs.thrust_n = num("thrust", Some(0.0))?;
             sim.set_inputs(inputs).map_err(|e| e.to_string())?;
-            let mut f = std::io::BufWriter::new(std::fs::File::create(out).map_err(|e| format!("--out {out}: {e}"))?);
+            let mut f = std::io::BufWriter::new(
+                std::fs::File::create(out).map_err(|e| format!("--out {out}: {e}"))?,
+            );
             let header = "time_s,tether_tension_n,tether_tension_max_n,net_tension_max_n,rel_x_m,rel_y_m,rel_z_m,rel_distance_m,target_wx_rad_s,target_wy_rad_s,target_wz_rad_s,kinetic_j,elastic_j,dissipated_j,external_work_j";
             writeln!(f, "{header}").map_err(|e| e.to_string())?;
             let n = (until / every).round() as u64;
             let started = std::time::Instant::now();
             for k in 0..=n {
                 if k > 0 {
-                    sim.advance_to(k as f64 * every).map_err(|e| e.to_string())?;
+                    sim.advance_to(k as f64 * every)
+                        .map_err(|e| e.to_string())?;
                 }
                 let o = sim.outputs();
                 let e = o.energy;

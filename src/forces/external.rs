@@ -18,7 +18,14 @@ pub struct Inputs {
 
 /// Chaser force in ECI axes [N] and torque in body axes [N m].
 #[inline]
-pub fn chaser_wrench(inputs: &Inputs, thrust_axis_body: &Vec3, c_eci_to_body: &Mat3) -> (Vec3, Vec3) {
+pub fn chaser_wrench(
+    inputs: &Inputs,
+    thrust_axis_body: &Vec3,
+    c_eci_to_body: &Mat3,
+) -> (Vec3, Vec3) {
     let f_body = thrust_axis_body * inputs.thrust_n + inputs.rcs_force_body_n;
-    (c_eci_to_body.transpose() * f_body, inputs.control_torque_body_n_m)
+    (
+        c_eci_to_body.transpose() * f_body,
+        inputs.control_torque_body_n_m,
+    )
 }

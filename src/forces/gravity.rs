@@ -34,7 +34,11 @@ pub fn j2(r: &Vec3, mu: f64) -> Vec3 {
     let rn = r2.sqrt();
     let z2 = r.z * r.z / r2;
     let k = -1.5 * J2_EARTH * mu * R_EARTH * R_EARTH / (r2 * r2 * rn);
-    Vec3::new(k * r.x * (1.0 - 5.0 * z2), k * r.y * (1.0 - 5.0 * z2), k * r.z * (3.0 - 5.0 * z2))
+    Vec3::new(
+        k * r.x * (1.0 - 5.0 * z2),
+        k * r.y * (1.0 - 5.0 * z2),
+        k * r.z * (3.0 - 5.0 * z2),
+    )
 }
 
 /// Potential energy per unit mass of point-mass gravity plus J2 (when `with_j2`) [J/kg].

@@ -43,7 +43,13 @@ pub fn apply(seg: &Segments, r: &[Vec3], v: &[Vec3], f: &mut [Vec3], tension: &m
     let mut power = 0.0;
     for s in 0..seg.len() {
         let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
-        let (t, u, p) = kelvin_voigt(r[j] - r[i], v[j] - v[i], seg.l0_m[s], seg.k_n_m[s], seg.c_n_s_m[s]);
+        let (t, u, p) = kelvin_voigt(
+            r[j] - r[i],
+            v[j] - v[i],
+            seg.l0_m[s],
+            seg.k_n_m[s],
+            seg.c_n_s_m[s],
+        );
         tension[s] = t;
         if t > 0.0 {
             let ft = u * t;

@@ -1,10 +1,12 @@
 //! Dormand-Prince 5(4) (Hairer, Norsett & Wanner, DOPRI5) with PI step
 //! control, FSAL within a macro step. The error norm is the RMS of
 //! e_i / (atol + rtol max(|y_i|, |y_new_i|)) over positions [m], velocities
-//! [m/s], quaternions and rates; the energy ledger is carried along but not
-//! controlled. `fixed_step` runs the 5th-order solution at a fixed step.
+//! [m/s], quaternions, rates and the energy ledger [J] (the ledger is an
+//! output: leaving it uncontrolled let thread snaps at slack/taut switches
+//! spoil the dissipated energy by 1e-3 on the deploy net). `fixed_step`
+//! runs the 5th-order solution at a fixed step.
 
-use super::{Integrator, IntegrationError, SolverState, System, Work, normalize_quats, substeps};
+use super::{IntegrationError, Integrator, SolverState, System, Work, normalize_quats, substeps};
 
 pub struct Dopri5 {
     pub rtol: f64,
@@ -20,9 +22,30 @@ const A: [[f64; 6]; 7] = [
     [0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
     [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
     [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
-    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
-    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
 ];
 /// 5th-order weights minus 4th-order weights.
 const E: [f64; 7] = [
@@ -43,7 +66,16 @@ struct Stages {
 impl Dopri5 {
     /// One step from (t, y) with k[0] = f(t, y); writes the 5th-order result
     /// to `out`, leaves k[6] = f(t + h, out); returns the error norm.
-    fn step(&self, sys: &mut dyn System, t: f64, y: &[f64], h: f64, st: &mut Stages, out: &mut [f64], ctrl_len: usize) -> f64 {
+    fn step(
+        &self,
+        sys: &mut dyn System,
+        t: f64,
+        y: &[f64],
+        h: f64,
+        st: &mut Stages,
+        out: &mut [f64],
+        ctrl_len: usize,
+    ) -> f64 {
         let n = y.len();
         for s in 1..7 {
             let (done, rest) = st.k.split_at_mut(s);
@@ -84,8 +116,11 @@ impl Integrator for Dopri5 {
     ) -> Result<(), IntegrationError> {
         let lay = sys.layout();
         let n = y.len();
-        let ctrl_len = lay.ledger().start;
-        let mut st = Stages { k: std::array::from_fn(|_| vec![0.0; n]), tmp: vec![0.0; n] };
+        let ctrl_len = n;
+        let mut st = Stages {
+            k: std::array::from_fn(|_| vec![0.0; n]),
+            tmp: vec![0.0; n],
+        };
         let mut out = vec![0.0; n];
         sys.rhs(*t, y, &mut st.k[0]);
         work.rhs_evals += 1;
@@ -123,8 +158,13 @@ impl Integrator for Dopri5 {
             work.rhs_evals += 6;
             if err.is_finite() && err <= 1.0 {
                 // PI controller (Hairer II.4, beta = 0.04)
-                let prev = if solver.err_prev > 0.0 { solver.err_prev } else { 1e-4 };
-                let fac = (0.9 * err.max(1e-10).powf(-0.7 / 5.0) * prev.powf(0.4 / 5.0)).clamp(0.2, 10.0);
+                let prev = if solver.err_prev > 0.0 {
+                    solver.err_prev
+                } else {
+                    1e-4
+                };
+                let fac =
+                    (0.9 * err.max(1e-10).powf(-0.7 / 5.0) * prev.powf(0.4 / 5.0)).clamp(0.2, 10.0);
                 solver.err_prev = err.max(1e-4);
                 *t = if last { t_end } else { *t + h_try };
                 y.copy_from_slice(&out);
@@ -140,12 +180,18 @@ impl Integrator for Dopri5 {
                 h = if last { proposal.max(h) } else { proposal };
             } else {
                 work.rejected += 1;
-                let fac = if err.is_finite() { (0.9 * err.powf(-0.2)).clamp(0.1, 0.9) } else { 0.1 };
+                let fac = if err.is_finite() {
+                    (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
+                } else {
+                    0.1
+                };
                 h = h_try * fac;
                 if h < h_min {
                     return Err(IntegrationError {
                         t_s: *t,
-                        message: format!("dopri5: step size {h:e} s underflow (error norm {err:e}); the state may be non-finite or the tolerances too tight"),
+                        message: format!(
+                            "dopri5: step size {h:e} s underflow (error norm {err:e}); the state may be non-finite or the tolerances too tight"
+                        ),
                     });
                 }
             }
@@ -157,7 +203,16 @@ impl Integrator for Dopri5 {
 
 /// Hairer's starting step (II.4): balance h^5 ||f'|| against the tolerance.
 #[allow(clippy::too_many_arguments)]
-fn initial_step(sys: &mut dyn System, t: f64, y: &[f64], f0: &[f64], rtol: f64, atol: f64, m: usize, work: &mut Work) -> f64 {
+fn initial_step(
+    sys: &mut dyn System,
+    t: f64,
+    y: &[f64],
+    f0: &[f64],
+    rtol: f64,
+    atol: f64,
+    m: usize,
+    work: &mut Work,
+) -> f64 {
     let n = y.len();
     let norm = |v: &[f64]| {
         let mut s = 0.0;
@@ -169,13 +224,21 @@ fn initial_step(sys: &mut dyn System, t: f64, y: &[f64], f0: &[f64], rtol: f64, 
     };
     let d0 = norm(y);
     let d1 = norm(f0);
-    let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    };
     let y1: Vec<f64> = (0..n).map(|i| y[i] + h0 * f0[i]).collect();
     let mut f1 = vec![0.0; n];
     sys.rhs(t + h0, &y1, &mut f1);
     work.rhs_evals += 1;
     let diff: Vec<f64> = (0..n).map(|i| f1[i] - f0[i]).collect();
     let d2 = norm(&diff) / h0;
-    let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
+    let h1 = if d1.max(d2) <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / d1.max(d2)).powf(0.2)
+    };
     (100.0 * h0).min(h1)
 }

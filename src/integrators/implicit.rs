@@ -1,7 +1,7 @@
 //! Linearly implicit backward Euler (placeholder until the sparse solve lands):
 //! see the issue for the scheme. For now it runs semi-implicit Euler.
 
-use super::{Integrator, IntegrationError, SolverState, System, Work, substeps};
+use super::{IntegrationError, Integrator, SolverState, System, Work, substeps};
 
 /// Translational stiffness and damping of the system, filled by
 /// [`System::jacobian`].
@@ -23,6 +23,9 @@ impl Integrator for Implicit {
         work: &mut Work,
     ) -> Result<(), IntegrationError> {
         let _ = (sys, y, work, substeps(t_end - *t, self.step_s));
-        Err(IntegrationError { t_s: *t, message: "implicit: not available yet".into() })
+        Err(IntegrationError {
+            t_s: *t,
+            message: "implicit: not available yet".into(),
+        })
     }
 }

@@ -78,15 +78,22 @@ pub trait Integrator {
 /// The integrator a scene's settings select.
 pub fn for_settings(s: &IntegratorSettings) -> Box<dyn Integrator + Send> {
     match s.method {
-        Method::Verlet => Box::new(Verlet { safety: s.safety, max_step_s: s.step_s }),
-        Method::Rk4 => Box::new(Rk4 { step_s: s.step_s.unwrap_or(1e-4) }),
+        Method::Verlet => Box::new(Verlet {
+            safety: s.safety,
+            max_step_s: s.step_s,
+        }),
+        Method::Rk4 => Box::new(Rk4 {
+            step_s: s.step_s.unwrap_or(1e-4),
+        }),
         Method::Dopri5 => Box::new(Dopri5 {
             rtol: s.rtol,
             atol: s.atol_m,
             first_step_s: s.step_s,
             fixed_step: s.fixed_step,
         }),
-        Method::Implicit => Box::new(Implicit { step_s: s.step_s.unwrap_or(1e-4) }),
+        Method::Implicit => Box::new(Implicit {
+            step_s: s.step_s.unwrap_or(1e-4),
+        }),
     }
 }
 
@@ -99,7 +106,8 @@ pub fn substeps(span: f64, h_max: f64) -> usize {
 pub fn normalize_quats(lay: &Layout, y: &mut [f64]) {
     for b in 0..lay.n_bodies {
         let o = lay.body_q(b);
-        let n = (y[o] * y[o] + y[o + 1] * y[o + 1] + y[o + 2] * y[o + 2] + y[o + 3] * y[o + 3]).sqrt();
+        let n =
+            (y[o] * y[o] + y[o + 1] * y[o + 1] + y[o + 2] * y[o + 2] + y[o + 3] * y[o + 3]).sqrt();
         for k in 0..4 {
             y[o + k] /= n;
         }

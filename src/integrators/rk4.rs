@@ -1,7 +1,7 @@
 //! Classical fourth-order Runge-Kutta with a fixed step (the largest step
 //! <= `step_s` that divides the span), quaternions renormalised after each step.
 
-use super::{Integrator, IntegrationError, SolverState, System, Work, normalize_quats, substeps};
+use super::{IntegrationError, Integrator, SolverState, System, Work, normalize_quats, substeps};
 
 pub struct Rk4 {
     /// Largest step [s].
@@ -23,7 +23,13 @@ impl Integrator for Rk4 {
         let t0 = *t;
         let steps = substeps(t_end - t0, self.step_s);
         let h = (t_end - t0) / steps as f64;
-        let (mut k1, mut k2, mut k3, mut k4, mut tmp) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let (mut k1, mut k2, mut k3, mut k4, mut tmp) = (
+            vec![0.0; n],
+            vec![0.0; n],
+            vec![0.0; n],
+            vec![0.0; n],
+            vec![0.0; n],
+        );
         for s in 0..steps {
             let ts = t0 + s as f64 * h;
             sys.rhs(ts, y, &mut k1);

@@ -10,7 +10,7 @@
 //! per step); extrapolating the velocity instead was tried and loses
 //! stability near the bound.
 
-use super::{Integrator, IntegrationError, SolverState, System, Work, substeps};
+use super::{IntegrationError, Integrator, SolverState, System, Work, substeps};
 use crate::math::{Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
 
 pub struct Verlet {
@@ -35,18 +35,24 @@ impl Integrator for Verlet {
         let bound = sys.stable_step(t0, y) * self.safety;
         let h_max = self.max_step_s.map_or(bound, |m| m.min(bound));
         if !(h_max > 0.0) {
-            return Err(IntegrationError { t_s: t0, message: format!("verlet: stability bound is {h_max} s (non-finite state?)") });
+            return Err(IntegrationError {
+                t_s: t0,
+                message: format!("verlet: stability bound is {h_max} s (non-finite state?)"),
+            });
         }
         let steps = substeps(t_end - t0, h_max);
         if steps > 2_000_000_000 {
             return Err(IntegrationError {
                 t_s: t0,
-                message: format!("verlet: {steps} substeps of {h_max:e} s needed for this step; the scene is too stiff for verlet (try implicit)"),
+                message: format!(
+                    "verlet: {steps} substeps of {h_max:e} s needed for this step; the scene is too stiff for verlet (try implicit)"
+                ),
             });
         }
         let h = (t_end - t0) / steps as f64;
         let n = y.len();
-        let (pos, vel, quat, omega, ledger) = (lay.pos(), lay.vel(), lay.quat(), lay.omega(), lay.ledger());
+        let (pos, vel, quat, omega, ledger) =
+            (lay.pos(), lay.vel(), lay.quat(), lay.omega(), lay.ledger());
         let mut dy = vec![0.0; n];
         sys.rhs(t0, y, &mut dy);
         work.rhs_evals += 1;
@@ -68,7 +74,11 @@ impl Integrator for Verlet {
                 let q = quat_advance(&q, Vec3::new(y[w], y[w + 1], y[w + 2]), h);
                 y[o..o + 4].copy_from_slice(&quat_to_xyzw(&q));
             }
-            let ts = if s + 1 == steps { t_end } else { t0 + (s + 1) as f64 * h };
+            let ts = if s + 1 == steps {
+                t_end
+            } else {
+                t0 + (s + 1) as f64 * h
+            };
             sys.rhs(ts, y, &mut dy);
             kick(y, &dy);
         }

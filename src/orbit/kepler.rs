@@ -46,7 +46,8 @@ pub fn propagate_kepler(r0_m: Vec3, v0_m_s: Vec3, dt_s: f64, mu: f64) -> (Vec3, 
         let psi = chi * chi * alpha;
         (c2, c3) = stumpff(psi);
         r = chi * chi * c2 + rv * chi * (1.0 - psi * c3) + r0 * (1.0 - psi * c2);
-        let f = sqmu * dt - chi * chi * chi * c3 - rv * chi * chi * c2 - r0 * chi * (1.0 - psi * c3);
+        let f =
+            sqmu * dt - chi * chi * chi * c3 - rv * chi * chi * c2 - r0 * chi * (1.0 - psi * c3);
         let d = f / r;
         chi += d;
         if d.abs() <= 1e-15 * chi.abs().max(1.0) {

@@ -31,8 +31,12 @@ pub fn preset_names() -> Vec<&'static str> {
 
 /// Parse scene TOML; `origin` names the source in error messages.
 pub fn parse(text: &str, origin: &str) -> Result<Scene, SceneError> {
-    let de = toml::Deserializer::parse(text)
-        .map_err(|e| SceneError::new(origin, format!("invalid TOML: {}", one_line(&e.to_string()))))?;
+    let de = toml::Deserializer::parse(text).map_err(|e| {
+        SceneError::new(
+            origin,
+            format!("invalid TOML: {}", one_line(&e.to_string())),
+        )
+    })?;
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
         let inner = one_line(&e.inner().to_string());
@@ -64,7 +68,11 @@ pub fn load(source: &str, resource_dir: Option<&Path>) -> Result<Scene, SceneErr
     }
     let path = resolve(source, resource_dir);
     let text = std::fs::read_to_string(&path).map_err(|e| {
-        SceneError::value("scene", path.display(), format!("cannot read the scene file: {e}"))
+        SceneError::value(
+            "scene",
+            path.display(),
+            format!("cannot read the scene file: {e}"),
+        )
     })?;
     parse(&text, &path.display().to_string())
 }

@@ -349,7 +349,12 @@ pub enum Method {
 }
 
 impl Method {
-    pub const ALL: [Method; 4] = [Method::Verlet, Method::Rk4, Method::Dopri5, Method::Implicit];
+    pub const ALL: [Method; 4] = [
+        Method::Verlet,
+        Method::Rk4,
+        Method::Dopri5,
+        Method::Implicit,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
