@@ -95,9 +95,10 @@ impl Dynamics<'_> {
         let lay = &m.layout;
         let n = m.n_nodes();
         let ws = &mut *self.ws;
-        for i in 0..n {
-            ws.r[i] = get3(y, lay.node_r(i));
-            ws.v[i] = get3(y, lay.node_v(i));
+        let (r, v) = (&y[lay.node_r(0)..lay.node_r(n)], &y[lay.node_v(0)..lay.node_v(n)]);
+        for ((dst, src), (dv, sv)) in ws.r[..n].iter_mut().zip(r.chunks_exact(3)).zip(ws.v[..n].iter_mut().zip(v.chunks_exact(3))) {
+            *dst = Vec3::new(src[0], src[1], src[2]);
+            *dv = Vec3::new(sv[0], sv[1], sv[2]);
         }
         for b in 0..m.bodies.len() {
             ws.body_c[b] = rotation_from(y, lay.body_q(b));
@@ -190,9 +191,14 @@ impl Dynamics<'_> {
         }
 
         // stage 5: derivatives
-        for i in 0..n {
-            put3(dy, lay.node_r(i), ws.v[i]);
-            put3(dy, lay.node_v(i), ws.f[i] * m.nodes.inv_mass[i]);
+        for (d, v) in dy[lay.node_r(0)..lay.node_r(n)].chunks_exact_mut(3).zip(&ws.v[..n]) {
+            d.copy_from_slice(v.as_slice());
+        }
+        let acc = dy[lay.node_v(0)..lay.node_v(n)].chunks_exact_mut(3);
+        for ((d, f), im) in acc.zip(&ws.f[..n]).zip(&m.nodes.inv_mass) {
+            d[0] = f.x * im;
+            d[1] = f.y * im;
+            d[2] = f.z * im;
         }
         for (b, body) in m.bodies.iter().enumerate() {
             let w = get3(y, lay.body_w(b));

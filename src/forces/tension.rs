@@ -22,7 +22,7 @@ pub fn kelvin_voigt(r_ij: Vec3, v_ij: Vec3, l0: f64, k: f64, c: f64) -> (f64, Ve
         return (0.0, Vec3::zeros(), 0.0);
     }
     let l = l2.sqrt();
-    let u = r_ij / l;
+    let u = r_ij * (1.0 / l); // one division, not three
     let x = l - l0;
     let x_dot = v_ij.dot(&u);
     let elastic = k * x;

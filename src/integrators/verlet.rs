@@ -51,34 +51,37 @@ impl Integrator for Verlet {
         }
         let h = (t_end - t0) / steps as f64;
         let n = y.len();
-        let (pos, vel, quat, omega, ledger) =
-            (lay.pos(), lay.vel(), lay.quat(), lay.omega(), lay.ledger());
+        let (pos, vel, quat, omega) = (lay.pos(), lay.vel(), lay.quat(), lay.omega());
+        // omega and the ledger are contiguous at the end of y
+        let tail = omega.start..n;
         let mut dy = vec![0.0; n];
         sys.rhs(t0, y, &mut dy);
         work.rhs_evals += 1;
         let kick = |y: &mut [f64], dy: &[f64]| {
-            for i in vel.clone().chain(omega.clone()).chain(ledger.clone()) {
-                y[i] += 0.5 * h * dy[i];
+            for r in [vel.clone(), tail.clone()] {
+                for (yi, di) in y[r.clone()].iter_mut().zip(&dy[r]) {
+                    *yi += 0.5 * h * di;
+                }
             }
         };
         for s in 0..steps {
             kick(y, &dy);
-            let np = pos.len();
-            for i in 0..np {
-                y[i] += h * y[vel.start + i];
+            let (x, rest) = y.split_at_mut(vel.start);
+            for (xi, vi) in x[pos.clone()].iter_mut().zip(&rest[..pos.len()]) {
+                *xi += h * vi;
             }
             for b in 0..lay.n_bodies {
                 let o = quat.start + 4 * b;
                 let w = omega.start + 3 * b;
+                let w = Vec3::new(y[w], y[w + 1], y[w + 2]);
+                if w == Vec3::zeros() {
+                    continue;
+                }
                 let q = quat_from_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]]);
-                let q = quat_advance(&q, Vec3::new(y[w], y[w + 1], y[w + 2]), h);
+                let q = quat_advance(&q, w, h);
                 y[o..o + 4].copy_from_slice(&quat_to_xyzw(&q));
             }
-            let ts = if s + 1 == steps {
-                t_end
-            } else {
-                t0 + (s + 1) as f64 * h
-            };
+            let ts = if s + 1 == steps { t_end } else { t0 + (s + 1) as f64 * h };
             sys.rhs(ts, y, &mut dy);
             kick(y, &dy);
         }
