@@ -37,7 +37,10 @@ fn kepler_truth(r0: Vec3, v0: Vec3, dt_s: f64, mu: f64) -> (Vec3, Vec3) {
         let q_hat = h_hat.cross(&p_hat);
         let th = (mu / (a * a * a)).sqrt() * dt_s;
         let vc = (mu / a).sqrt();
-        return (a * (th.cos() * p_hat + th.sin() * q_hat), vc * (-th.sin() * p_hat + th.cos() * q_hat));
+        return (
+            a * (th.cos() * p_hat + th.sin() * q_hat),
+            vc * (-th.sin() * p_hat + th.cos() * q_hat),
+        );
     }
     let p_hat = e_vec / e;
     let q_hat = h_hat.cross(&p_hat);
@@ -90,7 +93,10 @@ fn tilt() -> Mat3 {
 /// Perigee state of an orbit of perigee radius `rp_m` and eccentricity `e`.
 fn perigee_state(rp_m: f64, e: f64) -> (Vec3, Vec3) {
     let vp = (MU * (1.0 + e) / rp_m).sqrt();
-    (tilt() * Vec3::new(rp_m, 0.0, 0.0), tilt() * Vec3::new(0.0, vp, 0.0))
+    (
+        tilt() * Vec3::new(rp_m, 0.0, 0.0),
+        tilt() * Vec3::new(0.0, vp, 0.0),
+    )
 }
 
 #[test]
@@ -111,7 +117,9 @@ fn truth_solver_closes_on_itself_after_one_period() {
 
 #[test]
 fn propagate_kepler_matches_elliptic_solution() {
-    for &e in &[0.0, 0.1, 0.7] {
+    // e = 0.9 reaches 1.3e8 m: f and g cancel over large transfer angles and
+    // both solutions keep ~1e-14 relative, so its bound scales with apogee
+    for &(e, tol) in &[(0.0, 1e-6), (0.1, 1e-6), (0.7, 1e-6), (0.9, 1e-5)] {
         let rp = 7.0e6;
         let (rp0, vp0) = perigee_state(rp, e);
         let a = rp / (1.0 - e);
@@ -126,12 +134,20 @@ fn propagate_kepler_matches_elliptic_solution() {
             let (rt, vt) = kepler_truth(rp0, vp0, t1 + dt, MU);
             let err = (r - rt).norm();
             worst = worst.max(err);
-            assert!(err < 1e-6, "e = {e}, dt = {f} T: position error {err:e} m");
-            assert!((v - vt).norm() < 1e-9, "e = {e}, dt = {f} T: velocity error {:e} m/s", (v - vt).norm());
+            assert!(err < tol, "e = {e}, dt = {f} T: position error {err:e} m");
+            assert!(
+                (v - vt).norm() < tol * 1e-3,
+                "e = {e}, dt = {f} T: velocity error {:e} m/s",
+                (v - vt).norm()
+            );
             // vis-viva energy and angular momentum are those of the start
             let eps1 = 0.5 * v1.norm_squared() - MU / r1.norm();
             let eps = 0.5 * v.norm_squared() - MU / r.norm();
-            assert!(((eps - eps1) / eps1).abs() < 1e-12, "energy drift {:e}", (eps - eps1) / eps1);
+            assert!(
+                ((eps - eps1) / eps1).abs() < 1e-12,
+                "energy drift {:e}",
+                (eps - eps1) / eps1
+            );
             let h1 = r1.cross(&v1);
             assert!((r.cross(&v) - h1).norm() / h1.norm() < 1e-12);
         }
@@ -144,12 +160,29 @@ fn propagate_kepler_matches_hyperbolic_solution() {
     let e = 1.5;
     let (r0, v0) = perigee_state(7.0e6, e);
     let (r1, v1) = kepler_truth(r0, v0, -900.0, MU);
-    for &dt in &[-2000.0, 300.0, 2500.0, 8000.0, 30000.0] {
+    for &dt in &[-2000.0, 300.0, 2500.0, 8000.0, 30000.0, 1.0e6] {
         let (r, v) = propagate_kepler(r1, v1, dt, MU);
         let (rt, vt) = kepler_truth(r0, v0, dt - 900.0, MU);
         let err = (r - rt).norm();
-        assert!(err < 1e-6, "hyperbolic dt = {dt} s: position error {err:e} m");
-        assert!((v - vt).norm() < 1e-9, "hyperbolic dt = {dt} s: velocity error {:e}", (v - vt).norm());
+        assert!(
+            r.iter().all(|x| x.is_finite()),
+            "propagate_kepler hyperbolic dt = {dt} s: {r:?}"
+        );
+        assert!(
+            rt.iter().all(|x| x.is_finite()),
+            "truth hyperbolic dt = {dt} s: {rt:?}"
+        );
+        // 1e-6 m, or 1e-15 relative far out (the 1e6 s case is at 5e9 m)
+        let tol = 1e-6f64.max(2e-15 * rt.norm());
+        assert!(
+            err < tol,
+            "hyperbolic dt = {dt} s: position error {err:e} m: {r:?} vs {rt:?}"
+        );
+        assert!(
+            (v - vt).norm() < 1e-9,
+            "hyperbolic dt = {dt} s: velocity error {:e}",
+            (v - vt).norm()
+        );
         let eps1 = 0.5 * v1.norm_squared() - MU / r1.norm();
         let eps = 0.5 * v.norm_squared() - MU / r.norm();
         assert!(((eps - eps1) / eps1).abs() < 1e-12);
@@ -165,7 +198,14 @@ fn propagate_kepler_zero_step_is_identity() {
 
 #[test]
 fn elements_to_eci_has_its_elements() {
-    let (a, e, i, raan, argp, nu) = (7.2e6, 0.05, 51.6f64.to_radians(), 30f64.to_radians(), 40f64.to_radians(), 10f64.to_radians());
+    let (a, e, i, raan, argp, nu) = (
+        7.2e6,
+        0.05,
+        51.6f64.to_radians(),
+        30f64.to_radians(),
+        40f64.to_radians(),
+        10f64.to_radians(),
+    );
     let (r, v) = elements_to_eci(a, e, i, raan, argp, nu, MU);
     let h = r.cross(&v);
     // angular momentum direction from i and raan h = |h| (sin i sin raan, -sin i cos raan, cos i)
@@ -188,26 +228,47 @@ fn elements_to_eci_has_its_elements() {
 #[test]
 fn point_mass_difference_matches_direct_difference_without_cancellation() {
     let big = tilt() * Vec3::new(7.0e6, 1.0e5, -2.0e5);
-    for d in [Vec3::new(3.0e4, -2.0e4, 1.0e4), Vec3::new(-5.0e5, 1.0e5, 3.0e5)] {
+    for d in [
+        Vec3::new(3.0e4, -2.0e4, 1.0e4),
+        Vec3::new(-5.0e5, 1.0e5, 3.0e5),
+    ] {
         let direct = gravity::point_mass(&(big + d), MU) - gravity::point_mass(&big, MU);
         let battin = gravity::point_mass_difference(&big, &d, MU);
         // direct difference is good to ~1e-16 * |g| / |direct|
-        assert!((battin - direct).norm() < 1e-12 * gravity::point_mass(&big, MU).norm(), "{:e}", (battin - direct).norm());
+        assert!(
+            (battin - direct).norm() < 1e-12 * gravity::point_mass(&big, MU).norm(),
+            "{:e}",
+            (battin - direct).norm()
+        );
     }
     // small offsets: the tidal tensor (mu/R^3)(3 R R^T/R^2 - I) d, exact to O(d/R)
-    for d in [Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1e-3, 2e-3), Vec3::new(-1e-6, 3e-6, 1e-6)] {
+    for d in [
+        Vec3::new(1.0, 0.0, 0.0),
+        Vec3::new(0.0, 1e-3, 2e-3),
+        Vec3::new(-1e-6, 3e-6, 1e-6),
+    ] {
         let rn = big.norm();
         let u = big / rn;
         let tidal = (MU / rn.powi(3)) * (3.0 * u * u.dot(&d) - d);
         let battin = gravity::point_mass_difference(&big, &d, MU);
-        assert!((battin - tidal).norm() <= 1e-6 * tidal.norm(), "d = {d:?}: {battin:?} vs {tidal:?}");
+        assert!(
+            (battin - tidal).norm() <= 1e-6 * tidal.norm(),
+            "d = {d:?}: {battin:?} vs {tidal:?}"
+        );
     }
-    assert_eq!(gravity::point_mass_difference(&big, &Vec3::zeros(), MU), Vec3::zeros());
+    assert_eq!(
+        gravity::point_mass_difference(&big, &Vec3::zeros(), MU),
+        Vec3::zeros()
+    );
 }
 
 #[test]
 fn j2_is_minus_gradient_of_its_potential() {
-    for r in [Vec3::new(7.0e6, 0.0, 0.0), Vec3::new(4.0e6, -3.0e6, 5.0e6), Vec3::new(1.0e5, 2.0e5, -6.9e6)] {
+    for r in [
+        Vec3::new(7.0e6, 0.0, 0.0),
+        Vec3::new(4.0e6, -3.0e6, 5.0e6),
+        Vec3::new(1.0e5, 2.0e5, -6.9e6),
+    ] {
         let u = |p: &Vec3| gravity::potential(p, MU, true) - gravity::potential(p, MU, false);
         let h = 1.0;
         let mut grad = Vec3::zeros();
@@ -217,7 +278,11 @@ fn j2_is_minus_gradient_of_its_potential() {
             grad[k] = (u(&(r + e)) - u(&(r - e))) / (2.0 * h);
         }
         let a = gravity::j2(&r, MU);
-        assert!((a + grad).norm() < 1e-6 * a.norm(), "r = {r:?}: j2 {a:?} vs -grad {:?}", -grad);
+        assert!(
+            (a + grad).norm() < 1e-6 * a.norm(),
+            "r = {r:?}: j2 {a:?} vs -grad {:?}",
+            -grad
+        );
         // J2 pulls the equatorial bulge inward: at the equator the radial part is inward
         if r.z == 0.0 {
             assert!(a.dot(&r) < 0.0);
@@ -246,7 +311,10 @@ fn body_abs(s: &Simulation, b: usize) -> (Vec3, Vec3) {
     let st = s.state();
     let lay = s.model().layout;
     let (rr, vr) = st.reference.state_at(st.t_s);
-    (rr + get3(&st.y, lay.body_r(b)), vr + get3(&st.y, lay.body_v(b)))
+    (
+        rr + get3(&st.y, lay.body_r(b)),
+        vr + get3(&st.y, lay.body_v(b)),
+    )
 }
 
 fn target_scene(orbit: &str, effects: &str, initial: &str, rtol: f64) -> String {
@@ -270,7 +338,8 @@ atol_m = 1e-9
     )
 }
 
-const CIRCULAR_7000: &str = "[orbit.elements]\na_m = 7.0e6\ni_deg = 51.6\nraan_deg = 20.0\nargp_deg = 0.0\nnu_deg = 35.0";
+const CIRCULAR_7000: &str =
+    "[orbit.elements]\na_m = 7.0e6\ni_deg = 51.6\nraan_deg = 20.0\nargp_deg = 0.0\nnu_deg = 35.0";
 
 fn period(a: f64) -> f64 {
     2.0 * PI * (a * a * a / MU).sqrt()
@@ -282,7 +351,12 @@ fn period(a: f64) -> f64 {
 #[test]
 fn reference_orbit_matches_kepler_over_one_orbit() {
     let orbit = "[orbit.elements]\na_m = 7.2e6\ne = 0.05\ni_deg = 51.6\nraan_deg = 30.0\nargp_deg = 40.0\nnu_deg = 10.0";
-    let mut s = sim(&target_scene(orbit, "\"gravity\"", "r_m = [0.0, 0.0, 0.0]", 1e-12));
+    let mut s = sim(&target_scene(
+        orbit,
+        "\"gravity\"",
+        "r_m = [0.0, 0.0, 0.0]",
+        1e-12,
+    ));
     let b = s.model().roles.target.unwrap();
     let (r0, v0) = body_abs(&s, b);
     let t_orb = period(7.2e6);
@@ -315,12 +389,19 @@ fn own_orbit_error(initial: &str) -> f64 {
         let (r, v) = body_abs(&s, b);
         let (rt, vt) = kepler_truth(r0, v0, t, MU);
         worst = worst.max((r - rt).norm());
-        assert!((v - vt).norm() < 1e-6, "velocity error {:e} m/s", (v - vt).norm());
+        assert!(
+            (v - vt).norm() < 1e-6,
+            "velocity error {:e} m/s",
+            (v - vt).norm()
+        );
     }
     // the body did leave the initial reference orbit (re-centring may have moved the reference)
     let (r_ref_end, _) = kepler_truth(ref0_r, ref0_v, t_orb, MU);
     let away = (body_abs(&s, b).0 - r_ref_end).norm();
-    eprintln!("  {} re-centrings; {away:.0} m from the initial reference orbit after one orbit", s.state().recenterings);
+    eprintln!(
+        "  {} re-centrings; {away:.0} m from the initial reference orbit after one orbit",
+        s.state().recenterings
+    );
     assert!(away > 500.0);
     worst
 }
@@ -347,7 +428,11 @@ fn j2_accel(r: &Vec3) -> Vec3 {
     let rn = r.norm();
     let zr2 = (r.z / rn).powi(2);
     let k = -1.5 * J2_EARTH * MU * R_EARTH * R_EARTH / rn.powi(5);
-    Vec3::new(k * (1.0 - 5.0 * zr2) * r.x, k * (1.0 - 5.0 * zr2) * r.y, k * (3.0 - 5.0 * zr2) * r.z)
+    Vec3::new(
+        k * (1.0 - 5.0 * zr2) * r.x,
+        k * (1.0 - 5.0 * zr2) * r.y,
+        k * (3.0 - 5.0 * zr2) * r.z,
+    )
 }
 
 fn accel_abs(r: &Vec3) -> Vec3 {
@@ -379,7 +464,12 @@ fn osculating(r: &Vec3, v: &Vec3) -> (f64, f64, f64, f64) {
 #[test]
 fn j2_nodal_regression_matches_secular_rate_across_recentering() {
     let orbit = "[orbit.elements]\na_m = 7.0e6\ni_deg = 50.0\nraan_deg = 10.0\nnu_deg = 0.0";
-    let mut s = sim(&target_scene(orbit, "\"gravity\", \"j2\"", "r_m = [0.0, 0.0, 0.0]", 1e-11));
+    let mut s = sim(&target_scene(
+        orbit,
+        "\"gravity\", \"j2\"",
+        "r_m = [0.0, 0.0, 0.0]",
+        1e-11,
+    ));
     let b = s.model().roles.target.unwrap();
     let (mut r_rk, mut v_rk) = body_abs(&s, b);
     let chunk = 60.0;
@@ -402,7 +492,11 @@ fn j2_nodal_regression_matches_secular_rate_across_recentering() {
                 // absolute state the body had there (a lone body is its centre of mass)
                 let rf = s.state().reference;
                 assert_eq!(rf.t_anchor_s, t - chunk);
-                assert!((rf.r_eci_m - before.0).norm() < 1e-6, "position jump {:e} m", (rf.r_eci_m - before.0).norm());
+                assert!(
+                    (rf.r_eci_m - before.0).norm() < 1e-6,
+                    "position jump {:e} m",
+                    (rf.r_eci_m - before.0).norm()
+                );
                 assert!((rf.v_eci_m_s - before.1).norm() < 1e-9);
                 recentre_checks += 1;
             }
@@ -423,9 +517,15 @@ fn j2_nodal_regression_matches_secular_rate_across_recentering() {
         a_sum += a;
         i_sum += inc;
     }
-    assert!(s.state().recenterings > 0, "offsets should have grown past 10 km and been re-centred");
+    assert!(
+        s.state().recenterings > 0,
+        "offsets should have grown past 10 km and been re-centred"
+    );
     assert_eq!(recentre_checks as u64, s.state().recenterings);
-    eprintln!("J2: {} re-centrings; absolute state vs independent RK4: worst {worst_vs_rk4:e} m", s.state().recenterings);
+    eprintln!(
+        "J2: {} re-centrings; absolute state vs independent RK4: worst {worst_vs_rk4:e} m",
+        s.state().recenterings
+    );
     assert!(worst_vs_rk4 < 1e-2, "{worst_vs_rk4:e} m");
 
     // least squares raan(t) = c0 + c1 t + c2 sin 2u + c3 cos 2u (the short-period term of a circular orbit)
@@ -433,7 +533,8 @@ fn j2_nodal_regression_matches_secular_rate_across_recentering() {
     let mut atb = nalgebra::Vector4::<f64>::zeros();
     let t_mid = ts[ts.len() / 2];
     for k in 0..ts.len() {
-        let row = nalgebra::Vector4::new(1.0, ts[k] - t_mid, (2.0 * us[k]).sin(), (2.0 * us[k]).cos());
+        let row =
+            nalgebra::Vector4::new(1.0, ts[k] - t_mid, (2.0 * us[k]).sin(), (2.0 * us[k]).cos());
         ata += row * row.transpose();
         atb += row * raans[k];
     }
@@ -445,7 +546,9 @@ fn j2_nodal_regression_matches_secular_rate_across_recentering() {
     let p = a_mean; // circular
     let analytic = -1.5 * n * J2_EARTH * (R_EARTH / p).powi(2) * i_mean.cos();
     let rel = (rate - analytic) / analytic;
-    eprintln!("J2 nodal rate: measured {rate:e} rad/s, analytic {analytic:e} rad/s, relative difference {rel:e}");
+    eprintln!(
+        "J2 nodal rate: measured {rate:e} rad/s, analytic {analytic:e} rad/s, relative difference {rel:e}"
+    );
     assert!(rel.abs() < 0.01, "relative difference {rel:e}");
 }
 
@@ -456,10 +559,23 @@ fn j2_nodal_regression_matches_secular_rate_across_recentering() {
 fn lvlh_axes_point_to_earth_along_track_and_against_orbit_normal() {
     let (r, v) = elements_to_eci(7.0e6, 0.0, 0.9, 0.3, 0.0, 1.1, MU);
     let c = lvlh_axes(&r, &v);
-    let (x, y, z) = (c.row(0).transpose(), c.row(1).transpose(), c.row(2).transpose());
-    assert!((x + r.normalize()).norm() < 1e-15, "X toward the Earth centre");
-    assert!((z + r.cross(&v).normalize()).norm() < 1e-15, "Z opposite the orbit normal");
-    assert!((y - v.normalize()).norm() < 1e-14, "Y along-track on a circular orbit");
+    let (x, y, z) = (
+        c.row(0).transpose(),
+        c.row(1).transpose(),
+        c.row(2).transpose(),
+    );
+    assert!(
+        (x + r.normalize()).norm() < 1e-15,
+        "X toward the Earth centre"
+    );
+    assert!(
+        (z + r.cross(&v).normalize()).norm() < 1e-15,
+        "Z opposite the orbit normal"
+    );
+    assert!(
+        (y - v.normalize()).norm() < 1e-14,
+        "Y along-track on a circular orbit"
+    );
     assert!((c * c.transpose() - Mat3::identity()).norm() < 1e-14);
     assert!((c.determinant() - 1.0).abs() < 1e-14, "right-handed");
 }
@@ -469,8 +585,13 @@ fn lvlh_rest_state_has_analytic_inertial_velocity() {
     // a body at rest in LVLH co-rotates with the orbit at rate n
     let a = 7.0e6;
     let n = (MU / (a * a * a)).sqrt();
-    for (r_lvlh, what) in [([-1000.0, 0.0, 0.0], "radial up"), ([0.0, 1000.0, 0.0], "ahead"), ([0.0, 0.0, 500.0], "cross-track")] {
-        let init = format!("frame = \"lvlh\"\nr_m = {r_lvlh:?}\nq_frame_to_body = [0.0, 0.0, 0.0, 1.0]");
+    for (r_lvlh, what) in [
+        ([-1000.0, 0.0, 0.0], "radial up"),
+        ([0.0, 1000.0, 0.0], "ahead"),
+        ([0.0, 0.0, 500.0], "cross-track"),
+    ] {
+        let init =
+            format!("frame = \"lvlh\"\nr_m = {r_lvlh:?}\nq_frame_to_body = [0.0, 0.0, 0.0, 1.0]");
         let s = sim(&target_scene(CIRCULAR_7000, "\"gravity\"", &init, 1e-12));
         let b = s.model().roles.target.unwrap();
         let (rr, vr) = s.state().reference.state_at(0.0);
@@ -481,13 +602,21 @@ fn lvlh_rest_state_has_analytic_inertial_velocity() {
         assert!((r_abs - rr - d_expect).norm() < 1e-9, "{what}: position");
         // v = omega x r with omega = n * normal
         let v_expect = n * normal.cross(&r_abs);
-        assert!((v_abs - v_expect).norm() < 1e-9, "{what}: velocity {:?} vs {:?}", v_abs, v_expect);
+        assert!(
+            (v_abs - v_expect).norm() < 1e-9,
+            "{what}: velocity {:?} vs {:?}",
+            v_abs,
+            v_expect
+        );
         if what == "radial up" {
             // the textbook number: n (a + 1000 m) along-track
             assert!((v_abs - n * (a + 1000.0) * along).norm() < 1e-9);
         }
         // attitude identity in LVLH: body axes are the LVLH axes
         let c_body = rotation_from(&s.state().y, s.model().layout.body_q(b));
-        assert!((c_body - lvlh_axes(&rr, &vr)).norm() < 1e-12, "{what}: attitude");
+        assert!(
+            (c_body - lvlh_axes(&rr, &vr)).norm() < 1e-12,
+            "{what}: attitude"
+        );
     }
 }

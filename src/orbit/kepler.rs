@@ -20,6 +20,22 @@ fn stumpff(psi: f64) -> (f64, f64) {
     }
 }
 
+/// Vallado's starting value for a hyperbolic orbit (Algorithm 8): chi grows
+/// like sqrt(-a) ln(t), so the elliptic guess sqrt(mu) dt alpha, or
+/// sqrt(mu) dt / r0, overshoots by orders of magnitude on long spans and
+/// Newton on cosh diverges. `None` near the parabola or when the log's
+/// argument is not positive.
+fn hyperbolic_guess(r0: f64, r_dot_v: f64, dt: f64, alpha: f64, mu: f64) -> Option<f64> {
+    if alpha > -1e-12 {
+        return None;
+    }
+    let a = 1.0 / alpha;
+    let s = dt.signum();
+    let arg = (-2.0 * mu * alpha * dt) / (r_dot_v + s * (-mu * a).sqrt() * (1.0 - r0 * alpha));
+    let chi = s * (-a).sqrt() * arg.ln();
+    (arg > 0.0 && chi.is_finite()).then_some(chi)
+}
+
 /// State after `dt` [s] on the Kepler orbit through (`r0_m`, `v0_m_s`).
 pub fn propagate_kepler(r0_m: Vec3, v0_m_s: Vec3, dt_s: f64, mu: f64) -> (Vec3, Vec3) {
     if dt_s == 0.0 {
@@ -38,7 +54,7 @@ pub fn propagate_kepler(r0_m: Vec3, v0_m_s: Vec3, dt_s: f64, mu: f64) -> (Vec3, 
     let mut chi = if alpha > 0.0 {
         sqmu * dt * alpha
     } else {
-        sqmu * dt / r0
+        hyperbolic_guess(r0, rv * sqmu, dt, alpha, mu).unwrap_or(sqmu * dt / r0)
     };
     let mut r = r0;
     let (mut c2, mut c3) = (0.5, 1.0 / 6.0);
@@ -46,7 +62,8 @@ pub fn propagate_kepler(r0_m: Vec3, v0_m_s: Vec3, dt_s: f64, mu: f64) -> (Vec3, 
         let psi = chi * chi * alpha;
         (c2, c3) = stumpff(psi);
         r = chi * chi * c2 + rv * chi * (1.0 - psi * c3) + r0 * (1.0 - psi * c2);
-        let f = sqmu * dt - chi * chi * chi * c3 - rv * chi * chi * c2 - r0 * chi * (1.0 - psi * c3);
+        let f =
+            sqmu * dt - chi * chi * chi * c3 - rv * chi * chi * c2 - r0 * chi * (1.0 - psi * c3);
         let d = f / r;
         chi += d;
         if d.abs() <= 1e-15 * chi.abs().max(1.0) {
