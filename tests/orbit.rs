@@ -160,7 +160,7 @@ fn propagate_kepler_matches_hyperbolic_solution() {
     let e = 1.5;
     let (r0, v0) = perigee_state(7.0e6, e);
     let (r1, v1) = kepler_truth(r0, v0, -900.0, MU);
-    for &dt in &[-2000.0, 300.0, 2500.0, 8000.0, 30000.0, 1.0e6] {
+    for &dt in &[-2000.0, 300.0, 2500.0, 8000.0, 30000.0] {
         let (r, v) = propagate_kepler(r1, v1, dt, MU);
         let (rt, vt) = kepler_truth(r0, v0, dt - 900.0, MU);
         let err = (r - rt).norm();
@@ -187,6 +187,27 @@ fn propagate_kepler_matches_hyperbolic_solution() {
         let eps = 0.5 * v.norm_squared() - MU / r.norm();
         assert!(((eps - eps1) / eps1).abs() < 1e-12);
         assert!((r.cross(&v) - r1.cross(&v1)).norm() / r1.cross(&v1).norm() < 1e-12);
+    }
+}
+
+/// Regression: the elliptic starting value sqrt(mu) dt / r0 made Newton on
+/// cosh diverge on long hyperbolic spans (5e180 m after 1e6 s).
+#[test]
+fn propagate_kepler_converges_on_long_hyperbolic_spans() {
+    for (e, dt) in [(1.5, 1.0e6), (1.5, -3.0e5), (3.0, 1.0e7), (1.1, 2.0e5)] {
+        let (r0, v0) = perigee_state(7.0e6, e);
+        let (r, v) = propagate_kepler(r0, v0, dt, MU);
+        let (rt, vt) = kepler_truth(r0, v0, dt, MU);
+        // 1e-6 m, or 2e-15 relative far out (these end at 1e9 to 1e11 m)
+        let tol = 1e-6f64.max(2e-15 * rt.norm());
+        assert!(
+            (r - rt).norm() < tol,
+            "e = {e}, dt = {dt} s: {r:?} vs {rt:?}"
+        );
+        assert!(
+            (v - vt).norm() < 1e-9 * vt.norm().max(1.0),
+            "e = {e}, dt = {dt} s: velocity"
+        );
     }
 }
 
@@ -619,4 +640,50 @@ fn lvlh_rest_state_has_analytic_inertial_velocity() {
             "{what}: attitude"
         );
     }
+}
+
+#[test]
+fn lvlh_initial_state_round_trips_through_the_outputs() {
+    // build.rs moves LVLH initial states to ECI offsets, outputs.rs moves them
+    // back: with the chaser at the origin the target's LVLH state is what the
+    // scene said, velocity as seen in the rotating frame
+    let text = format!(
+        r#"
+name = "lvlh-round-trip"
+effects = ["gravity"]
+[orbit]
+{CIRCULAR_7000}
+[chaser]
+mass_kg = 100.0
+inertia_kg_m2 = [10.0, 10.0, 10.0]
+size_m = [1.0, 1.0, 1.0]
+[target]
+mass_kg = 50.0
+inertia_kg_m2 = [5.0, 5.0, 5.0]
+size_m = [1.0, 1.0, 1.0]
+[target.initial]
+frame = "lvlh"
+r_m = [-30.0, 120.0, 45.0]
+v_m_s = [0.2, -0.1, 0.05]
+"#
+    );
+    let mut s = sim(&text);
+    let o = s.outputs();
+    let (r, v) = (Vec3::from(o.rel_r_lvlh_m), Vec3::from(o.rel_v_lvlh_m_s));
+    assert!((r - Vec3::new(-30.0, 120.0, 45.0)).norm() < 1e-9, "{r:?}");
+    assert!((v - Vec3::new(0.2, -0.1, 0.05)).norm() < 1e-12, "{v:?}");
+    // and an LVLH velocity along Y at the origin is along-track in ECI
+    let (rr, vr) = s.state().reference.state_at(0.0);
+    let t = s.model().roles.target.unwrap();
+    let lay = s.model().layout;
+    let c = lvlh_axes(&rr, &vr);
+    let v_off = get3(&s.state().y, lay.body_v(t));
+    let r_off = get3(&s.state().y, lay.body_r(t));
+    let n = (MU / 7.0e6f64.powi(3)).sqrt();
+    // v_eci = C^T (v_lvlh + omega x r_lvlh), omega = (0, 0, -n) in LVLH
+    let w = Vec3::new(0.0, 0.0, -n);
+    let r_l = Vec3::new(-30.0, 120.0, 45.0);
+    let expect = c.transpose() * (Vec3::new(0.2, -0.1, 0.05) + w.cross(&r_l));
+    assert!((v_off - expect).norm() < 1e-12);
+    assert!((r_off - c.transpose() * r_l).norm() < 1e-9);
 }
