@@ -44,6 +44,24 @@ impl System for Dynamics<'_> {
     fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut Jacobian) -> bool {
         Dynamics::jacobian(self, t, y, jac)
     }
+    /// w1 = w0 + h/2 I^-1 (tau - w1 x I w1) by fixed point (h |w| << 1),
+    /// tau from the last `rhs`: trapezoidal in the gyroscopic term.
+    fn kick_rates(&mut self, y: &mut [f64], dy: &mut [f64], half_h: f64) {
+        let lay = self.model.layout;
+        for (b, body) in self.model.bodies.iter().enumerate() {
+            let o = lay.body_w(b);
+            let w0 = crate::math::Vec3::new(y[o], y[o + 1], y[o + 2]);
+            let tau = self.ws.body_tau[b];
+            let mut w1 = w0;
+            for _ in 0..4 {
+                w1 = w0 + half_h * (body.inv_inertia_body * (tau - w1.cross(&(body.inertia_body * w1))));
+            }
+            y[o..o + 3].copy_from_slice(w1.as_slice());
+            // the next opening kick needs the rate derivative at w1, not at w0
+            let wd = body.inv_inertia_body * (tau - w1.cross(&(body.inertia_body * w1)));
+            dy[o..o + 3].copy_from_slice(wd.as_slice());
+        }
+    }
 }
 
 /// A running scene.

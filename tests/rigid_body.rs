@@ -291,8 +291,8 @@ fn quaternion_stays_unit_for_every_integrator() {
         energy_momentum(&s, 0).1
     };
     for (method, extra, l_tol) in [
-        // verlet is first order in the gyroscopic term w x I w (its closing
-        // kick uses the half-step rates): 8.2e-4 at h = 1e-3 s, 4.1e-4 at 5e-4 s
+        // loose for verlet: 8.2e-4 with the explicit rate kick (first order),
+        // 2.4e-8 with kick_rates; the order itself is tested below
         ("verlet", "step_s = 1e-3", 1.5e-3),
         ("rk4", "step_s = 1e-3", 1e-10),
         ("dopri5", "rtol = 1e-10\natol_m = 1e-10", 1e-8),
@@ -323,4 +323,35 @@ fn quaternion_stays_unit_for_every_integrator() {
         assert!(worst < 1e-12, "{method}: |q| off by {worst:e}");
         assert!(dl < l_tol, "{method}: angular momentum drift {dl:e}");
     }
+}
+
+/// Regression: verlet's rate kick reused the derivative at the half-step
+/// rates, so rotation was first order (L_eci drift 8.2e-4, then 4.1e-4 at
+/// half the step). Second order: halving the step quarters the drift.
+#[test]
+fn verlet_rotation_is_second_order_in_the_step() {
+    let w = [0.3, -0.5, 0.4];
+    let l_ref = energy_momentum(&sim(&top_scene([1.0, 2.0, 3.0], w, DOPRI_TIGHT)), 0).1;
+    let drift = |h: f64| {
+        let mut s = sim(&top_scene(
+            [1.0, 2.0, 3.0],
+            w,
+            &format!("method = \"verlet\"\nstep_s = {h:e}"),
+        ));
+        for k in 1..=40 {
+            s.advance_to(0.5 * k as f64).unwrap();
+        }
+        (energy_momentum(&s, 0).1 - l_ref).norm() / l_ref.norm()
+    };
+    let (coarse, fine) = (drift(1e-3), drift(5e-4));
+    eprintln!(
+        "verlet L_eci drift over 20 s: {coarse:e} at 1e-3 s, {fine:e} at 5e-4 s, ratio {}",
+        coarse / fine
+    );
+    assert!(coarse < 1e-6, "{coarse:e}");
+    assert!(
+        (3.0..5.0).contains(&(coarse / fine)),
+        "order ratio {}",
+        coarse / fine
+    );
 }

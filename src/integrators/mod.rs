@@ -30,6 +30,13 @@ pub trait System {
     fn jacobian(&mut self, _t: f64, _y: &[f64], _jac: &mut implicit::Jacobian) -> bool {
         false
     }
+    /// Closing half kick of the body rates after `rhs` over `half_h` [s]; it
+    /// may leave in `dy` the rate derivative at the kicked rates. Default explicit.
+    fn kick_rates(&mut self, y: &mut [f64], dy: &mut [f64], half_h: f64) {
+        for i in self.layout().omega() {
+            y[i] += half_h * dy[i];
+        }
+    }
 }
 
 /// Work counters (cumulative since the scene started).

@@ -8,7 +8,10 @@
 //! half-step velocity. That keeps the scheme second order for the elastic
 //! and gravity forces and first order in the damping term (error ~ h^2 c/m
 //! per step); extrapolating the velocity instead was tried and loses
-//! stability near the bound.
+//! stability near the bound. Body rates close their kick implicitly in the
+//! gyroscopic term w x I w ([`System::kick_rates`]), which also refreshes the
+//! rate derivative for the next opening kick: with the explicit kick
+//! rotation was first order (tests/rigid_body.rs).
 
 use super::{Integrator, IntegrationError, SolverState, System, Work, substeps};
 use crate::math::{Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
@@ -70,7 +73,10 @@ impl Integrator for Verlet {
             }
             let ts = if s + 1 == steps { t_end } else { t0 + (s + 1) as f64 * h };
             sys.rhs(ts, y, &mut dy);
-            kick(y, &dy);
+            for i in vel.clone().chain(ledger.clone()) {
+                y[i] += 0.5 * h * dy[i];
+            }
+            sys.kick_rates(y, &mut dy, 0.5 * h);
         }
         work.rhs_evals += steps as u64;
         work.steps += steps as u64;
