@@ -60,15 +60,16 @@ impl Integrator for Verlet {
         let mut dy = vec![0.0; n];
         sys.rhs(t0, y, &mut dy);
         work.rhs_evals += 1;
-        let kick = |y: &mut [f64], dy: &[f64]| {
-            for r in [vel.clone(), tail.clone()] {
+        let ledger = lay.ledger();
+        let kick = |y: &mut [f64], dy: &[f64], ranges: [std::ops::Range<usize>; 2]| {
+            for r in ranges {
                 for (yi, di) in y[r.clone()].iter_mut().zip(&dy[r]) {
                     *yi += 0.5 * h * di;
                 }
             }
         };
         for s in 0..steps {
-            kick(y, &dy);
+            kick(y, &dy, [vel.clone(), tail.clone()]);
             let (x, rest) = y.split_at_mut(vel.start);
             for (xi, vi) in x[pos.clone()].iter_mut().zip(&rest[..pos.len()]) {
                 *xi += h * vi;
@@ -86,9 +87,7 @@ impl Integrator for Verlet {
             }
             let ts = if s + 1 == steps { t_end } else { t0 + (s + 1) as f64 * h };
             sys.rhs(ts, y, &mut dy);
-            for i in vel.clone().chain(ledger.clone()) {
-                y[i] += 0.5 * h * dy[i];
-            }
+            kick(y, &dy, [vel.clone(), ledger.clone()]);
             sys.kick_rates(y, &mut dy, 0.5 * h);
         }
         work.rhs_evals += steps as u64;
