@@ -1,15 +1,80 @@
-//! Linearly implicit backward Euler (placeholder until the sparse solve lands):
-//! see the issue for the scheme. For now it runs semi-implicit Euler.
+//! Linearly implicit backward Euler (Baraff & Witkin, "Large steps in cloth
+//! simulation", SIGGRAPH 1998, eq. 6-7) for stiff scenes; order 1.
+//!
+//! Translational particles (nodes and body centres of mass) with forces
+//! f(x, v), stiffness K = df/dx and damping D = df/dv of the threads. One
+//! step of h from (x0, v0), with f0 the full force at the start:
+//!   (M - h D - h^2 K) dv = h (f0 + h K v0),  v1 = v0 + dv,  x1 = x0 + h v1.
+//! M - h D - h^2 K is SPD (every segment block of -K and -D is PSD), solved
+//! by envelope Cholesky in RCM order ([`super::sparse`]); the ordering is
+//! computed once per topology and cached.
+//! Rotation and the energy ledger advance explicitly: semi-implicit Euler,
+//! omega1 = omega0 + h omega_dot(t0), the quaternion turned exactly by
+//! omega1 over h ([`crate::math::quat_advance`]); ledger += h rate(t0).
+//! The step is the largest <= `step_s` that divides the span.
 
-use super::{Integrator, IntegrationError, SolverState, System, Work, substeps};
+use super::sparse::BlockEnvelope;
+use super::{IntegrationError, Integrator, SolverState, System, Work, substeps};
+use crate::math::{Mat3, Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
+use std::sync::Mutex;
 
 /// Translational stiffness and damping of the system, filled by
-/// [`System::jacobian`].
+/// [`System::jacobian`], in the particle numbering of [`crate::model::Layout`]
+/// (nodes, then bodies). For pair s between particles a and b:
+/// df_a/dx_b = `stiffness[s]`, df_a/dx_a = -`stiffness[s]` (likewise for b,
+/// and for `damping` with velocities).
 #[derive(Debug, Clone, Default)]
-pub struct Jacobian {}
+pub struct Jacobian {
+    /// Mass of each particle [kg].
+    pub mass_kg: Vec<f64>,
+    /// Particle pairs coupled by a thread, one entry per segment (fixed
+    /// topology; slack segments keep their entry with zero blocks).
+    pub pairs: Vec<(u32, u32)>,
+    /// Symmetric PSD stiffness block of each pair [N/m].
+    pub stiffness: Vec<Mat3>,
+    /// Symmetric PSD damping block of each pair [N s/m].
+    pub damping: Vec<Mat3>,
+}
 
 pub struct Implicit {
+    /// Largest step [s].
     pub step_s: f64,
+    /// Matrix pattern and RCM ordering of the last topology seen.
+    pattern: Mutex<Option<Pattern>>,
+}
+
+impl Implicit {
+    pub fn new(step_s: f64) -> Self {
+        Self {
+            step_s,
+            pattern: Mutex::new(None),
+        }
+    }
+}
+
+/// The factor storage for one topology.
+struct Pattern {
+    n_particles: usize,
+    pairs: Vec<(u32, u32)>,
+    matrix: BlockEnvelope,
+}
+
+impl Pattern {
+    fn for_jacobian(jac: &Jacobian) -> Self {
+        let edges: Vec<(usize, usize)> = jac
+            .pairs
+            .iter()
+            .map(|&(a, b)| (a as usize, b as usize))
+            .collect();
+        Self {
+            n_particles: jac.mass_kg.len(),
+            pairs: jac.pairs.clone(),
+            matrix: BlockEnvelope::new(jac.mass_kg.len(), &edges),
+        }
+    }
+    fn fits(&self, jac: &Jacobian) -> bool {
+        self.n_particles == jac.mass_kg.len() && self.pairs == jac.pairs
+    }
 }
 
 impl Integrator for Implicit {
@@ -22,7 +87,95 @@ impl Integrator for Implicit {
         _solver: &mut SolverState,
         work: &mut Work,
     ) -> Result<(), IntegrationError> {
-        let _ = (sys, y, work, substeps(t_end - *t, self.step_s));
-        Err(IntegrationError { t_s: *t, message: "implicit: not available yet".into() })
+        let lay = sys.layout();
+        let n = y.len();
+        let np = lay.n_particles();
+        let t0 = *t;
+        let steps = substeps(t_end - t0, self.step_s);
+        let h = (t_end - t0) / steps as f64;
+        let (vel, omega, ledger) = (lay.vel(), lay.omega(), lay.ledger());
+        let mut dy = vec![0.0; n];
+        let mut jac = Jacobian::default();
+        let mut rhs = vec![0.0; 3 * np];
+        let mut guard = self.pattern.lock().unwrap_or_else(|e| e.into_inner());
+        for s in 0..steps {
+            let ts = t0 + s as f64 * h;
+            sys.rhs(ts, y, &mut dy);
+            work.rhs_evals += 1;
+            if !sys.jacobian(ts, y, &mut jac) {
+                return Err(IntegrationError {
+                    t_s: ts,
+                    message: "implicit: this system offers no Jacobian".into(),
+                });
+            }
+            if !guard.as_ref().is_some_and(|p| p.fits(&jac)) {
+                *guard = Some(Pattern::for_jacobian(&jac));
+            }
+            let a = &mut guard.as_mut().expect("pattern just set").matrix;
+
+            // A = M - h D - h^2 K; b = h (f0 + h K v0)
+            a.clear();
+            let v0 = |p: usize| {
+                Vec3::new(
+                    y[vel.start + 3 * p],
+                    y[vel.start + 3 * p + 1],
+                    y[vel.start + 3 * p + 2],
+                )
+            };
+            for p in 0..np {
+                let m = jac.mass_kg[p];
+                a.add_diagonal(p, m);
+                for k in 0..3 {
+                    rhs[3 * p + k] = h * m * dy[vel.start + 3 * p + k];
+                }
+            }
+            for (e, &(pa, pb)) in jac.pairs.iter().enumerate() {
+                let (pa, pb) = (pa as usize, pb as usize);
+                if pa == pb {
+                    continue;
+                }
+                let blk = h * h * jac.stiffness[e] + h * jac.damping[e];
+                a.add_diagonal_block(pa, &blk);
+                a.add_diagonal_block(pb, &blk);
+                a.add_off_diagonal_block(pa, pb, &(-blk));
+                // (K v0)_a = S (v_b - v_a), (K v0)_b = -that
+                let kv = jac.stiffness[e] * (v0(pb) - v0(pa)) * (h * h);
+                for k in 0..3 {
+                    rhs[3 * pa + k] += kv[k];
+                    rhs[3 * pb + k] -= kv[k];
+                }
+            }
+            a.factor().map_err(|row| IntegrationError {
+                t_s: ts,
+                message: format!("implicit: system matrix not positive definite at row {row} (non-finite state or zero mass?)"),
+            })?;
+            work.factorizations += 1;
+            a.solve(&mut rhs);
+
+            // translation: v1 = v0 + dv, x1 = x0 + h v1
+            for i in 0..3 * np {
+                y[vel.start + i] += rhs[i];
+                y[i] += h * y[vel.start + i];
+            }
+            // rotation and ledger: semi-implicit Euler
+            for i in omega.clone().chain(ledger.clone()) {
+                y[i] += h * dy[i];
+            }
+            for b in 0..lay.n_bodies {
+                let o = lay.body_q(b);
+                let w = lay.body_w(b);
+                let q = quat_from_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]]);
+                let q = quat_advance(&q, Vec3::new(y[w], y[w + 1], y[w + 2]), h);
+                y[o..o + 4].copy_from_slice(&quat_to_xyzw(&q));
+            }
+            work.steps += 1;
+            *t = if s + 1 == steps {
+                t_end
+            } else {
+                t0 + (s + 1) as f64 * h
+            };
+        }
+        *t = t_end;
+        Ok(())
     }
 }

@@ -8,6 +8,7 @@
 mod dopri5;
 pub mod implicit;
 mod rk4;
+mod sparse;
 mod verlet;
 
 pub use dopri5::Dopri5;
@@ -86,7 +87,7 @@ pub fn for_settings(s: &IntegratorSettings) -> Box<dyn Integrator + Send> {
             first_step_s: s.step_s,
             fixed_step: s.fixed_step,
         }),
-        Method::Implicit => Box::new(Implicit { step_s: s.step_s.unwrap_or(1e-4) }),
+        Method::Implicit => Box::new(Implicit::new(s.step_s.unwrap_or(1e-4))),
     }
 }
 

@@ -1,0 +1,399 @@
+//! Sparse symmetric positive definite solve for the linearly implicit
+//! integrator: envelope (skyline, "profile") Cholesky A = L L^T on scalar
+//! unknowns, with the block rows ordered by reverse Cuthill-McKee.
+//!
+//! Why this choice: the matrix is 3x3 blocks on a fixed graph of particles
+//! (tether chains, a square net mesh, a few bodies). RCM (George & Liu,
+//! "Computer Solution of Large Sparse Positive Definite Systems", 1981,
+//! ch. 4) gives that graph a small envelope (a chain: one block; an n x n
+//! mesh: about n blocks), and envelope Cholesky fills only inside the
+//! envelope, so the pattern and the storage are known before any value.
+//! Scalar rows (3 per block) keep the factorization a textbook loop; the
+//! ordering is computed once per topology.
+//!
+//! Storage: row r holds columns `first[r]..=r` of the lower triangle
+//! contiguously in `val[start[r]..start[r + 1]]`, diagonal last.
+
+use crate::math::Mat3;
+
+/// Reverse Cuthill-McKee ordering of a graph with `n` vertices and the
+/// undirected `edges`; returns `perm` with `perm[new] = old`.
+pub fn reverse_cuthill_mckee(n: usize, edges: &[(usize, usize)]) -> Vec<usize> {
+    let mut adj: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for &(a, b) in edges {
+        if a != b {
+            adj[a].push(b);
+            adj[b].push(a);
+        }
+    }
+    for list in &mut adj {
+        list.sort_unstable();
+        list.dedup();
+    }
+    let degree: Vec<usize> = adj.iter().map(Vec::len).collect();
+    let mut order = Vec::with_capacity(n);
+    let mut placed = vec![false; n];
+    // components in order of their lowest-degree vertex
+    let mut seeds: Vec<usize> = (0..n).collect();
+    seeds.sort_by_key(|&v| (degree[v], v));
+    for &seed in &seeds {
+        if placed[seed] {
+            continue;
+        }
+        let root = pseudo_peripheral(seed, &adj, &degree);
+        let begin = order.len();
+        order.push(root);
+        placed[root] = true;
+        let mut head = begin;
+        while head < order.len() {
+            let v = order[head];
+            head += 1;
+            let mut next: Vec<usize> = adj[v].iter().copied().filter(|&w| !placed[w]).collect();
+            next.sort_by_key(|&w| (degree[w], w));
+            for w in next {
+                placed[w] = true;
+                order.push(w);
+            }
+        }
+    }
+    order.reverse();
+    order
+}
+
+/// A vertex of maximal eccentricity (approximately) in `seed`'s component:
+/// repeat BFS from the farthest lowest-degree vertex while the depth grows.
+fn pseudo_peripheral(seed: usize, adj: &[Vec<usize>], degree: &[usize]) -> usize {
+    let mut root = seed;
+    let mut depth_prev = 0;
+    let mut level = vec![usize::MAX; adj.len()];
+    for _ in 0..8 {
+        let mut queue = vec![root];
+        let mut touched = vec![root];
+        level[root] = 0;
+        let mut head = 0;
+        while head < queue.len() {
+            let v = queue[head];
+            head += 1;
+            for &w in &adj[v] {
+                if level[w] == usize::MAX {
+                    level[w] = level[v] + 1;
+                    queue.push(w);
+                    touched.push(w);
+                }
+            }
+        }
+        let depth = level[*queue.last().expect("root")];
+        let far = queue
+            .iter()
+            .copied()
+            .filter(|&v| level[v] == depth)
+            .min_by_key(|&v| (degree[v], v))
+            .expect("non-empty level");
+        for v in touched {
+            level[v] = usize::MAX;
+        }
+        if depth <= depth_prev {
+            break;
+        }
+        depth_prev = depth;
+        root = far;
+    }
+    root
+}
+
+/// SPD matrix of 3x3 blocks on a fixed block graph, stored in envelope form
+/// in RCM order, factorized in place.
+#[derive(Debug, Clone)]
+pub struct BlockEnvelope {
+    /// Block index in the factor's order for each original block.
+    new_of: Vec<usize>,
+    /// First stored column of each scalar row.
+    first: Vec<usize>,
+    /// Offset of each scalar row in `val`; `n + 1` entries.
+    start: Vec<usize>,
+    val: Vec<f64>,
+    /// Permuted right-hand side scratch.
+    work: Vec<f64>,
+}
+
+impl BlockEnvelope {
+    /// Pattern for `n_blocks` diagonal blocks and the off-diagonal block
+    /// pairs `edges` (either orientation; self pairs ignored).
+    pub fn new(n_blocks: usize, edges: &[(usize, usize)]) -> Self {
+        let perm = reverse_cuthill_mckee(n_blocks, edges);
+        let mut new_of = vec![0; n_blocks];
+        for (new, &old) in perm.iter().enumerate() {
+            new_of[old] = new;
+        }
+        // lowest block column coupled to each block row
+        let mut low: Vec<usize> = (0..n_blocks).collect();
+        for &(a, b) in edges {
+            let (pa, pb) = (new_of[a], new_of[b]);
+            let (hi, lo) = if pa > pb { (pa, pb) } else { (pb, pa) };
+            low[hi] = low[hi].min(lo);
+        }
+        let n = 3 * n_blocks;
+        let mut first = Vec::with_capacity(n);
+        let mut start = Vec::with_capacity(n + 1);
+        start.push(0);
+        for r in 0..n {
+            let f = 3 * low[r / 3];
+            first.push(f);
+            start.push(start[r] + r - f + 1);
+        }
+        let len = start[n];
+        Self {
+            new_of,
+            first,
+            start,
+            val: vec![0.0; len],
+            work: vec![0.0; n],
+        }
+    }
+
+    /// Scalar unknowns.
+    pub fn dim(&self) -> usize {
+        self.first.len()
+    }
+
+    /// Stored entries (envelope size).
+    #[cfg(test)]
+    pub fn stored(&self) -> usize {
+        self.val.len()
+    }
+
+    /// Zero every entry, keep the pattern.
+    pub fn clear(&mut self) {
+        self.val.iter_mut().for_each(|x| *x = 0.0);
+    }
+
+    #[inline]
+    fn at(&mut self, r: usize, c: usize) -> &mut f64 {
+        debug_assert!(
+            c <= r && c >= self.first[r],
+            "entry ({r}, {c}) outside the envelope"
+        );
+        let k = self.start[r] + c - self.first[r];
+        &mut self.val[k]
+    }
+
+    /// Add `s` to every diagonal entry of block `a`.
+    pub fn add_diagonal(&mut self, a: usize, s: f64) {
+        let pa = self.new_of[a];
+        for k in 0..3 {
+            *self.at(3 * pa + k, 3 * pa + k) += s;
+        }
+    }
+
+    /// Add the symmetric block `s` to block (a, a).
+    pub fn add_diagonal_block(&mut self, a: usize, s: &Mat3) {
+        let pa = self.new_of[a];
+        for r in 0..3 {
+            for c in 0..=r {
+                *self.at(3 * pa + r, 3 * pa + c) += s[(r, c)];
+            }
+        }
+    }
+
+    /// Add `s` to block (a, b) and `s^T` to block (b, a), a != b; the pair
+    /// must be one of the pattern's edges.
+    pub fn add_off_diagonal_block(&mut self, a: usize, b: usize, s: &Mat3) {
+        let (pa, pb) = (self.new_of[a], self.new_of[b]);
+        debug_assert!(pa != pb);
+        for r in 0..3 {
+            for c in 0..3 {
+                if pa > pb {
+                    *self.at(3 * pa + r, 3 * pb + c) += s[(r, c)];
+                } else {
+                    *self.at(3 * pb + c, 3 * pa + r) += s[(r, c)];
+                }
+            }
+        }
+    }
+
+    /// Cholesky in place (row by row, inside the envelope). Err(row) if a
+    /// pivot is not positive (matrix not SPD).
+    pub fn factor(&mut self) -> Result<(), usize> {
+        let n = self.dim();
+        for i in 0..n {
+            let (fi, si) = (self.first[i], self.start[i]);
+            for j in fi..i {
+                let (fj, sj) = (self.first[j], self.start[j]);
+                let k0 = fi.max(fj);
+                let mut s = self.val[si + j - fi];
+                for k in k0..j {
+                    s -= self.val[si + k - fi] * self.val[sj + k - fj];
+                }
+                let ljj = self.val[sj + j - fj];
+                self.val[si + j - fi] = s / ljj;
+            }
+            let mut d = self.val[si + i - fi];
+            for k in fi..i {
+                let l = self.val[si + k - fi];
+                d -= l * l;
+            }
+            if !(d > 0.0) {
+                return Err(i);
+            }
+            self.val[si + i - fi] = d.sqrt();
+        }
+        Ok(())
+    }
+
+    /// Solve A x = b with the factor, in place on `b` (original block order).
+    pub fn solve(&mut self, b: &mut [f64]) {
+        let n = self.dim();
+        for (a, &pa) in self.new_of.iter().enumerate() {
+            self.work[3 * pa..3 * pa + 3].copy_from_slice(&b[3 * a..3 * a + 3]);
+        }
+        let x = &mut self.work;
+        // L z = b
+        for i in 0..n {
+            let (fi, si) = (self.first[i], self.start[i]);
+            let mut s = x[i];
+            for k in fi..i {
+                s -= self.val[si + k - fi] * x[k];
+            }
+            x[i] = s / self.val[si + i - fi];
+        }
+        // L^T x = z, column sweep
+        for i in (0..n).rev() {
+            let (fi, si) = (self.first[i], self.start[i]);
+            x[i] /= self.val[si + i - fi];
+            let xi = x[i];
+            for k in fi..i {
+                x[k] -= self.val[si + k - fi] * xi;
+            }
+        }
+        for (a, &pa) in self.new_of.iter().enumerate() {
+            b[3 * a..3 * a + 3].copy_from_slice(&self.work[3 * pa..3 * pa + 3]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{DMatrix, DVector};
+
+    /// xorshift64*: reproducible numbers in [-1, 1) without a crate.
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            let u = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11;
+            2.0 * (u as f64 / (1u64 << 53) as f64) - 1.0
+        }
+        fn block(&mut self) -> Mat3 {
+            Mat3::from_fn(|_, _| self.next())
+        }
+    }
+
+    /// The net's pattern: n x n knots, threads along rows and columns,
+    /// plus `extra` isolated blocks (bodies without threads).
+    fn mesh_edges(side: usize) -> Vec<(usize, usize)> {
+        let mut e = vec![];
+        for r in 0..side {
+            for c in 0..side {
+                let k = r * side + c;
+                if c + 1 < side {
+                    e.push((k, k + 1));
+                }
+                if r + 1 < side {
+                    e.push((k, k + side));
+                }
+            }
+        }
+        e
+    }
+
+    #[test]
+    fn envelope_cholesky_matches_dense_solve_on_net_pattern() {
+        let side = 7;
+        let n_blocks = side * side + 2;
+        let mut edges = mesh_edges(side);
+        // a tether from the centre knot to a body block, like the model
+        edges.push((side * side / 2, side * side));
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        let mut env = BlockEnvelope::new(n_blocks, &edges);
+        let n = 3 * n_blocks;
+        let mut dense = DMatrix::<f64>::zeros(n, n);
+        // A = sum over edges of B_e B_e^T-like couplings + diagonal dominance
+        for &(a, b) in &edges {
+            let s = rng.block();
+            env.add_off_diagonal_block(a, b, &s);
+            for r in 0..3 {
+                for c in 0..3 {
+                    dense[(3 * a + r, 3 * b + c)] += s[(r, c)];
+                    dense[(3 * b + c, 3 * a + r)] += s[(r, c)];
+                }
+            }
+        }
+        for a in 0..n_blocks {
+            let g = rng.block();
+            let d = g * g.transpose() + Mat3::identity() * 12.0;
+            env.add_diagonal_block(a, &d);
+            for r in 0..3 {
+                for c in 0..3 {
+                    dense[(3 * a + r, 3 * a + c)] += d[(r, c)];
+                }
+            }
+        }
+        assert!(
+            dense.clone().cholesky().is_some(),
+            "test matrix must be SPD"
+        );
+        let b: Vec<f64> = (0..n).map(|_| rng.next()).collect();
+        let x_dense = dense
+            .clone()
+            .cholesky()
+            .expect("SPD")
+            .solve(&DVector::from_vec(b.clone()));
+        env.factor().expect("SPD");
+        let mut x = b.clone();
+        env.solve(&mut x);
+        let err = (0..n)
+            .map(|i| (x[i] - x_dense[i]).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 1e-12, "max difference to the dense solve {err:e}");
+        // and the residual of the original system
+        let ax = &dense * DVector::from_vec(x.clone());
+        let res = (0..n).map(|i| (ax[i] - b[i]).abs()).fold(0.0, f64::max);
+        assert!(res < 1e-12, "residual {res:e}");
+    }
+
+    #[test]
+    fn rcm_keeps_a_mesh_envelope_near_its_bandwidth() {
+        // natural row-major order of an n x n mesh has half-bandwidth n;
+        // RCM must do no worse than a small multiple of it
+        let side = 11;
+        let env = BlockEnvelope::new(side * side, &mesh_edges(side));
+        let avg_row = env.stored() as f64 / env.dim() as f64;
+        assert!(
+            avg_row < 3.0 * (side as f64 + 1.0) * 1.5,
+            "average row length {avg_row}"
+        );
+        // a shuffled chain is a chain again: each row reaches one block back
+        let n = 50;
+        let chain: Vec<(usize, usize)> = (0..n - 1)
+            .map(|k| ((k * 17) % n, ((k + 1) * 17) % n))
+            .collect();
+        let env = BlockEnvelope::new(n, &chain);
+        assert!(
+            env.stored() <= 3 * n * 6,
+            "chain envelope {} entries",
+            env.stored()
+        );
+    }
+
+    #[test]
+    fn factor_refuses_an_indefinite_matrix() {
+        let mut env = BlockEnvelope::new(2, &[(0, 1)]);
+        env.add_diagonal(0, 1.0);
+        env.add_diagonal(1, 1.0);
+        env.add_off_diagonal_block(0, 1, &(Mat3::identity() * 2.0));
+        assert!(env.factor().is_err());
+    }
+}
