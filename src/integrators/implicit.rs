@@ -10,7 +10,10 @@
 //! computed once per topology and cached.
 //! Rotation and the energy ledger advance explicitly: semi-implicit Euler,
 //! omega1 = omega0 + h omega_dot(t0), the quaternion turned exactly by
-//! omega1 over h ([`crate::math::quat_advance`]); ledger += h rate(t0).
+//! omega1 over h ([`crate::math::quat_advance`]); ledger += h rate(x1, v1)
+//! (dissipation at the end-of-step velocities, where backward Euler takes
+//! the damping force; rates at the start over-count a thread snapping taut
+//! within a large step). One force evaluation per step plus one per call.
 //! The step is the largest <= `step_s` that divides the span.
 
 use super::sparse::BlockEnvelope;
@@ -98,10 +101,10 @@ impl Integrator for Implicit {
         let mut jac = Jacobian::default();
         let mut rhs = vec![0.0; 3 * np];
         let mut guard = self.pattern.lock().unwrap_or_else(|e| e.into_inner());
+        sys.rhs(t0, y, &mut dy);
+        work.rhs_evals += 1;
         for s in 0..steps {
             let ts = t0 + s as f64 * h;
-            sys.rhs(ts, y, &mut dy);
-            work.rhs_evals += 1;
             if !sys.jacobian(ts, y, &mut jac) {
                 return Err(IntegrationError {
                     t_s: ts,
@@ -157,8 +160,8 @@ impl Integrator for Implicit {
                 y[vel.start + i] += rhs[i];
                 y[i] += h * y[vel.start + i];
             }
-            // rotation and ledger: semi-implicit Euler
-            for i in omega.clone().chain(ledger.clone()) {
+            // rotation: semi-implicit Euler
+            for i in omega.clone() {
                 y[i] += h * dy[i];
             }
             for b in 0..lay.n_bodies {
@@ -168,12 +171,20 @@ impl Integrator for Implicit {
                 let q = quat_advance(&q, Vec3::new(y[w], y[w + 1], y[w + 2]), h);
                 y[o..o + 4].copy_from_slice(&quat_to_xyzw(&q));
             }
-            work.steps += 1;
-            *t = if s + 1 == steps {
+            // ledger with the rates at the end of the step, where backward
+            // Euler evaluates the damping; they are also the next step's f0
+            let t1 = if s + 1 == steps {
                 t_end
             } else {
                 t0 + (s + 1) as f64 * h
             };
+            sys.rhs(t1, y, &mut dy);
+            work.rhs_evals += 1;
+            for i in ledger.clone() {
+                y[i] += h * dy[i];
+            }
+            work.steps += 1;
+            *t = t1;
         }
         *t = t_end;
         Ok(())

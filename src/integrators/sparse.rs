@@ -220,19 +220,16 @@ impl BlockEnvelope {
             for j in fi..i {
                 let (fj, sj) = (self.first[j], self.start[j]);
                 let k0 = fi.max(fj);
-                let mut s = self.val[si + j - fi];
-                for k in k0..j {
-                    s -= self.val[si + k - fi] * self.val[sj + k - fj];
-                }
+                let dot = dot(
+                    &self.val[si + k0 - fi..si + j - fi],
+                    &self.val[sj + k0 - fj..sj + j - fj],
+                );
                 let ljj = self.val[sj + j - fj];
-                self.val[si + j - fi] = s / ljj;
+                self.val[si + j - fi] = (self.val[si + j - fi] - dot) / ljj;
             }
-            let mut d = self.val[si + i - fi];
-            for k in fi..i {
-                let l = self.val[si + k - fi];
-                d -= l * l;
-            }
-            if !(d > 0.0) {
+            let row = &self.val[si..si + i - fi];
+            let d = self.val[si + i - fi] - dot(row, row);
+            if d.is_nan() || d <= 0.0 {
                 return Err(i);
             }
             self.val[si + i - fi] = d.sqrt();
@@ -250,10 +247,7 @@ impl BlockEnvelope {
         // L z = b
         for i in 0..n {
             let (fi, si) = (self.first[i], self.start[i]);
-            let mut s = x[i];
-            for k in fi..i {
-                s -= self.val[si + k - fi] * x[k];
-            }
+            let s = x[i] - dot(&self.val[si..si + i - fi], &x[fi..i]);
             x[i] = s / self.val[si + i - fi];
         }
         // L^T x = z, column sweep
@@ -261,14 +255,33 @@ impl BlockEnvelope {
             let (fi, si) = (self.first[i], self.start[i]);
             x[i] /= self.val[si + i - fi];
             let xi = x[i];
-            for k in fi..i {
-                x[k] -= self.val[si + k - fi] * xi;
+            for (xk, l) in x[fi..i].iter_mut().zip(&self.val[si..si + i - fi]) {
+                *xk -= l * xi;
             }
         }
         for (a, &pa) in self.new_of.iter().enumerate() {
             b[3 * a..3 * a + 3].copy_from_slice(&self.work[3 * pa..3 * pa + 3]);
         }
     }
+}
+
+/// Dot product with four partial sums (lets the compiler vectorise).
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (ac, bc) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ac
+        .remainder()
+        .iter()
+        .zip(bc.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in ac.zip(bc) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 #[cfg(test)]

@@ -1,0 +1,262 @@
+//! Global convergence order of every integrator on a smooth scene.
+//!
+//! Scene: two small bodies on an 8-segment tether in free space, the chain
+//! pre-stretched by 2 % (every segment taut) with a transverse velocity
+//! wave on the beads and body rates about all axes; over the 0.2 s window
+//! no segment goes slack (checked), so the right-hand side is smooth.
+//! Error: max abs difference of positions, velocities, quaternions and
+//! rates at t = 0.2 s to adaptive dopri5 at rtol 1e-12; order from the
+//! error ratio of successive halvings of the step.
+
+use tethernet::integrators::implicit::Jacobian;
+use tethernet::model::{IntegratorSettings, Model};
+use tethernet::orbit::Reference;
+use tethernet::scene::{self, Method};
+use tethernet::sim::Simulation;
+
+const T_END_S: f64 = 0.2;
+
+fn scene_text(damping_n_s_m: f64) -> String {
+    format!(
+        r#"
+name = "convergence chain"
+effects = []
+[chaser]
+mass_kg = 0.5
+inertia_kg_m2 = [0.02, 0.03, 0.04]
+size_m = [0.1, 0.1, 0.1]
+[chaser.initial]
+frame = "eci"
+r_m = [0.0, 0.0, 8.0]
+omega_body_deg_s = [20.0, -10.0, 5.0]
+[target]
+mass_kg = 0.8
+inertia_kg_m2 = [0.05, 0.04, 0.06]
+size_m = [0.1, 0.1, 0.1]
+[target.initial]
+frame = "eci"
+omega_body_deg_s = [-5.0, 15.0, 10.0]
+[tether]
+length_m = 8.0
+segments = 8
+diameter_m = 0.001
+youngs_modulus_pa = 1e7
+density_kg_m3 = 1390.0
+damping_n_s_m = {damping_n_s_m}
+from = "chaser"
+to = "target"
+"#
+    )
+}
+
+/// The chain of `scene_text`, stretched 2 % along z and given a transverse wave.
+fn model(damping_n_s_m: f64) -> (Model, Reference) {
+    let sc = scene::parse(&scene_text(damping_n_s_m), "convergence").expect("scene parses");
+    let (mut m, reference) = Model::build(&sc).expect("scene builds");
+    let lay = m.layout;
+    for p in 0..lay.n_particles() {
+        m.y0[3 * p + 2] *= 1.02;
+    }
+    for i in 0..lay.n_nodes {
+        let z = m.y0[lay.node_r(i) + 2];
+        let s = (std::f64::consts::PI * z / 8.16).sin();
+        m.y0[lay.node_v(i)] = 0.05 * s; // [m/s]
+        m.y0[lay.node_v(i) + 1] = -0.03 * s * s;
+    }
+    (m, reference)
+}
+
+fn settings(method: Method, step_s: Option<f64>, rtol: f64, atol: f64) -> IntegratorSettings {
+    IntegratorSettings {
+        method,
+        step_s,
+        safety: 1.0,
+        rtol,
+        atol_m: atol,
+        fixed_step: method == Method::Dopri5 && step_s.is_some(),
+    }
+}
+
+/// Final state vector after one macro step to T_END_S; the minimum tension
+/// seen at 20 checkpoints when `check_taut`.
+fn run(model: &(Model, Reference), s: IntegratorSettings, check_taut: bool) -> (Vec<f64>, f64) {
+    let (mut m, reference) = model.clone();
+    m.integrator = s;
+    let mut sim = Simulation::from_model(m, reference);
+    let mut t_min = f64::INFINITY;
+    if check_taut {
+        for k in 1..=20 {
+            sim.advance_to(T_END_S * k as f64 / 20.0).expect("advance");
+            t_min = t_min.min(sim.tensions().iter().copied().fold(f64::INFINITY, f64::min));
+        }
+    } else {
+        sim.advance_to(T_END_S).expect("advance");
+    }
+    (sim.state().y.clone(), t_min)
+}
+
+fn error(model: &Model, y: &[f64], y_ref: &[f64]) -> f64 {
+    let end = model.layout.ledger().start;
+    (0..end)
+        .map(|i| (y[i] - y_ref[i]).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Errors for the steps h0, h0/2, ... and the orders between them.
+fn orders(
+    model: &(Model, Reference),
+    method: Method,
+    h0: f64,
+    n: usize,
+    y_ref: &[f64],
+) -> (Vec<f64>, Vec<f64>) {
+    let errs: Vec<f64> = (0..n)
+        .map(|k| {
+            let h = h0 / (1u32 << k) as f64;
+            let (y, _) = run(model, settings(method, Some(h), 1e-6, 1e-6), false);
+            error(&model.0, &y, y_ref)
+        })
+        .collect();
+    let ord = errs.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+    (errs, ord)
+}
+
+fn reference(model: &(Model, Reference)) -> Vec<f64> {
+    let (y, t_min) = run(model, settings(Method::Dopri5, None, 1e-12, 1e-14), true);
+    assert!(
+        t_min > 0.0,
+        "the window must stay taut (min tension {t_min} N)"
+    );
+    // the reference itself is converged far below the errors measured
+    let (y2, _) = run(model, settings(Method::Dopri5, None, 1e-11, 1e-13), false);
+    assert!(
+        error(&model.0, &y, &y2) < 1e-10,
+        "reference not converged: {:e}",
+        error(&model.0, &y, &y2)
+    );
+    y
+}
+
+fn sci(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| format!("{x:.3e}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn assert_order(name: &str, errs: &[f64], ord: &[f64], expected: f64) {
+    eprintln!("{name}: errors {}, orders {ord:.3?}", sci(errs));
+    let last = *ord.last().expect("two or more steps");
+    assert!(
+        (last - expected).abs() < 0.2,
+        "{name}: measured order {last:.3}, expected {expected} (errors {})",
+        sci(errs)
+    );
+    for o in ord {
+        assert!(
+            (o - expected).abs() < 0.35,
+            "{name}: order {o:.3} not in the asymptotic range (errors {})",
+            sci(errs)
+        );
+    }
+}
+
+#[test]
+fn verlet_is_second_order_without_damping() {
+    let m = model(0.0);
+    let y_ref = reference(&m);
+    let (errs, ord) = orders(&m, Method::Verlet, 2e-3, 4, &y_ref);
+    assert_order("verlet undamped", &errs, &ord, 2.0);
+}
+
+#[test]
+fn verlet_order_with_damping_is_reported() {
+    // not asserted: the closing kick takes damping at the half-step velocity
+    let m = model(0.02);
+    let y_ref = reference(&m);
+    let (errs, ord) = orders(&m, Method::Verlet, 2e-3, 4, &y_ref);
+    eprintln!(
+        "verlet damped (c = 0.02 N s/m): errors {}, orders {ord:.3?}",
+        sci(&errs)
+    );
+    assert!(errs.iter().all(|e| e.is_finite()));
+}
+
+#[test]
+fn rk4_is_fourth_order() {
+    let m = model(0.02);
+    let y_ref = reference(&m);
+    let (errs, ord) = orders(&m, Method::Rk4, 2e-3, 4, &y_ref);
+    assert_order("rk4", &errs, &ord, 4.0);
+}
+
+#[test]
+fn dopri5_fixed_step_is_fifth_order() {
+    let m = model(0.02);
+    let y_ref = reference(&m);
+    let (errs, ord) = orders(&m, Method::Dopri5, 8e-3, 3, &y_ref);
+    assert_order("dopri5 fixed", &errs, &ord, 5.0);
+}
+
+#[test]
+fn implicit_is_first_order() {
+    let m = model(0.02);
+    let y_ref = reference(&m);
+    let (errs, ord) = orders(&m, Method::Implicit, 2e-4, 4, &y_ref);
+    assert_order("implicit", &errs, &ord, 1.0);
+}
+
+#[test]
+fn implicit_counts_one_factorization_and_one_force_evaluation_per_step() {
+    // plus one evaluation per call, at its start
+    let (mut m, reference) = model(0.02);
+    m.integrator = settings(Method::Implicit, Some(1e-3), 1e-6, 1e-6);
+    let mut sim = Simulation::from_model(m, reference);
+    sim.advance_to(0.05).expect("advance");
+    let w = sim.state().work;
+    assert_eq!(w.steps, 50);
+    assert_eq!(w.factorizations, 50);
+    assert_eq!(w.rhs_evals, 51);
+    let _ = Jacobian::default();
+}
+
+#[test]
+fn implicit_tracks_verlet_on_the_deploy_net_at_thirty_times_its_substep() {
+    // stiff, slack/taut switching: no order here, only an independent
+    // method to agree with and no energy created
+    let run = |method: Method, step_s: Option<f64>| {
+        let mut sc = scene::load("deploy", None).expect("preset");
+        sc.integrator.method = method;
+        sc.integrator.step_s = step_s;
+        let mut sim = Simulation::new(&sc).expect("builds");
+        let e0 = tethernet::diagnostics::energy(sim.model(), sim.state()).mechanical_j();
+        for k in 1..=30 {
+            sim.advance_to(0.01 * k as f64).expect("advance");
+        }
+        let m = sim.model();
+        let lay = m.layout;
+        let bullets: Vec<f64> = m
+            .roles
+            .bullets
+            .iter()
+            .flat_map(|&b| sim.state().y[lay.body_r(b)..lay.body_r(b) + 3].to_vec())
+            .collect();
+        let e = tethernet::diagnostics::energy(m, sim.state()).mechanical_j();
+        (bullets, e0, e, sim.state().work)
+    };
+    let (r_verlet, _, _, w_verlet) = run(Method::Verlet, None);
+    let (r_implicit, e0, e, w_implicit) = run(Method::Implicit, Some(1e-3));
+    let dr = (0..r_verlet.len())
+        .map(|i| (r_verlet[i] - r_implicit[i]).abs())
+        .fold(0.0, f64::max);
+    eprintln!(
+        "deploy 0.3 s: verlet {} substeps, implicit {} steps; bullets differ by {dr:.2e} m",
+        w_verlet.steps, w_implicit.steps
+    );
+    assert!(w_verlet.steps > 30 * w_implicit.steps);
+    assert!(dr < 1e-2, "bullet positions differ by {dr} m");
+    assert!(
+        e <= e0 * (1.0 + 1e-9),
+        "implicit created energy: {e0} J -> {e} J"
+    );
+}
