@@ -10,7 +10,7 @@
 //! - LVLH velocities are as seen in the rotating LVLH frame; body rates are
 //!   inertial, in body axes.
 
-use super::net::{plane_axes, planar};
+use super::net::{planar, plane_axes};
 use super::*;
 use crate::math::{Quat, quat_from_xyzw, v3};
 use crate::orbit::{MU_EARTH, R_EARTH, Reference, elements_to_eci, lvlh_axes, lvlh_omega_lvlh};
@@ -31,7 +31,11 @@ fn positive(path: &str, v: f64, unit: &str) -> R<f64> {
     if v > 0.0 {
         Ok(v)
     } else {
-        Err(SceneError::value(path, v, format!("must be > 0 {unit}").trim_end().to_string()))
+        Err(SceneError::value(
+            path,
+            v,
+            format!("must be > 0 {unit}").trim_end().to_string(),
+        ))
     }
 }
 
@@ -40,7 +44,11 @@ fn non_negative(path: &str, v: f64, unit: &str) -> R<f64> {
     if v >= 0.0 {
         Ok(v)
     } else {
-        Err(SceneError::value(path, v, format!("must be >= 0 {unit}").trim_end().to_string()))
+        Err(SceneError::value(
+            path,
+            v,
+            format!("must be >= 0 {unit}").trim_end().to_string(),
+        ))
     }
 }
 
@@ -57,7 +65,13 @@ fn unit3(path: &str, a: [f64; 3]) -> R<Vec3> {
         .ok_or_else(|| SceneError::value(path, format!("{a:?}"), "must be a non-zero direction"))
 }
 
-fn inertia(path: &str, i: &Inertia) -> R<Mat3> {
+/// Largest net: cells a side (1001 x 1001 knots, about 2 million threads).
+pub const MAX_NET_CELLS: usize = 1000;
+/// Longest tether discretisation [segments].
+pub const MAX_TETHER_SEGMENTS: usize = 100_000;
+
+/// A validated inertia matrix and its inverse (both finite).
+fn inertia(path: &str, i: &Inertia) -> R<(Mat3, Mat3)> {
     let m = match i {
         Inertia::Diagonal(d) => Mat3::from_diagonal(&finite3(path, *d)?),
         Inertia::Full(rows) => {
@@ -72,12 +86,28 @@ fn inertia(path: &str, i: &Inertia) -> R<Mat3> {
     };
     let scale = m.abs().max();
     if (m - m.transpose()).abs().max() > 1e-9 * scale {
-        return Err(SceneError::value(path, format!("{i:?}"), "must be symmetric"));
+        return Err(SceneError::value(
+            path,
+            format!("{i:?}"),
+            "must be symmetric",
+        ));
     }
     if m.cholesky().is_none() {
-        return Err(SceneError::value(path, format!("{i:?}"), "must be positive definite"));
+        return Err(SceneError::value(
+            path,
+            format!("{i:?}"),
+            "must be positive definite",
+        ));
     }
-    Ok(m)
+    // extreme magnitudes (1e-310, 1e300) pass Cholesky but have no finite inverse
+    match m.try_inverse() {
+        Some(inv) if inv.iter().all(|x| x.is_finite()) => Ok((m, inv)),
+        _ => Err(SceneError::value(
+            path,
+            format!("{i:?}"),
+            "has no finite inverse: moments out of the representable range",
+        )),
+    }
 }
 
 /// Axes in which scene vectors are given.
@@ -93,15 +123,18 @@ impl Frames {
     fn to_eci(&self, frame: Frame, r: Vec3, v: Vec3) -> (Vec3, Vec3) {
         match frame {
             Frame::Eci => (r, v),
-            Frame::Lvlh => (self.lvlh_to_eci * r, self.lvlh_to_eci * (v + self.omega_lvlh.cross(&r))),
+            Frame::Lvlh => (
+                self.lvlh_to_eci * r,
+                self.lvlh_to_eci * (v + self.omega_lvlh.cross(&r)),
+            ),
         }
     }
     fn q_eci_to(&self, frame: Frame) -> Quat {
         match frame {
             Frame::Eci => Quat::identity(),
-            Frame::Lvlh => {
-                Quat::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(self.lvlh_to_eci.transpose()))
-            }
+            Frame::Lvlh => Quat::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(
+                self.lvlh_to_eci.transpose(),
+            )),
         }
     }
 }
@@ -117,8 +150,16 @@ struct BodyInit {
 /// A segment end before free nodes and attachments are numbered.
 #[derive(Clone, Copy)]
 enum Pt {
-    Free { mass: f64, r: Vec3, v: Vec3, label: NodeLabel },
-    Attached { body: usize, p_body: Vec3 },
+    Free {
+        mass: f64,
+        r: Vec3,
+        v: Vec3,
+        label: NodeLabel,
+    },
+    Attached {
+        body: usize,
+        p_body: Vec3,
+    },
 }
 
 struct Builder {
@@ -166,7 +207,11 @@ impl Builder {
 }
 
 fn material(path: &str, m: &Material) -> R<()> {
-    positive(&format!("{path}.youngs_modulus_pa"), m.youngs_modulus_pa, "Pa")?;
+    positive(
+        &format!("{path}.youngs_modulus_pa"),
+        m.youngs_modulus_pa,
+        "Pa",
+    )?;
     positive(&format!("{path}.density_kg_m3"), m.density_kg_m3, "kg/m^3")?;
     match (m.damping_ratio, m.damping_n_s_m) {
         (Some(_), Some(_)) => Err(SceneError::new(
@@ -175,17 +220,24 @@ fn material(path: &str, m: &Material) -> R<()> {
         )),
         (Some(x), None) => non_negative(&format!("{path}.damping_ratio"), x, "").map(|_| ()),
         (None, Some(c)) => non_negative(&format!("{path}.damping_n_s_m"), c, "N s/m").map(|_| ()),
-        (None, None) => Err(SceneError::new(path, "missing damping: give damping_ratio or damping_n_s_m")),
+        (None, None) => Err(SceneError::new(
+            path,
+            "missing damping: give damping_ratio or damping_n_s_m",
+        )),
     }
 }
 
 fn body(path: &str, spec: &BodySpec, role: BodyRole, frames: &Frames) -> R<(Body, BodyInit)> {
     let mass = positive(&format!("{path}.mass_kg"), spec.mass_kg, "kg")?;
-    let inertia_body = inertia(&format!("{path}.inertia_kg_m2"), &spec.inertia_kg_m2)?;
+    let (inertia_body, inv_inertia_body) =
+        inertia(&format!("{path}.inertia_kg_m2"), &spec.inertia_kg_m2)?;
     for (k, s) in spec.size_m.iter().enumerate() {
         positive(&format!("{path}.size_m[{k}]"), *s, "m")?;
     }
-    finite3(&format!("{path}.tether_point_body_m"), spec.tether_point_body_m)?;
+    finite3(
+        &format!("{path}.tether_point_body_m"),
+        spec.tether_point_body_m,
+    )?;
     let thrust_axis_body = match spec.thrust_axis_body {
         Some(a) => unit3(&format!("{path}.thrust_axis_body"), a)?,
         None => Vec3::z(),
@@ -205,13 +257,17 @@ fn body(path: &str, spec: &BodySpec, role: BodyRole, frames: &Frames) -> R<(Body
             format!("must be a unit quaternion [x, y, z, w] (norm is {qn})"),
         ));
     }
-    let w = finite3(&format!("{path}.initial.omega_body_deg_s"), ini.omega_body_deg_s)? * std::f64::consts::PI / 180.0;
+    let w = finite3(
+        &format!("{path}.initial.omega_body_deg_s"),
+        ini.omega_body_deg_s,
+    )? * std::f64::consts::PI
+        / 180.0;
     let (r, v) = frames.to_eci(ini.frame, r, v);
     let q = quat_from_xyzw(qa) * frames.q_eci_to(ini.frame);
     let b = Body {
         role,
         mass_kg: mass,
-        inv_inertia_body: inertia_body.try_inverse().expect("positive definite"),
+        inv_inertia_body,
         inertia_body,
         size_m: v3(spec.size_m),
         thrust_axis_body,
@@ -220,20 +276,47 @@ fn body(path: &str, spec: &BodySpec, role: BodyRole, frames: &Frames) -> R<(Body
 }
 
 fn integrator(spec: &IntegratorSpec) -> R<IntegratorSettings> {
+    // lower bounds keep a run finite: below them a step count or an error
+    // norm means nothing in f64
     if let Some(h) = spec.step_s {
-        positive("integrator.step_s", h, "s")?;
+        let h = finite("integrator.step_s", h)?;
+        if !(1e-9..=1e3).contains(&h) {
+            return Err(SceneError::value(
+                "integrator.step_s",
+                h,
+                "must be in [1e-9, 1000] s",
+            ));
+        }
     }
     let s = finite("integrator.safety", spec.safety)?;
-    if !(s > 0.0 && s <= 1.0) {
-        return Err(SceneError::value("integrator.safety", s, "must be in (0, 1]"));
+    if !(1e-3..=1.0).contains(&s) {
+        return Err(SceneError::value(
+            "integrator.safety",
+            s,
+            "must be in [0.001, 1]",
+        ));
     }
     let rtol = finite("integrator.rtol", spec.rtol)?;
-    if !(rtol > 0.0 && rtol < 1.0) {
-        return Err(SceneError::value("integrator.rtol", rtol, "must be in (0, 1)"));
+    if !(1e-14..1.0).contains(&rtol) {
+        return Err(SceneError::value(
+            "integrator.rtol",
+            rtol,
+            "must be in [1e-14, 1)",
+        ));
     }
-    positive("integrator.atol_m", spec.atol_m, "m")?;
+    let atol = finite("integrator.atol_m", spec.atol_m)?;
+    if !(1e-15..=1e6).contains(&atol) {
+        return Err(SceneError::value(
+            "integrator.atol_m",
+            atol,
+            "must be in [1e-15, 1e6] m",
+        ));
+    }
     if spec.fixed_step && spec.step_s.is_none() {
-        return Err(SceneError::new("integrator.fixed_step", "fixed_step = true needs integrator.step_s"));
+        return Err(SceneError::new(
+            "integrator.fixed_step",
+            "fixed_step = true needs integrator.step_s",
+        ));
     }
     Ok(IntegratorSettings::from(spec))
 }
@@ -241,19 +324,29 @@ fn integrator(spec: &IntegratorSpec) -> R<IntegratorSettings> {
 fn orbit(spec: &OrbitSpec) -> R<(Vec3, Vec3)> {
     positive("orbit.recenter_distance_m", spec.recenter_distance_m, "m")?;
     match (&spec.elements, &spec.state_eci) {
-        (Some(_), Some(_)) => Err(SceneError::new("orbit", "give either elements or state_eci, not both")),
+        (Some(_), Some(_)) => Err(SceneError::new(
+            "orbit",
+            "give either elements or state_eci, not both",
+        )),
         (None, None) => Err(SceneError::new("orbit", "missing elements or state_eci")),
         (Some(e), None) => {
             let a = positive("orbit.elements.a_m", e.a_m, "m")?;
             let ecc = finite("orbit.elements.e", e.e)?;
             if !(0.0..1.0).contains(&ecc) {
-                return Err(SceneError::value("orbit.elements.e", ecc, "must be in [0, 1) (closed orbit)"));
+                return Err(SceneError::value(
+                    "orbit.elements.e",
+                    ecc,
+                    "must be in [0, 1) (closed orbit)",
+                ));
             }
             if a * (1.0 - ecc) <= R_EARTH {
                 return Err(SceneError::value(
                     "orbit.elements.a_m",
                     a,
-                    format!("perigee radius {} m is inside the Earth (R_E = {R_EARTH} m)", a * (1.0 - ecc)),
+                    format!(
+                        "perigee radius {} m is inside the Earth (R_E = {R_EARTH} m)",
+                        a * (1.0 - ecc)
+                    ),
                 ));
             }
             let d = std::f64::consts::PI / 180.0;
@@ -278,11 +371,47 @@ fn orbit(spec: &OrbitSpec) -> R<(Vec3, Vec3)> {
                     "must be outside the Earth",
                 ));
             }
-            if r.cross(&v).norm() == 0.0 {
-                return Err(SceneError::value("orbit.state_eci.v_m_s", format!("{:?}", s.v_m_s), "must not be parallel to r_m"));
+            let h = r.cross(&v).norm();
+            if h == 0.0 {
+                return Err(SceneError::value(
+                    "orbit.state_eci.v_m_s",
+                    format!("{:?}", s.v_m_s),
+                    "must not be parallel to r_m",
+                ));
+            }
+            // vis-viva: the reference orbit is propagated as an ellipse
+            let energy = 0.5 * v.norm_squared() - MU_EARTH / r.norm();
+            if !(energy < 0.0) {
+                return Err(SceneError::value(
+                    "orbit.state_eci.v_m_s",
+                    format!("{:?}", s.v_m_s),
+                    format!(
+                        "gives an open orbit (speed >= escape speed {} m/s)",
+                        (2.0 * MU_EARTH / r.norm()).sqrt()
+                    ),
+                ));
+            }
+            let a = -MU_EARTH / (2.0 * energy);
+            let ecc = (1.0 - h * h / (MU_EARTH * a)).max(0.0).sqrt();
+            let perigee = a * (1.0 - ecc);
+            if !(perigee > R_EARTH) {
+                return Err(SceneError::value(
+                    "orbit.state_eci",
+                    format!("r_m = {:?}, v_m_s = {:?}", s.r_m, s.v_m_s),
+                    format!("perigee radius {perigee} m is inside the Earth (R_E = {R_EARTH} m)"),
+                ));
             }
             Ok((r, v))
         }
+    }
+}
+
+/// An effect as written in a scene, quoted.
+fn effect_name(e: Effect) -> &'static str {
+    match e {
+        Effect::Gravity => "\"gravity\"",
+        Effect::J2 => "\"j2\"",
+        Effect::GravityGradient => "\"gravity_gradient\"",
     }
 }
 
@@ -294,7 +423,14 @@ impl Model {
         // reference orbit, effects, frames
         let orbit_state = scene.orbit.as_ref().map(orbit).transpose()?;
         let mut effects = Effects::default();
-        for e in &scene.effects {
+        for (k, e) in scene.effects.iter().enumerate() {
+            if scene.effects[..k].contains(e) {
+                return Err(SceneError::value(
+                    format!("effects[{k}]"),
+                    effect_name(*e),
+                    "listed twice",
+                ));
+            }
             match e {
                 Effect::Gravity => effects.gravity = true,
                 Effect::J2 => effects.j2 = true,
@@ -302,24 +438,47 @@ impl Model {
             }
         }
         if effects.gravity && orbit_state.is_none() {
-            return Err(SceneError::value("effects", "gravity", "needs an [orbit] table (free-space scenes have no gravity)"));
-        }
-        if (effects.j2 || effects.gravity_gradient) && !effects.gravity {
             return Err(SceneError::value(
                 "effects",
-                if effects.j2 { "j2" } else { "gravity_gradient" },
+                effect_name(Effect::Gravity),
+                "needs an [orbit] table (free-space scenes have no gravity)",
+            ));
+        }
+        if (effects.j2 || effects.gravity_gradient) && !effects.gravity {
+            let e = if effects.j2 {
+                Effect::J2
+            } else {
+                Effect::GravityGradient
+            };
+            return Err(SceneError::value(
+                "effects",
+                effect_name(e),
                 "needs \"gravity\" in effects too",
             ));
         }
         let frames = match orbit_state {
-            Some((r, v)) => Frames { lvlh_to_eci: lvlh_axes(&r, &v).transpose(), omega_lvlh: lvlh_omega_lvlh(&r, &v) },
-            None => Frames { lvlh_to_eci: Mat3::identity(), omega_lvlh: Vec3::zeros() },
+            Some((r, v)) => Frames {
+                lvlh_to_eci: lvlh_axes(&r, &v).transpose(),
+                omega_lvlh: lvlh_omega_lvlh(&r, &v),
+            },
+            None => Frames {
+                lvlh_to_eci: Mat3::identity(),
+                omega_lvlh: Vec3::zeros(),
+            },
         };
 
-        let mut bld = Builder { pts: vec![], segs: vec![], bodies: vec![], inits: vec![] };
+        let mut bld = Builder {
+            pts: vec![],
+            segs: vec![],
+            bodies: vec![],
+            inits: vec![],
+        };
         let mut roles = Roles::default();
         let mut body_tether_point = vec![];
-        for (path, spec, role) in [("chaser", &scene.chaser, BodyRole::Chaser), ("target", &scene.target, BodyRole::Target)] {
+        for (path, spec, role) in [
+            ("chaser", &scene.chaser, BodyRole::Chaser),
+            ("target", &scene.target, BodyRole::Target),
+        ] {
             if let Some(spec) = spec {
                 let (b, init) = body(path, spec, role, &frames)?;
                 match role {
@@ -334,7 +493,10 @@ impl Model {
         if let Some(t) = &scene.target
             && t.thrust_axis_body.is_some()
         {
-            return Err(SceneError::new("target.thrust_axis_body", "only the chaser has a thrust axis"));
+            return Err(SceneError::new(
+                "target.thrust_axis_body",
+                "only the chaser has a thrust axis",
+            ));
         }
 
         // net
@@ -344,28 +506,45 @@ impl Model {
             let size = positive("net.size_m", net.size_m, "m")?;
             let mesh = positive("net.mesh_m", net.mesh_m, "m")?;
             let cells = size / mesh;
-            let n_cells = cells.round();
-            if (cells - n_cells).abs() > 1e-9 * cells || n_cells < 2.0 || n_cells as usize % 2 != 0 {
+            if !(cells <= MAX_NET_CELLS as f64 + 0.5) {
                 return Err(SceneError::value(
                     "net.mesh_m",
                     mesh,
-                    format!("net.size_m / net.mesh_m = {cells} must be an even integer >= 2 (the medians need a centre line)"),
+                    format!(
+                        "net.size_m / net.mesh_m = {cells} cells a side; at most {MAX_NET_CELLS}"
+                    ),
                 ));
             }
-            if n_cells > 2000.0 {
-                return Err(SceneError::value("net.mesh_m", mesh, format!("gives {n_cells} cells a side; at most 2000")));
+            let n_cells = cells.round();
+            if (cells - n_cells).abs() > 1e-9 * cells || n_cells < 2.0 || n_cells as usize % 2 != 0
+            {
+                return Err(SceneError::value(
+                    "net.mesh_m",
+                    mesh,
+                    format!(
+                        "net.size_m / net.mesh_m = {cells} must be an even integer >= 2 (the medians need a centre line)"
+                    ),
+                ));
             }
             let mat = net.material();
             material("net", &mat)?;
             let th = &net.threads;
-            let d_per = positive("net.threads.perimeter_diameter_m", th.perimeter_diameter_m, "m")?;
+            let d_per = positive(
+                "net.threads.perimeter_diameter_m",
+                th.perimeter_diameter_m,
+                "m",
+            )?;
             let d_med = positive("net.threads.median_diameter_m", th.median_diameter_m, "m")?;
             let d_oth = positive("net.threads.other_diameter_m", th.other_diameter_m, "m")?;
             let ini = &net.initial;
             let axis = unit3("net.initial.shoot_axis", ini.shoot_axis)?;
             let fold = finite("net.initial.fold_scale", ini.fold_scale)?;
             if !(fold > 0.0 && fold <= 1.0) {
-                return Err(SceneError::value("net.initial.fold_scale", fold, "must be in (0, 1]"));
+                return Err(SceneError::value(
+                    "net.initial.fold_scale",
+                    fold,
+                    "must be in (0, 1]",
+                ));
             }
             let centre = finite3("net.initial.center_m", ini.center_m)?;
             let vel = finite3("net.initial.velocity_m_s", ini.velocity_m_s)?;
@@ -378,7 +557,12 @@ impl Model {
                 let r_frame = centre + fold * (p.x * e1 + p.y * e2 + p.z * axis);
                 let (r, v) = frames.to_eci(ini.frame, r_frame, vel);
                 let label = NodeLabel::Net((k / geo.side) as u32, (k % geo.side) as u32);
-                bld.pts.push(Pt::Free { mass: 0.0, r, v, label });
+                bld.pts.push(Pt::Free {
+                    mass: 0.0,
+                    r,
+                    v,
+                    label,
+                });
             }
             for &(a, b, kind) in &geo.threads {
                 let d = match kind {
@@ -400,7 +584,9 @@ impl Model {
                     return Err(SceneError::value(
                         "net.mass_kg",
                         total,
-                        format!("must be >= the thread mass {threads_kg:.6} kg computed from density and diameters"),
+                        format!(
+                            "must be >= the thread mass {threads_kg:.6} kg computed from density and diameters"
+                        ),
                     ));
                 }
                 let knot = (total - threads_kg) / geo.knots.len() as f64;
@@ -414,27 +600,50 @@ impl Model {
             for (k, bs) in scene.bullet.iter().enumerate() {
                 let path = format!("bullet[{k}]");
                 let mass = positive(&format!("{path}.mass_kg"), bs.mass_kg, "kg")?;
-                let ib = inertia(&format!("{path}.inertia_kg_m2"), &bs.inertia_kg_m2)?;
+                let (ib, inv_ib) = inertia(&format!("{path}.inertia_kg_m2"), &bs.inertia_kg_m2)?;
                 if bs.node >= n_knots {
                     return Err(SceneError::value(
                         format!("{path}.node"),
                         bs.node,
-                        format!("net knot index out of range: the net has {n_knots} knots (0..={})", n_knots - 1),
+                        format!(
+                            "net knot index out of range: the net has {n_knots} knots (0..={})",
+                            n_knots - 1
+                        ),
                     ));
                 }
                 if let Some(j) = scene.bullet[..k].iter().position(|o| o.node == bs.node) {
-                    return Err(SceneError::value(format!("{path}.node"), bs.node, format!("knot already held by bullet[{j}]")));
+                    return Err(SceneError::value(
+                        format!("{path}.node"),
+                        bs.node,
+                        format!("knot already held by bullet[{j}]"),
+                    ));
                 }
                 let speed = non_negative(&format!("{path}.speed_m_s"), bs.speed_m_s, "m/s")?;
                 let div = finite(&format!("{path}.divergence_deg"), bs.divergence_deg)?;
                 if !(0.0..90.0).contains(&div) {
-                    return Err(SceneError::value(format!("{path}.divergence_deg"), div, "must be in [0, 90) deg"));
+                    return Err(SceneError::value(
+                        format!("{path}.divergence_deg"),
+                        div,
+                        "must be in [0, 90) deg",
+                    ));
                 }
                 let p = net_first + bs.node;
-                let Pt::Free { mass: knot_mass, .. } = bld.pts[p] else { unreachable!("knots are free") };
+                let Pt::Free {
+                    mass: knot_mass, ..
+                } = bld.pts[p]
+                else {
+                    return Err(SceneError::value(
+                        format!("{path}.node"),
+                        bs.node,
+                        "knot already attached",
+                    ));
+                };
                 let local = geo.knots[bs.node];
-                let out = (local.x * e1 + local.y * e2).try_normalize(1e-12).unwrap_or(Vec3::zeros());
-                let dv_frame = speed * (div.to_radians().cos() * axis + div.to_radians().sin() * out);
+                let out = (local.x * e1 + local.y * e2)
+                    .try_normalize(1e-12)
+                    .unwrap_or(Vec3::zeros());
+                let dv_frame =
+                    speed * (div.to_radians().cos() * axis + div.to_radians().sin() * out);
                 let r_frame = centre + fold * (local.x * e1 + local.y * e2);
                 let (r, v) = frames.to_eci(ini.frame, r_frame, vel + dv_frame);
                 let bi = bld.bodies.len();
@@ -442,16 +651,27 @@ impl Model {
                 bld.bodies.push(Body {
                     role: BodyRole::Bullet(k as u32),
                     mass_kg: mass + knot_mass,
-                    inv_inertia_body: ib.try_inverse().expect("positive definite"),
+                    inv_inertia_body: inv_ib,
                     inertia_body: ib,
                     size_m: Vec3::zeros(),
                     thrust_axis_body: Vec3::z(),
                 });
-                bld.inits.push(BodyInit { r, v, q: frames.q_eci_to(ini.frame), w: Vec3::zeros() });
-                bld.pts[p] = Pt::Attached { body: bi, p_body: Vec3::zeros() };
+                bld.inits.push(BodyInit {
+                    r,
+                    v,
+                    q: frames.q_eci_to(ini.frame),
+                    w: Vec3::zeros(),
+                });
+                bld.pts[p] = Pt::Attached {
+                    body: bi,
+                    p_body: Vec3::zeros(),
+                };
             }
         } else if !scene.bullet.is_empty() {
-            return Err(SceneError::new("bullet", "bullets hold net knots, but the scene has no [net]"));
+            return Err(SceneError::new(
+                "bullet",
+                "bullets hold net knots, but the scene has no [net]",
+            ));
         }
         let net_segments = 0..bld.segs.len();
 
@@ -460,22 +680,40 @@ impl Model {
         if let Some(t) = &scene.tether {
             let len = positive("tether.length_m", t.length_m, "m")?;
             let d = positive("tether.diameter_m", t.diameter_m, "m")?;
-            if t.segments == 0 || t.segments > 100_000 {
-                return Err(SceneError::value("tether.segments", t.segments, "must be in 1..=100000"));
+            if t.segments == 0 || t.segments > MAX_TETHER_SEGMENTS {
+                return Err(SceneError::value(
+                    "tether.segments",
+                    t.segments,
+                    format!("must be in 1..={MAX_TETHER_SEGMENTS}"),
+                ));
             }
             let mat = t.material();
             material("tether", &mat)?;
             if t.from == t.to {
-                return Err(SceneError::value("tether.to", format!("\"{:?}\"", t.to).to_lowercase(), "must differ from tether.from"));
+                return Err(SceneError::value(
+                    "tether.to",
+                    format!("\"{:?}\"", t.to).to_lowercase(),
+                    "must differ from tether.from",
+                ));
             }
             let end = |which: &str, e: TetherEnd, b: &mut Builder| -> R<usize> {
                 let want = |role: Option<usize>, name: &str| {
-                    role.ok_or_else(|| SceneError::value(format!("tether.{which}"), format!("\"{name}\""), format!("the scene has no [{name}]")))
+                    role.ok_or_else(|| {
+                        SceneError::value(
+                            format!("tether.{which}"),
+                            format!("\"{name}\""),
+                            format!("the scene has no [{name}]"),
+                        )
+                    })
                 };
                 match e {
                     TetherEnd::Net => {
                         if net_side == 0 {
-                            return Err(SceneError::value(format!("tether.{which}"), "\"net\"", "the scene has no [net]"));
+                            return Err(SceneError::value(
+                                format!("tether.{which}"),
+                                "\"net\"",
+                                "the scene has no [net]",
+                            ));
                         }
                         Ok(net_first + (net_side / 2) * net_side + net_side / 2)
                     }
@@ -486,7 +724,11 @@ impl Model {
                             ("target", want(roles.target, "target")?)
                         };
                         let _ = name;
-                        let p_body = body_tether_point.iter().find(|(i, _)| *i == bi).map(|(_, p)| *p).unwrap_or_default();
+                        let p_body = body_tether_point
+                            .iter()
+                            .find(|(i, _)| *i == bi)
+                            .map(|(_, p)| *p)
+                            .unwrap_or_default();
                         b.pts.push(Pt::Attached { body: bi, p_body });
                         Ok(b.pts.len() - 1)
                     }
@@ -501,7 +743,9 @@ impl Model {
                 return Err(SceneError::value(
                     "tether.length_m",
                     len,
-                    format!("the tether ends start {span} m apart: the tether must not start stretched"),
+                    format!(
+                        "the tether ends start {span} m apart: the tether must not start stretched"
+                    ),
                 ));
             }
             let n = t.segments;
@@ -533,11 +777,17 @@ impl Model {
         let mut node_state = vec![];
         for (p, pt) in bld.pts.iter().enumerate() {
             if let Pt::Free { mass, r, v, label } = *pt {
-                if mass <= 0.0 {
+                if !(mass > 0.0 && mass.is_finite()) {
+                    let (part, what) = match label {
+                        NodeLabel::Tether(k) => ("tether", format!("bead {k}")),
+                        NodeLabel::Net(r, c) => ("net", format!("knot ({r}, {c})")),
+                    };
                     return Err(SceneError::value(
-                        "net",
-                        format!("{label:?}"),
-                        "a free node has zero mass: give the threads a density or the net a mass_kg",
+                        part,
+                        what,
+                        format!(
+                            "lumped mass {mass} kg must be finite and > 0: density and diameter out of range"
+                        ),
                     ));
                 }
                 index[p] = nodes.mass_kg.len() as u32;
@@ -552,7 +802,42 @@ impl Model {
         for (p, pt) in bld.pts.iter().enumerate() {
             if let Pt::Attached { body, p_body } = *pt {
                 index[p] = (n_nodes + attachments.len()) as u32;
-                attachments.push(Attachment { body, p_body_m: p_body });
+                attachments.push(Attachment {
+                    body,
+                    p_body_m: p_body,
+                });
+            }
+        }
+        // derived values overflow or underflow for extreme inputs that each passed alone
+        for (s, &(_, _, l0, k, c, kind)) in bld.segs.iter().enumerate() {
+            if !(l0 > 0.0 && l0.is_finite() && k > 0.0 && k.is_finite() && c.is_finite()) {
+                let (part, first) = if kind == SegmentKind::Tether {
+                    ("tether", tether_segments.start)
+                } else {
+                    ("net", 0)
+                };
+                return Err(SceneError::new(
+                    part,
+                    format!(
+                        "segment {} gets l0 = {l0} m, k = {k} N/m, c = {c} N s/m: must be finite and > 0 \
+                         (length, diameter, modulus or density out of range)",
+                        s - first
+                    ),
+                ));
+            }
+        }
+        for b in &bld.bodies {
+            if !(b.mass_kg.is_finite()) {
+                let path = match b.role {
+                    BodyRole::Chaser => "chaser.mass_kg".to_string(),
+                    BodyRole::Target => "target.mass_kg".to_string(),
+                    BodyRole::Bullet(k) => format!("bullet[{k}].mass_kg"),
+                };
+                return Err(SceneError::value(
+                    path,
+                    b.mass_kg,
+                    "must be finite after lumping thread mass",
+                ));
             }
         }
         let mut segments = Segments::default();
@@ -567,10 +852,15 @@ impl Model {
         roles.net = net_segments;
         roles.tether = tether_segments;
         roles.net_side = net_side;
-        roles.net_points = (0..net_side * net_side).map(|k| index[net_first + k]).collect();
+        roles.net_points = (0..net_side * net_side)
+            .map(|k| index[net_first + k])
+            .collect();
 
         if bld.bodies.is_empty() && n_nodes == 0 {
-            return Err(SceneError::new("scene", "nothing to simulate: no body, tether or net"));
+            return Err(SceneError::new(
+                "scene",
+                "nothing to simulate: no body, tether or net",
+            ));
         }
 
         let mut stages = vec![];
@@ -601,6 +891,14 @@ impl Model {
             y0[layout.body_w(b)..layout.body_w(b) + 3].copy_from_slice(init.w.as_slice());
         }
 
+        if let Some(i) = y0.iter().position(|x| !x.is_finite()) {
+            return Err(SceneError::value(
+                "scene",
+                format!("initial state entry {i} = {}", y0[i]),
+                "positions or velocities too large to represent",
+            ));
+        }
+
         let orbit_model = match (orbit_state, &scene.orbit) {
             (Some((r, v)), Some(spec)) => Some(OrbitModel {
                 r0_eci_m: r,
@@ -617,7 +915,12 @@ impl Model {
                 v_eci_m_s: o.v0_eci_m_s,
                 mu_m3_s2: if effects.gravity { o.mu_m3_s2 } else { 0.0 },
             },
-            None => Reference { t_anchor_s: 0.0, r_eci_m: Vec3::zeros(), v_eci_m_s: Vec3::zeros(), mu_m3_s2: 0.0 },
+            None => Reference {
+                t_anchor_s: 0.0,
+                r_eci_m: Vec3::zeros(),
+                v_eci_m_s: Vec3::zeros(),
+                mu_m3_s2: 0.0,
+            },
         };
         let model = Model {
             name: scene.name.clone(),

@@ -23,7 +23,11 @@ pub fn planar(side: usize, mesh_m: f64) -> NetGeometry {
     let mut knots = Vec::with_capacity(side * side);
     for r in 0..side {
         for c in 0..side {
-            knots.push(Vec3::new((c as f64 - half) * mesh_m, (r as f64 - half) * mesh_m, 0.0));
+            knots.push(Vec3::new(
+                (c as f64 - half) * mesh_m,
+                (r as f64 - half) * mesh_m,
+                0.0,
+            ));
         }
     }
     let class = |line: usize| {
@@ -46,7 +50,11 @@ pub fn planar(side: usize, mesh_m: f64) -> NetGeometry {
             threads.push((r * side + c, (r + 1) * side + c, class(c)));
         }
     }
-    NetGeometry { side, knots, threads }
+    NetGeometry {
+        side,
+        knots,
+        threads,
+    }
 }
 
 /// Orthonormal in-plane axes (e1, e2) for a shooting axis `a` (unit), right-handed with `a`.

@@ -30,19 +30,52 @@ pub fn preset_names() -> Vec<&'static str> {
 }
 
 /// Parse scene TOML; `origin` names the source in error messages.
+///
+/// Errors name the key path (`bullet[2].node`), what serde or the TOML
+/// parser found wrong, and the line and column in `text`.
 pub fn parse(text: &str, origin: &str) -> Result<Scene, SceneError> {
-    let de = toml::Deserializer::parse(text)
-        .map_err(|e| SceneError::new(origin, format!("invalid TOML: {}", one_line(&e.to_string()))))?;
+    let de = toml::Deserializer::parse(text).map_err(|e| {
+        SceneError::new(
+            origin,
+            format!(
+                "invalid TOML: {}{}",
+                one_line(e.message()),
+                at_line(text, e.span())
+            ),
+        )
+    })?;
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
-        let inner = one_line(&e.inner().to_string());
+        let inner = e.inner();
         let path = if path == "." || path.is_empty() {
             origin.to_string()
         } else {
             path
         };
-        SceneError::new(path, inner)
+        SceneError::new(
+            path,
+            format!(
+                "{}{}",
+                one_line(inner.message()),
+                at_line(text, inner.span())
+            ),
+        )
     })
+}
+
+/// ` (line L, column C)` of a byte span's start in `text`, 1-based; empty without a span.
+fn at_line(text: &str, span: Option<std::ops::Range<usize>>) -> String {
+    let Some(span) = span else {
+        return String::new();
+    };
+    let mut start = span.start.min(text.len());
+    while !text.is_char_boundary(start) {
+        start -= 1;
+    }
+    let before = &text[..start];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    format!(" (line {line}, column {column})")
 }
 
 /// Load a scene from a preset name or a file path. A relative path is looked
@@ -64,7 +97,11 @@ pub fn load(source: &str, resource_dir: Option<&Path>) -> Result<Scene, SceneErr
     }
     let path = resolve(source, resource_dir);
     let text = std::fs::read_to_string(&path).map_err(|e| {
-        SceneError::value("scene", path.display(), format!("cannot read the scene file: {e}"))
+        SceneError::value(
+            "scene",
+            path.display(),
+            format!("cannot read the scene file: {e}"),
+        )
     })?;
     parse(&text, &path.display().to_string())
 }

@@ -110,11 +110,30 @@ pub enum Frame {
 }
 
 /// Inertia: principal moments `[Ixx, Iyy, Izz]` or a full symmetric matrix.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(untagged)]
+#[derive(Debug, Clone)]
 pub enum Inertia {
     Diagonal([f64; 3]),
     Full([[f64; 3]; 3]),
+}
+
+impl<'de> Deserialize<'de> for Inertia {
+    /// Either shape; anything else gets one message naming both (serde's
+    /// untagged default only says "did not match any variant").
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Raw {
+            Diagonal([f64; 3]),
+            Full([[f64; 3]; 3]),
+        }
+        match Raw::deserialize(d) {
+            Ok(Raw::Diagonal(v)) => Ok(Inertia::Diagonal(v)),
+            Ok(Raw::Full(m)) => Ok(Inertia::Full(m)),
+            Err(_) => Err(serde::de::Error::custom(
+                "expected principal moments [Ixx, Iyy, Izz] or a 3 x 3 matrix [[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]] of numbers, kg m^2",
+            )),
+        }
+    }
 }
 
 /// Initial state of a rigid body relative to the reference orbit.
@@ -349,7 +368,12 @@ pub enum Method {
 }
 
 impl Method {
-    pub const ALL: [Method; 4] = [Method::Verlet, Method::Rk4, Method::Dopri5, Method::Implicit];
+    pub const ALL: [Method; 4] = [
+        Method::Verlet,
+        Method::Rk4,
+        Method::Dopri5,
+        Method::Implicit,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
