@@ -5,6 +5,7 @@
 
 use tethernet::model::Model;
 use tethernet::scene::{self, Overrides, SceneError};
+use tethernet::sim::Simulation;
 
 /// A small scene that uses every table: orbit, effects, both bodies, a
 /// tether from the chaser to the net centre, a 3 x 3 knot net, 4 bullets.
@@ -297,6 +298,18 @@ fn unknown_effect_lists_the_choices() {
 }
 
 #[test]
+fn empty_array_for_a_vector_is_a_length_error() {
+    let msg = err(&set("size_m = [1.0, 1.0, 1.0]", "size_m = []"));
+    assert_has(
+        &msg,
+        &[
+            "chaser.size_m",
+            "invalid length 0, expected an array of length 3",
+        ],
+    );
+}
+
+#[test]
 fn inertia_of_wrong_shape_says_both_accepted_shapes() {
     let msg = err(&set(
         "inertia_kg_m2 = [10.0, 12.0, 14.0]",
@@ -419,6 +432,21 @@ fn net_mass_below_thread_mass_is_refused() {
 }
 
 #[test]
+fn node_whose_lumped_mass_underflows_to_zero_is_refused() {
+    // a subnormal density makes every thread weigh 0 kg; without mass_kg the knots have none
+    let text = set_in(
+        &set("density_kg_m3 = 1300.0", "density_kg_m3 = 1e-320"),
+        "mass_kg = 0.02\n",
+        "",
+    );
+    let msg = err(&text);
+    assert_has(
+        &msg,
+        &["net = knot (0, 1): lumped mass 0 kg must be finite and > 0"],
+    );
+}
+
+#[test]
 fn net_material_is_validated() {
     assert_eq!(
         err(&set("youngs_modulus_pa = 24e9", "youngs_modulus_pa = 0.0")),
@@ -529,7 +557,7 @@ fn bullet_inertia_is_validated() {
     assert_has(
         &msg,
         &[
-            "bullet[2].inertia_kg_m2 = Diagonal([2.2e-5, 0.0, 1.2e-5])",
+            "bullet[2].inertia_kg_m2 = [2.2e-5, 0.0, 1.2e-5]",
             "must be positive definite",
         ],
     );
@@ -566,7 +594,7 @@ fn non_positive_definite_inertia_is_refused() {
     ));
     assert_eq!(
         msg,
-        "chaser.inertia_kg_m2 = Diagonal([10.0, -12.0, 14.0]): must be positive definite"
+        "chaser.inertia_kg_m2 = [10.0, -12.0, 14.0]: must be positive definite"
     );
 }
 
@@ -579,7 +607,7 @@ fn asymmetric_inertia_is_refused() {
     assert_has(
         &msg,
         &[
-            "target.inertia_kg_m2 = Full([[3.0, 0.1, 0.0], [0.2, 3.0, 0.0]",
+            "target.inertia_kg_m2 = [[3.0, 0.1, 0.0], [0.2, 3.0, 0.0], [0.0, 0.0, 3.0]]: must be symmetric",
             "must be symmetric",
         ],
     );
@@ -1196,7 +1224,7 @@ fn random_preset_mutations_never_panic() {
         .chain([BASE])
         .collect();
     let (mut built, mut refused) = (0, 0);
-    for round in 0..400 {
+    for round in 0..600 {
         let src = sources[round % sources.len()];
         let mut text = src.to_string();
         for _ in 0..1 + rng.below(2) {
@@ -1217,8 +1245,12 @@ fn random_preset_mutations_never_panic() {
                 text = format!("{}{}{}", &text[..a], r, &text[b..]);
             }
         }
-        // a panic here fails the test with the mutated text in the message
-        let result = std::panic::catch_unwind(|| build(&text).map(|_| ()));
+        // the whole build a host sees (model, state, workspace, integrator);
+        // a panic fails the test with the mutated text in the message
+        let result = std::panic::catch_unwind(|| {
+            let scene = scene::parse(&text, "mutated")?;
+            Simulation::new(&scene).map(|_| ())
+        });
         match result {
             Ok(Ok(())) => built += 1,
             Ok(Err(e)) => {

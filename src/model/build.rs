@@ -72,6 +72,11 @@ pub const MAX_TETHER_SEGMENTS: usize = 100_000;
 
 /// A validated inertia matrix and its inverse (both finite).
 fn inertia(path: &str, i: &Inertia) -> R<(Mat3, Mat3)> {
+    // as written in the scene: `[a, b, c]` or `[[..], [..], [..]]`
+    let written = match i {
+        Inertia::Diagonal(d) => format!("{d:?}"),
+        Inertia::Full(m) => format!("{m:?}"),
+    };
     let m = match i {
         Inertia::Diagonal(d) => Mat3::from_diagonal(&finite3(path, *d)?),
         Inertia::Full(rows) => {
@@ -88,14 +93,14 @@ fn inertia(path: &str, i: &Inertia) -> R<(Mat3, Mat3)> {
     if (m - m.transpose()).abs().max() > 1e-9 * scale {
         return Err(SceneError::value(
             path,
-            format!("{i:?}"),
+            written.clone(),
             "must be symmetric",
         ));
     }
     if m.cholesky().is_none() {
         return Err(SceneError::value(
             path,
-            format!("{i:?}"),
+            written.clone(),
             "must be positive definite",
         ));
     }
@@ -104,7 +109,7 @@ fn inertia(path: &str, i: &Inertia) -> R<(Mat3, Mat3)> {
         Some(inv) if inv.iter().all(|x| x.is_finite()) => Ok((m, inv)),
         _ => Err(SceneError::value(
             path,
-            format!("{i:?}"),
+            written.clone(),
             "has no finite inverse: moments out of the representable range",
         )),
     }
@@ -381,7 +386,7 @@ fn orbit(spec: &OrbitSpec) -> R<(Vec3, Vec3)> {
             }
             // vis-viva: the reference orbit is propagated as an ellipse
             let energy = 0.5 * v.norm_squared() - MU_EARTH / r.norm();
-            if !(energy < 0.0) {
+            if energy.is_nan() || energy >= 0.0 {
                 return Err(SceneError::value(
                     "orbit.state_eci.v_m_s",
                     format!("{:?}", s.v_m_s),
@@ -394,7 +399,7 @@ fn orbit(spec: &OrbitSpec) -> R<(Vec3, Vec3)> {
             let a = -MU_EARTH / (2.0 * energy);
             let ecc = (1.0 - h * h / (MU_EARTH * a)).max(0.0).sqrt();
             let perigee = a * (1.0 - ecc);
-            if !(perigee > R_EARTH) {
+            if perigee.is_nan() || perigee <= R_EARTH {
                 return Err(SceneError::value(
                     "orbit.state_eci",
                     format!("r_m = {:?}, v_m_s = {:?}", s.r_m, s.v_m_s),
@@ -506,7 +511,7 @@ impl Model {
             let size = positive("net.size_m", net.size_m, "m")?;
             let mesh = positive("net.mesh_m", net.mesh_m, "m")?;
             let cells = size / mesh;
-            if !(cells <= MAX_NET_CELLS as f64 + 0.5) {
+            if cells.is_nan() || cells > MAX_NET_CELLS as f64 + 0.5 {
                 return Err(SceneError::value(
                     "net.mesh_m",
                     mesh,
@@ -516,7 +521,9 @@ impl Model {
                 ));
             }
             let n_cells = cells.round();
-            if (cells - n_cells).abs() > 1e-9 * cells || n_cells < 2.0 || n_cells as usize % 2 != 0
+            if (cells - n_cells).abs() > 1e-9 * cells
+                || n_cells < 2.0
+                || !(n_cells as usize).is_multiple_of(2)
             {
                 return Err(SceneError::value(
                     "net.mesh_m",

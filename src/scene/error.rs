@@ -25,7 +25,11 @@ impl SceneError {
     }
 
     /// An error about a value: `path = value: expected`.
-    pub fn value(path: impl Into<String>, value: impl fmt::Display, expected: impl Into<String>) -> Self {
+    pub fn value(
+        path: impl Into<String>,
+        value: impl fmt::Display,
+        expected: impl Into<String>,
+    ) -> Self {
         Self {
             path: path.into(),
             value: Some(value.to_string()),
