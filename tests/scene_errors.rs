@@ -178,13 +178,21 @@ fn base_scene_builds_with_the_expected_counts() {
 #[test]
 fn invalid_toml_syntax_names_the_origin_and_line() {
     let text = set("mass_kg = 100.0", "mass_kg = = 100.0");
-    let msg = err(&text);
-    assert_has(
-        &msg,
-        &[
-            "inline: invalid TOML:",
-            &format!("(line {},", line_of(&text, "mass_kg = =")),
-        ],
+    let line = line_of(&text, "mass_kg = =");
+    assert_eq!(
+        err(&text),
+        format!("inline: invalid TOML: extra `=`, expected nothing (line {line}, column 11)")
+    );
+}
+
+#[test]
+fn duplicate_table_names_the_key_and_line() {
+    let text = set("[net.threads]", "[net.threads]\n[net.threads]");
+    // the second header, just above the first key of the table
+    let at = line_of(&text, "perimeter_diameter_m") - 1;
+    assert_eq!(
+        err(&text),
+        format!("inline: invalid TOML: duplicate key at `threads` (line {at}, column 6)")
     );
 }
 
@@ -226,8 +234,9 @@ fn unknown_key_in_an_array_of_tables_names_the_entry() {
 
 #[test]
 fn missing_key_names_its_table() {
-    let msg = err(&set("mesh_m = 0.2\n", ""));
-    assert_has(&msg, &["net", "missing field `mesh_m`"]);
+    let text = set("mesh_m = 0.2\n", "");
+    let at = format!("(line {}, column 1)", line_of(&text, "[net]"));
+    assert_eq!(err(&text), format!("net: missing field `mesh_m` {at}"));
 }
 
 #[test]

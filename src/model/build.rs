@@ -9,6 +9,13 @@
 //!   depend on the discretisation either);
 //! - LVLH velocities are as seen in the rotating LVLH frame; body rates are
 //!   inertial, in body axes.
+//!
+//! Validation: every error is a [`SceneError`] `path = value: expectation`.
+//! Every float is checked finite (TOML has `nan` and `inf`); counts are
+//! capped (net 1000 cells a side, tether 100000 segments) so a hostile file
+//! cannot exhaust memory; values derived from extreme inputs (k, c, lumped
+//! masses, inertia inverses, the initial state) are checked finite too.
+//! Building never panics.
 
 use super::net::{planar, plane_axes};
 use super::*;
@@ -66,9 +73,9 @@ fn unit3(path: &str, a: [f64; 3]) -> R<Vec3> {
 }
 
 /// Largest net: cells a side (1001 x 1001 knots, about 2 million threads).
-pub const MAX_NET_CELLS: usize = 1000;
+const MAX_NET_CELLS: usize = 1000;
 /// Longest tether discretisation [segments].
-pub const MAX_TETHER_SEGMENTS: usize = 100_000;
+const MAX_TETHER_SEGMENTS: usize = 100_000;
 
 /// A validated inertia matrix and its inverse (both finite).
 fn inertia(path: &str, i: &Inertia) -> R<(Mat3, Mat3)> {

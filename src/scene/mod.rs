@@ -38,8 +38,14 @@ pub fn parse(text: &str, origin: &str) -> Result<Scene, SceneError> {
         SceneError::new(
             origin,
             format!(
-                "invalid TOML: {}{}",
+                "invalid TOML: {}{}{}",
                 one_line(e.message()),
+                // a message that quotes nothing gets the offending text
+                if e.message().contains('`') {
+                    String::new()
+                } else {
+                    near(text, e.span())
+                },
                 at_line(text, e.span())
             ),
         )
@@ -61,6 +67,14 @@ pub fn parse(text: &str, origin: &str) -> Result<Scene, SceneError> {
             ),
         )
     })
+}
+
+/// ` at `key`` when the span is a short piece of one line (a duplicate key).
+fn near(text: &str, span: Option<std::ops::Range<usize>>) -> String {
+    span.and_then(|s| text.get(s))
+        .filter(|s| !s.trim().is_empty() && s.len() <= 60 && !s.contains('\n'))
+        .map(|s| format!(" at `{}`", s.trim()))
+        .unwrap_or_default()
 }
 
 /// ` (line L, column C)` of a byte span's start in `text`, 1-based; empty without a span.

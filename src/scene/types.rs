@@ -236,7 +236,7 @@ material_of!(NetSpec);
 pub struct TetherSpec {
     /// Unstretched length [m], > 0.
     pub length_m: f64,
-    /// Number of segments, >= 1.
+    /// Number of segments, 1..=100000.
     pub segments: usize,
     /// Diameter [m], > 0.
     pub diameter_m: f64,
@@ -317,7 +317,7 @@ pub struct NetSpec {
     pub topology: Topology,
     /// Side length of the square net [m], > 0.
     pub size_m: f64,
-    /// Mesh (thread length between knots) [m], > 0; `size_m / mesh_m` must be an even integer.
+    /// Mesh (thread length between knots) [m], > 0; `size_m / mesh_m` must be an even integer, at most 1000.
     pub mesh_m: f64,
     /// Total net mass [kg]: threads from density, the rest spread over the knots. Default: threads only.
     #[serde(default)]
@@ -393,16 +393,16 @@ pub struct IntegratorSpec {
     #[serde(default)]
     pub method: Method,
     /// Fixed step for rk4 and implicit, first step for dopri5, and an upper
-    /// bound for verlet [s]; default 1e-4 s (rk4, implicit), automatic (verlet, dopri5).
+    /// bound for verlet [s], in [1e-9, 1000]; default 1e-4 s (rk4, implicit), automatic (verlet, dopri5).
     #[serde(default)]
     pub step_s: Option<f64>,
-    /// Verlet: fraction of the stability bound used as substep (0, 1]; default 0.9.
+    /// Verlet: fraction of the stability bound used as substep, in [0.001, 1]; default 0.9.
     #[serde(default = "default_safety")]
     pub safety: f64,
-    /// Dopri5 relative tolerance [-]; default 1e-6.
+    /// Dopri5 relative tolerance [-], in [1e-14, 1); default 1e-6.
     #[serde(default = "default_rtol")]
     pub rtol: f64,
-    /// Dopri5 absolute tolerance, metres of the relative frame (m/s for velocities) ; default 1e-6.
+    /// Dopri5 absolute tolerance, metres of the relative frame (m/s for velocities), in [1e-15, 1e6]; default 1e-6.
     #[serde(default = "default_atol")]
     pub atol_m: f64,
     /// Dopri5: use the fixed `step_s` without error control (for convergence studies); default false.
