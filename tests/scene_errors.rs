@@ -786,6 +786,12 @@ fn tether_segments_zero_or_huge_are_refused() {
 }
 
 #[test]
+fn tether_at_the_segment_cap_builds() {
+    let m = build(&set("segments = 4", "segments = 100000")).expect("the cap itself is allowed");
+    assert_eq!(m.roles.tether.len(), 100_000);
+}
+
+#[test]
 fn tether_to_a_missing_body_is_refused() {
     let text = set_in(&without(BASE, "target"), "to = \"net\"", "to = \"target\"");
     assert_eq!(
@@ -1080,6 +1086,25 @@ fn unreadable_file_names_the_path() {
         &[
             "scene = /nonexistent/dir/scene.toml: cannot read the scene file:",
             "No such file",
+        ],
+    );
+}
+
+#[test]
+fn file_that_is_not_utf8_is_unreadable() {
+    let dir = std::env::temp_dir().join(format!("tethernet-scene-utf8-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("binary.toml");
+    std::fs::write(&path, [b'n', 0xff, 0xfe]).unwrap();
+    let e = scene::load(path.to_str().unwrap(), None)
+        .unwrap_err()
+        .to_string();
+    std::fs::remove_dir_all(&dir).ok();
+    assert_has(
+        &e,
+        &[
+            &format!("scene = {}: cannot read the scene file:", path.display()),
+            "UTF-8",
         ],
     );
 }

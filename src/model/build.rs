@@ -611,6 +611,8 @@ impl Model {
 
             // bullets take over their knots
             let n_knots = geo.knots.len();
+            // which bullet holds each knot: O(1) duplicate test for any bullet count
+            let mut holder: Vec<Option<usize>> = vec![None; n_knots];
             for (k, bs) in scene.bullet.iter().enumerate() {
                 let path = format!("bullet[{k}]");
                 let mass = positive(&format!("{path}.mass_kg"), bs.mass_kg, "kg")?;
@@ -625,13 +627,14 @@ impl Model {
                         ),
                     ));
                 }
-                if let Some(j) = scene.bullet[..k].iter().position(|o| o.node == bs.node) {
+                if let Some(j) = holder[bs.node] {
                     return Err(SceneError::value(
                         format!("{path}.node"),
                         bs.node,
                         format!("knot already held by bullet[{j}]"),
                     ));
                 }
+                holder[bs.node] = Some(k);
                 let speed = non_negative(&format!("{path}.speed_m_s"), bs.speed_m_s, "m/s")?;
                 let div = finite(&format!("{path}.divergence_deg"), bs.divergence_deg)?;
                 if !(0.0..90.0).contains(&div) {
