@@ -9,6 +9,13 @@
 //!   depend on the discretisation either);
 //! - LVLH velocities are as seen in the rotating LVLH frame; body rates are
 //!   inertial, in body axes.
+//!
+//! Validation: every error is a [`SceneError`] `path = value: expectation`.
+//! Every float is checked finite (TOML has `nan` and `inf`); counts are
+//! capped (net 1000 cells a side, tether 100000 segments) so a hostile file
+//! cannot exhaust memory; values derived from extreme inputs (k, c, lumped
+//! masses, inertia inverses, the initial state) are checked finite too.
+//! Building never panics.
 
 use super::net::{planar, plane_axes};
 use super::*;
@@ -65,7 +72,18 @@ fn unit3(path: &str, a: [f64; 3]) -> R<Vec3> {
         .ok_or_else(|| SceneError::value(path, format!("{a:?}"), "must be a non-zero direction"))
 }
 
-fn inertia(path: &str, i: &Inertia) -> R<Mat3> {
+/// Largest net: cells a side (1001 x 1001 knots, about 2 million threads).
+const MAX_NET_CELLS: usize = 1000;
+/// Longest tether discretisation [segments].
+const MAX_TETHER_SEGMENTS: usize = 100_000;
+
+/// A validated inertia matrix and its inverse (both finite).
+fn inertia(path: &str, i: &Inertia) -> R<(Mat3, Mat3)> {
+    // as written in the scene: `[a, b, c]` or `[[..], [..], [..]]`
+    let written = match i {
+        Inertia::Diagonal(d) => format!("{d:?}"),
+        Inertia::Full(m) => format!("{m:?}"),
+    };
     let m = match i {
         Inertia::Diagonal(d) => Mat3::from_diagonal(&finite3(path, *d)?),
         Inertia::Full(rows) => {
@@ -82,18 +100,26 @@ fn inertia(path: &str, i: &Inertia) -> R<Mat3> {
     if (m - m.transpose()).abs().max() > 1e-9 * scale {
         return Err(SceneError::value(
             path,
-            format!("{i:?}"),
+            written.clone(),
             "must be symmetric",
         ));
     }
     if m.cholesky().is_none() {
         return Err(SceneError::value(
             path,
-            format!("{i:?}"),
+            written.clone(),
             "must be positive definite",
         ));
     }
-    Ok(m)
+    // extreme magnitudes (1e-310, 1e300) pass Cholesky but have no finite inverse
+    match m.try_inverse() {
+        Some(inv) if inv.iter().all(|x| x.is_finite()) => Ok((m, inv)),
+        _ => Err(SceneError::value(
+            path,
+            written.clone(),
+            "has no finite inverse: moments out of the representable range",
+        )),
+    }
 }
 
 /// Axes in which scene vectors are given.
@@ -215,7 +241,8 @@ fn material(path: &str, m: &Material) -> R<()> {
 
 fn body(path: &str, spec: &BodySpec, role: BodyRole, frames: &Frames) -> R<(Body, BodyInit)> {
     let mass = positive(&format!("{path}.mass_kg"), spec.mass_kg, "kg")?;
-    let inertia_body = inertia(&format!("{path}.inertia_kg_m2"), &spec.inertia_kg_m2)?;
+    let (inertia_body, inv_inertia_body) =
+        inertia(&format!("{path}.inertia_kg_m2"), &spec.inertia_kg_m2)?;
     for (k, s) in spec.size_m.iter().enumerate() {
         positive(&format!("{path}.size_m[{k}]"), *s, "m")?;
     }
@@ -252,7 +279,7 @@ fn body(path: &str, spec: &BodySpec, role: BodyRole, frames: &Frames) -> R<(Body
     let b = Body {
         role,
         mass_kg: mass,
-        inv_inertia_body: inertia_body.try_inverse().expect("positive definite"),
+        inv_inertia_body,
         inertia_body,
         size_m: v3(spec.size_m),
         thrust_axis_body,
@@ -261,26 +288,42 @@ fn body(path: &str, spec: &BodySpec, role: BodyRole, frames: &Frames) -> R<(Body
 }
 
 fn integrator(spec: &IntegratorSpec) -> R<IntegratorSettings> {
+    // lower bounds keep a run finite: below them a step count or an error
+    // norm means nothing in f64
     if let Some(h) = spec.step_s {
-        positive("integrator.step_s", h, "s")?;
+        let h = finite("integrator.step_s", h)?;
+        if !(1e-9..=1e3).contains(&h) {
+            return Err(SceneError::value(
+                "integrator.step_s",
+                h,
+                "must be in [1e-9, 1000] s",
+            ));
+        }
     }
     let s = finite("integrator.safety", spec.safety)?;
-    if !(s > 0.0 && s <= 1.0) {
+    if !(1e-3..=1.0).contains(&s) {
         return Err(SceneError::value(
             "integrator.safety",
             s,
-            "must be in (0, 1]",
+            "must be in [0.001, 1]",
         ));
     }
     let rtol = finite("integrator.rtol", spec.rtol)?;
-    if !(rtol > 0.0 && rtol < 1.0) {
+    if !(1e-14..1.0).contains(&rtol) {
         return Err(SceneError::value(
             "integrator.rtol",
             rtol,
-            "must be in (0, 1)",
+            "must be in [1e-14, 1)",
         ));
     }
-    positive("integrator.atol_m", spec.atol_m, "m")?;
+    let atol = finite("integrator.atol_m", spec.atol_m)?;
+    if !(1e-15..=1e6).contains(&atol) {
+        return Err(SceneError::value(
+            "integrator.atol_m",
+            atol,
+            "must be in [1e-15, 1e6] m",
+        ));
+    }
     if spec.fixed_step && spec.step_s.is_none() {
         return Err(SceneError::new(
             "integrator.fixed_step",
@@ -340,15 +383,47 @@ fn orbit(spec: &OrbitSpec) -> R<(Vec3, Vec3)> {
                     "must be outside the Earth",
                 ));
             }
-            if r.cross(&v).norm() == 0.0 {
+            let h = r.cross(&v).norm();
+            if h == 0.0 {
                 return Err(SceneError::value(
                     "orbit.state_eci.v_m_s",
                     format!("{:?}", s.v_m_s),
                     "must not be parallel to r_m",
                 ));
             }
+            // vis-viva: the reference orbit is propagated as an ellipse
+            let energy = 0.5 * v.norm_squared() - MU_EARTH / r.norm();
+            if energy.is_nan() || energy >= 0.0 {
+                return Err(SceneError::value(
+                    "orbit.state_eci.v_m_s",
+                    format!("{:?}", s.v_m_s),
+                    format!(
+                        "gives an open orbit (speed >= escape speed {} m/s)",
+                        (2.0 * MU_EARTH / r.norm()).sqrt()
+                    ),
+                ));
+            }
+            let a = -MU_EARTH / (2.0 * energy);
+            let ecc = (1.0 - h * h / (MU_EARTH * a)).max(0.0).sqrt();
+            let perigee = a * (1.0 - ecc);
+            if perigee.is_nan() || perigee <= R_EARTH {
+                return Err(SceneError::value(
+                    "orbit.state_eci",
+                    format!("r_m = {:?}, v_m_s = {:?}", s.r_m, s.v_m_s),
+                    format!("perigee radius {perigee} m is inside the Earth (R_E = {R_EARTH} m)"),
+                ));
+            }
             Ok((r, v))
         }
+    }
+}
+
+/// An effect as written in a scene, quoted.
+fn effect_name(e: Effect) -> &'static str {
+    match e {
+        Effect::Gravity => "\"gravity\"",
+        Effect::J2 => "\"j2\"",
+        Effect::GravityGradient => "\"gravity_gradient\"",
     }
 }
 
@@ -360,7 +435,14 @@ impl Model {
         // reference orbit, effects, frames
         let orbit_state = scene.orbit.as_ref().map(orbit).transpose()?;
         let mut effects = Effects::default();
-        for e in &scene.effects {
+        for (k, e) in scene.effects.iter().enumerate() {
+            if scene.effects[..k].contains(e) {
+                return Err(SceneError::value(
+                    format!("effects[{k}]"),
+                    effect_name(*e),
+                    "listed twice",
+                ));
+            }
             match e {
                 Effect::Gravity => effects.gravity = true,
                 Effect::J2 => effects.j2 = true,
@@ -370,14 +452,19 @@ impl Model {
         if effects.gravity && orbit_state.is_none() {
             return Err(SceneError::value(
                 "effects",
-                "gravity",
+                effect_name(Effect::Gravity),
                 "needs an [orbit] table (free-space scenes have no gravity)",
             ));
         }
         if (effects.j2 || effects.gravity_gradient) && !effects.gravity {
+            let e = if effects.j2 {
+                Effect::J2
+            } else {
+                Effect::GravityGradient
+            };
             return Err(SceneError::value(
                 "effects",
-                if effects.j2 { "j2" } else { "gravity_gradient" },
+                effect_name(e),
                 "needs \"gravity\" in effects too",
             ));
         }
@@ -431,8 +518,19 @@ impl Model {
             let size = positive("net.size_m", net.size_m, "m")?;
             let mesh = positive("net.mesh_m", net.mesh_m, "m")?;
             let cells = size / mesh;
+            if cells.is_nan() || cells > MAX_NET_CELLS as f64 + 0.5 {
+                return Err(SceneError::value(
+                    "net.mesh_m",
+                    mesh,
+                    format!(
+                        "net.size_m / net.mesh_m = {cells} cells a side; at most {MAX_NET_CELLS}"
+                    ),
+                ));
+            }
             let n_cells = cells.round();
-            if (cells - n_cells).abs() > 1e-9 * cells || n_cells < 2.0 || n_cells as usize % 2 != 0
+            if (cells - n_cells).abs() > 1e-9 * cells
+                || n_cells < 2.0
+                || !(n_cells as usize).is_multiple_of(2)
             {
                 return Err(SceneError::value(
                     "net.mesh_m",
@@ -440,13 +538,6 @@ impl Model {
                     format!(
                         "net.size_m / net.mesh_m = {cells} must be an even integer >= 2 (the medians need a centre line)"
                     ),
-                ));
-            }
-            if n_cells > 2000.0 {
-                return Err(SceneError::value(
-                    "net.mesh_m",
-                    mesh,
-                    format!("gives {n_cells} cells a side; at most 2000"),
                 ));
             }
             let mat = net.material();
@@ -520,10 +611,12 @@ impl Model {
 
             // bullets take over their knots
             let n_knots = geo.knots.len();
+            // which bullet holds each knot: O(1) duplicate test for any bullet count
+            let mut holder: Vec<Option<usize>> = vec![None; n_knots];
             for (k, bs) in scene.bullet.iter().enumerate() {
                 let path = format!("bullet[{k}]");
                 let mass = positive(&format!("{path}.mass_kg"), bs.mass_kg, "kg")?;
-                let ib = inertia(&format!("{path}.inertia_kg_m2"), &bs.inertia_kg_m2)?;
+                let (ib, inv_ib) = inertia(&format!("{path}.inertia_kg_m2"), &bs.inertia_kg_m2)?;
                 if bs.node >= n_knots {
                     return Err(SceneError::value(
                         format!("{path}.node"),
@@ -534,13 +627,14 @@ impl Model {
                         ),
                     ));
                 }
-                if let Some(j) = scene.bullet[..k].iter().position(|o| o.node == bs.node) {
+                if let Some(j) = holder[bs.node] {
                     return Err(SceneError::value(
                         format!("{path}.node"),
                         bs.node,
                         format!("knot already held by bullet[{j}]"),
                     ));
                 }
+                holder[bs.node] = Some(k);
                 let speed = non_negative(&format!("{path}.speed_m_s"), bs.speed_m_s, "m/s")?;
                 let div = finite(&format!("{path}.divergence_deg"), bs.divergence_deg)?;
                 if !(0.0..90.0).contains(&div) {
@@ -555,7 +649,11 @@ impl Model {
                     mass: knot_mass, ..
                 } = bld.pts[p]
                 else {
-                    unreachable!("knots are free")
+                    return Err(SceneError::value(
+                        format!("{path}.node"),
+                        bs.node,
+                        "knot already attached",
+                    ));
                 };
                 let local = geo.knots[bs.node];
                 let out = (local.x * e1 + local.y * e2)
@@ -570,7 +668,7 @@ impl Model {
                 bld.bodies.push(Body {
                     role: BodyRole::Bullet(k as u32),
                     mass_kg: mass + knot_mass,
-                    inv_inertia_body: ib.try_inverse().expect("positive definite"),
+                    inv_inertia_body: inv_ib,
                     inertia_body: ib,
                     size_m: Vec3::zeros(),
                     thrust_axis_body: Vec3::z(),
@@ -599,11 +697,11 @@ impl Model {
         if let Some(t) = &scene.tether {
             let len = positive("tether.length_m", t.length_m, "m")?;
             let d = positive("tether.diameter_m", t.diameter_m, "m")?;
-            if t.segments == 0 || t.segments > 100_000 {
+            if t.segments == 0 || t.segments > MAX_TETHER_SEGMENTS {
                 return Err(SceneError::value(
                     "tether.segments",
                     t.segments,
-                    "must be in 1..=100000",
+                    format!("must be in 1..={MAX_TETHER_SEGMENTS}"),
                 ));
             }
             let mat = t.material();
@@ -696,11 +794,17 @@ impl Model {
         let mut node_state = vec![];
         for (p, pt) in bld.pts.iter().enumerate() {
             if let Pt::Free { mass, r, v, label } = *pt {
-                if mass <= 0.0 {
+                if !(mass > 0.0 && mass.is_finite()) {
+                    let (part, what) = match label {
+                        NodeLabel::Tether(k) => ("tether", format!("bead {k}")),
+                        NodeLabel::Net(r, c) => ("net", format!("knot ({r}, {c})")),
+                    };
                     return Err(SceneError::value(
-                        "net",
-                        format!("{label:?}"),
-                        "a free node has zero mass: give the threads a density or the net a mass_kg",
+                        part,
+                        what,
+                        format!(
+                            "lumped mass {mass} kg must be finite and > 0: density and diameter out of range"
+                        ),
                     ));
                 }
                 index[p] = nodes.mass_kg.len() as u32;
@@ -719,6 +823,38 @@ impl Model {
                     body,
                     p_body_m: p_body,
                 });
+            }
+        }
+        // derived values overflow or underflow for extreme inputs that each passed alone
+        for (s, &(_, _, l0, k, c, kind)) in bld.segs.iter().enumerate() {
+            if !(l0 > 0.0 && l0.is_finite() && k > 0.0 && k.is_finite() && c.is_finite()) {
+                let (part, first) = if kind == SegmentKind::Tether {
+                    ("tether", tether_segments.start)
+                } else {
+                    ("net", 0)
+                };
+                return Err(SceneError::new(
+                    part,
+                    format!(
+                        "segment {} gets l0 = {l0} m, k = {k} N/m, c = {c} N s/m: must be finite and > 0 \
+                         (length, diameter, modulus or density out of range)",
+                        s - first
+                    ),
+                ));
+            }
+        }
+        for b in &bld.bodies {
+            if !(b.mass_kg.is_finite()) {
+                let path = match b.role {
+                    BodyRole::Chaser => "chaser.mass_kg".to_string(),
+                    BodyRole::Target => "target.mass_kg".to_string(),
+                    BodyRole::Bullet(k) => format!("bullet[{k}].mass_kg"),
+                };
+                return Err(SceneError::value(
+                    path,
+                    b.mass_kg,
+                    "must be finite after lumping thread mass",
+                ));
             }
         }
         let mut segments = Segments::default();
@@ -770,6 +906,14 @@ impl Model {
             let q = crate::math::quat_to_xyzw(&init.q);
             y0[layout.body_q(b)..layout.body_q(b) + 4].copy_from_slice(&q);
             y0[layout.body_w(b)..layout.body_w(b) + 3].copy_from_slice(init.w.as_slice());
+        }
+
+        if let Some(i) = y0.iter().position(|x| !x.is_finite()) {
+            return Err(SceneError::value(
+                "scene",
+                format!("initial state entry {i} = {}", y0[i]),
+                "positions or velocities too large to represent",
+            ));
         }
 
         let orbit_model = match (orbit_state, &scene.orbit) {

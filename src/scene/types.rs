@@ -110,11 +110,30 @@ pub enum Frame {
 }
 
 /// Inertia: principal moments `[Ixx, Iyy, Izz]` or a full symmetric matrix.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(untagged)]
+#[derive(Debug, Clone)]
 pub enum Inertia {
     Diagonal([f64; 3]),
     Full([[f64; 3]; 3]),
+}
+
+impl<'de> Deserialize<'de> for Inertia {
+    /// Either shape; anything else gets one message naming both (serde's
+    /// untagged default only says "did not match any variant").
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Raw {
+            Diagonal([f64; 3]),
+            Full([[f64; 3]; 3]),
+        }
+        match Raw::deserialize(d) {
+            Ok(Raw::Diagonal(v)) => Ok(Inertia::Diagonal(v)),
+            Ok(Raw::Full(m)) => Ok(Inertia::Full(m)),
+            Err(_) => Err(serde::de::Error::custom(
+                "expected principal moments [Ixx, Iyy, Izz] or a 3 x 3 matrix [[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]] of numbers, kg m^2",
+            )),
+        }
+    }
 }
 
 /// Initial state of a rigid body relative to the reference orbit.
@@ -217,7 +236,7 @@ material_of!(NetSpec);
 pub struct TetherSpec {
     /// Unstretched length [m], > 0.
     pub length_m: f64,
-    /// Number of segments, >= 1.
+    /// Number of segments, 1..=100000.
     pub segments: usize,
     /// Diameter [m], > 0.
     pub diameter_m: f64,
@@ -298,7 +317,7 @@ pub struct NetSpec {
     pub topology: Topology,
     /// Side length of the square net [m], > 0.
     pub size_m: f64,
-    /// Mesh (thread length between knots) [m], > 0; `size_m / mesh_m` must be an even integer.
+    /// Mesh (thread length between knots) [m], > 0; `size_m / mesh_m` must be an even integer, at most 1000.
     pub mesh_m: f64,
     /// Total net mass [kg]: threads from density, the rest spread over the knots. Default: threads only.
     #[serde(default)]
@@ -374,16 +393,16 @@ pub struct IntegratorSpec {
     #[serde(default)]
     pub method: Method,
     /// Fixed step for rk4 and implicit, first step for dopri5, and an upper
-    /// bound for verlet [s]; default 1e-4 s (rk4, implicit), automatic (verlet, dopri5).
+    /// bound for verlet [s], in [1e-9, 1000]; default 1e-4 s (rk4, implicit), automatic (verlet, dopri5).
     #[serde(default)]
     pub step_s: Option<f64>,
-    /// Verlet: fraction of the stability bound used as substep (0, 1]; default 0.9.
+    /// Verlet: fraction of the stability bound used as substep, in [0.001, 1]; default 0.9.
     #[serde(default = "default_safety")]
     pub safety: f64,
-    /// Dopri5 relative tolerance [-]; default 1e-6.
+    /// Dopri5 relative tolerance [-], in [1e-14, 1); default 1e-6.
     #[serde(default = "default_rtol")]
     pub rtol: f64,
-    /// Dopri5 absolute tolerance, metres of the relative frame (m/s for velocities) ; default 1e-6.
+    /// Dopri5 absolute tolerance, metres of the relative frame (m/s for velocities), in [1e-15, 1e6]; default 1e-6.
     #[serde(default = "default_atol")]
     pub atol_m: f64,
     /// Dopri5: use the fixed `step_s` without error control (for convergence studies); default false.
