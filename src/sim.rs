@@ -52,6 +52,10 @@ impl System for Dynamics<'_> {
             let o = lay.body_w(b);
             let w0 = crate::math::Vec3::new(y[o], y[o + 1], y[o + 2]);
             let tau = self.ws.body_tau[b];
+            if w0 == crate::math::Vec3::zeros() && tau == crate::math::Vec3::zeros() {
+                dy[o..o + 3].fill(0.0); // at rest and unloaded: stays so
+                continue;
+            }
             let mut w1 = w0;
             for _ in 0..4 {
                 w1 = w0 + half_h * (body.inv_inertia_body * (tau - w1.cross(&(body.inertia_body * w1))));

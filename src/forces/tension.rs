@@ -41,16 +41,18 @@ pub fn elastic_energy(r_ij: Vec3, l0: f64, k: f64) -> f64 {
 /// tension in `tension`, return the total dissipated power [W].
 pub fn apply(seg: &Segments, r: &[Vec3], v: &[Vec3], f: &mut [Vec3], tension: &mut [f64]) -> f64 {
     let mut power = 0.0;
-    for s in 0..seg.len() {
-        let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
-        let (t, u, p) = kelvin_voigt(
-            r[j] - r[i],
-            v[j] - v[i],
-            seg.l0_m[s],
-            seg.k_n_m[s],
-            seg.c_n_s_m[s],
-        );
-        tension[s] = t;
+    let ends = seg.i.iter().zip(&seg.j);
+    let laws = seg.l0_m.iter().zip(&seg.k_n_m).zip(&seg.c_n_s_m);
+    for (((&i, &j), ((&l0, &k), &c)), t_out) in ends.zip(laws).zip(tension.iter_mut()) {
+        let (i, j) = (i as usize, j as usize);
+        let r_ij = r[j] - r[i];
+        // slack segments (most of a folded net) stop here, before velocities are read
+        if r_ij.norm_squared() <= l0 * l0 {
+            *t_out = 0.0;
+            continue;
+        }
+        let (t, u, p) = kelvin_voigt(r_ij, v[j] - v[i], l0, k, c);
+        *t_out = t;
         if t > 0.0 {
             let ft = u * t;
             f[i] += ft;

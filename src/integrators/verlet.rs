@@ -55,21 +55,28 @@ impl Integrator for Verlet {
         let h = (t_end - t0) / steps as f64;
         let n = y.len();
         let (pos, vel, quat, omega) = (lay.pos(), lay.vel(), lay.quat(), lay.omega());
-        // omega and the ledger are contiguous at the end of y
-        let tail = omega.start..n;
         let mut dy = vec![0.0; n];
         sys.rhs(t0, y, &mut dy);
         work.rhs_evals += 1;
         let ledger = lay.ledger();
-        let kick = |y: &mut [f64], dy: &[f64], ranges: [std::ops::Range<usize>; 2]| {
-            for r in ranges {
+        // positions and ledger kicks of consecutive substeps are fused (one
+        // full kick between drifts); the body rates keep two half kicks
+        // because the closing one is implicit in w x I w
+        let vel_ledger = |y: &mut [f64], dy: &[f64], c: f64| {
+            for r in [vel.clone(), ledger.clone()] {
                 for (yi, di) in y[r.clone()].iter_mut().zip(&dy[r]) {
-                    *yi += 0.5 * h * di;
+                    *yi += c * di;
                 }
             }
         };
+        let open_rates = |y: &mut [f64], dy: &[f64]| {
+            for (yi, di) in y[omega.clone()].iter_mut().zip(&dy[omega.clone()]) {
+                *yi += 0.5 * h * di;
+            }
+        };
+        vel_ledger(y, &dy, 0.5 * h);
+        open_rates(y, &dy);
         for s in 0..steps {
-            kick(y, &dy, [vel.clone(), tail.clone()]);
             let (x, rest) = y.split_at_mut(vel.start);
             for (xi, vi) in x[pos.clone()].iter_mut().zip(&rest[..pos.len()]) {
                 *xi += h * vi;
@@ -85,10 +92,14 @@ impl Integrator for Verlet {
                 let q = quat_advance(&q, w, h);
                 y[o..o + 4].copy_from_slice(&quat_to_xyzw(&q));
             }
-            let ts = if s + 1 == steps { t_end } else { t0 + (s + 1) as f64 * h };
+            let last = s + 1 == steps;
+            let ts = if last { t_end } else { t0 + (s + 1) as f64 * h };
             sys.rhs(ts, y, &mut dy);
-            kick(y, &dy, [vel.clone(), ledger.clone()]);
+            vel_ledger(y, &dy, if last { 0.5 * h } else { h });
             sys.kick_rates(y, &mut dy, 0.5 * h);
+            if !last {
+                open_rates(y, &dy);
+            }
         }
         work.rhs_evals += steps as u64;
         work.steps += steps as u64;
