@@ -17,6 +17,7 @@
 //! - `fmi`: the FMI 2.0 C ABI, the only module with `unsafe`.
 
 pub mod diagnostics;
+pub mod fmi;
 pub mod forces;
 pub mod integrators;
 pub mod jacobian;

@@ -1,0 +1,490 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{5eba048d-1cdd-e3c8-dfa1-d69353e6ac90}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="SolverMethod" description="integration scheme">
+      <Enumeration>
+        <Item name="scene" value="1" description="the scene&apos;s own integrator"/>
+        <Item name="verlet" value="2" description="kick-drift-kick leapfrog, substeps from a stiffness bound"/>
+        <Item name="rk4" value="3" description="classical Runge-Kutta, fixed step"/>
+        <Item name="dopri5" value="4" description="Dormand-Prince 5(4), adaptive"/>
+        <Item name="implicit" value="5" description="linearly implicit backward Euler"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="errors: the function, the variable, the expected and the actual value"/>
+    <Category name="logStatusWarning" description="warnings (e.g. an input without effect in this scene)"/>
+    <Category name="logEvents" description="mode changes: initialization, scene built, reset, FMU state restored"/>
+    <Category name="logSolver" description="per step: integrator, force evaluations, steps taken"/>
+    <Category name="logAll" description="every message"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="scene" valueReference="1" description="scene: a preset (deploy, tug, iod, deorbit) or a .toml path, relative paths resolved in the FMU resources" causality="parameter" variability="fixed" initial="exact">
+      <String start="iod"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="2" description="integrator (1 = the scene&apos;s own)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SolverMethod" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rtol" valueReference="3" description="dopri5 relative tolerance (0 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.atol" valueReference="4" description="dopri5 absolute tolerance (0 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.step" valueReference="5" description="integrator step or step bound (0 = the scene&apos;s or automatic)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tether.youngs_modulus" valueReference="6" description="tether Young&apos;s modulus (0 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tether.damping_ratio" valueReference="7" description="tether damping ratio xi (-1 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tether.segments" valueReference="8" description="tether segment count (0 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="net.youngs_modulus" valueReference="9" description="net thread Young&apos;s modulus (0 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="net.damping_ratio" valueReference="10" description="net thread damping ratio xi (-1 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust" valueReference="100" description="main thrust along the chaser thrust axis" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rcs.force[1]" valueReference="101" description="RCS force, chaser body x" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rcs.force[2]" valueReference="102" description="RCS force, chaser body y" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rcs.force[3]" valueReference="103" description="RCS force, chaser body z" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.torque[1]" valueReference="104" description="attitude control torque, chaser body x" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.torque[2]" valueReference="105" description="attitude control torque, chaser body y" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="control.torque[3]" valueReference="106" description="attitude control torque, chaser body z" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[1].reeled" valueReference="107" description="length reeled in by closing winch 1 (no closing threads modelled yet)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[2].reeled" valueReference="108" description="length reeled in by closing winch 2 (no closing threads modelled yet)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[3].reeled" valueReference="109" description="length reeled in by closing winch 3 (no closing threads modelled yet)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[4].reeled" valueReference="110" description="length reeled in by closing winch 4 (no closing threads modelled yet)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[5].reeled" valueReference="111" description="length reeled in by closing winch 5 (no closing threads modelled yet)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[6].reeled" valueReference="112" description="length reeled in by closing winch 6 (no closing threads modelled yet)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[7].reeled" valueReference="113" description="length reeled in by closing winch 7 (no closing threads modelled yet)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[8].reeled" valueReference="114" description="length reeled in by closing winch 8 (no closing threads modelled yet)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tether.tension" valueReference="200" description="tension of the tether segment at its first end (the chaser)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tether.tension_max" valueReference="201" description="largest tether segment tension" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="net.tension_max" valueReference="202" description="largest net thread tension" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rel.r_lvlh[1]" valueReference="203" description="target position relative to the chaser, chaser LVLH x (R-bar)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rel.r_lvlh[2]" valueReference="204" description="target position relative to the chaser, chaser LVLH y (V-bar)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rel.r_lvlh[3]" valueReference="205" description="target position relative to the chaser, chaser LVLH z (H-bar)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rel.v_lvlh[1]" valueReference="206" description="target velocity relative to the chaser, seen in the rotating LVLH, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rel.v_lvlh[2]" valueReference="207" description="target velocity relative to the chaser, seen in the rotating LVLH, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rel.v_lvlh[3]" valueReference="208" description="target velocity relative to the chaser, seen in the rotating LVLH, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rel.distance" valueReference="209" description="distance between the chaser and target centres of mass" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.r_eci[1]" valueReference="210" description="chaser position, ECI x (scene axes in free space)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.r_eci[2]" valueReference="211" description="chaser position, ECI y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.r_eci[3]" valueReference="212" description="chaser position, ECI z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.v_eci[1]" valueReference="213" description="chaser velocity, ECI x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.v_eci[2]" valueReference="214" description="chaser velocity, ECI y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.v_eci[3]" valueReference="215" description="chaser velocity, ECI z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.q.x" valueReference="216" description="chaser attitude quaternion ECI to body, x" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.q.y" valueReference="217" description="chaser attitude quaternion ECI to body, y" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.q.z" valueReference="218" description="chaser attitude quaternion ECI to body, z" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.q.w" valueReference="219" description="chaser attitude quaternion ECI to body, w (scalar)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.omega_body[1]" valueReference="220" description="chaser angular velocity, body x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.omega_body[2]" valueReference="221" description="chaser angular velocity, body y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.omega_body[3]" valueReference="222" description="chaser angular velocity, body z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="target.q.x" valueReference="223" description="target attitude quaternion ECI to body, x" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="target.q.y" valueReference="224" description="target attitude quaternion ECI to body, y" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="target.q.z" valueReference="225" description="target attitude quaternion ECI to body, z" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="target.q.w" valueReference="226" description="target attitude quaternion ECI to body, w (scalar)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="target.omega_body[1]" valueReference="227" description="target angular velocity, body x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="target.omega_body[2]" valueReference="228" description="target angular velocity, body y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="target.omega_body[3]" valueReference="229" description="target angular velocity, body z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="target.h_body[1]" valueReference="230" description="target angular momentum I w, body x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="target.h_body[2]" valueReference="231" description="target angular momentum I w, body y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="target.h_body[3]" valueReference="232" description="target angular momentum I w, body z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[1].r_lvlh[1]" valueReference="233" description="bullet 1 relative to the chaser, chaser LVLH x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[1].r_lvlh[2]" valueReference="234" description="bullet 1 relative to the chaser, chaser LVLH y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[1].r_lvlh[3]" valueReference="235" description="bullet 1 relative to the chaser, chaser LVLH z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[2].r_lvlh[1]" valueReference="236" description="bullet 2 relative to the chaser, chaser LVLH x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[2].r_lvlh[2]" valueReference="237" description="bullet 2 relative to the chaser, chaser LVLH y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[2].r_lvlh[3]" valueReference="238" description="bullet 2 relative to the chaser, chaser LVLH z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[3].r_lvlh[1]" valueReference="239" description="bullet 3 relative to the chaser, chaser LVLH x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[3].r_lvlh[2]" valueReference="240" description="bullet 3 relative to the chaser, chaser LVLH y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[3].r_lvlh[3]" valueReference="241" description="bullet 3 relative to the chaser, chaser LVLH z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[4].r_lvlh[1]" valueReference="242" description="bullet 4 relative to the chaser, chaser LVLH x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[4].r_lvlh[2]" valueReference="243" description="bullet 4 relative to the chaser, chaser LVLH y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[4].r_lvlh[3]" valueReference="244" description="bullet 4 relative to the chaser, chaser LVLH z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[5].r_lvlh[1]" valueReference="245" description="bullet 5 relative to the chaser, chaser LVLH x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[5].r_lvlh[2]" valueReference="246" description="bullet 5 relative to the chaser, chaser LVLH y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[5].r_lvlh[3]" valueReference="247" description="bullet 5 relative to the chaser, chaser LVLH z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[6].r_lvlh[1]" valueReference="248" description="bullet 6 relative to the chaser, chaser LVLH x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[6].r_lvlh[2]" valueReference="249" description="bullet 6 relative to the chaser, chaser LVLH y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[6].r_lvlh[3]" valueReference="250" description="bullet 6 relative to the chaser, chaser LVLH z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[7].r_lvlh[1]" valueReference="251" description="bullet 7 relative to the chaser, chaser LVLH x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[7].r_lvlh[2]" valueReference="252" description="bullet 7 relative to the chaser, chaser LVLH y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[7].r_lvlh[3]" valueReference="253" description="bullet 7 relative to the chaser, chaser LVLH z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[8].r_lvlh[1]" valueReference="254" description="bullet 8 relative to the chaser, chaser LVLH x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[8].r_lvlh[2]" valueReference="255" description="bullet 8 relative to the chaser, chaser LVLH y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bullet[8].r_lvlh[3]" valueReference="256" description="bullet 8 relative to the chaser, chaser LVLH z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.force[1]" valueReference="257" description="net-on-target contact force, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.force[2]" valueReference="258" description="net-on-target contact force, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.force[3]" valueReference="259" description="net-on-target contact force, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.torque[1]" valueReference="260" description="net-on-target contact torque about the target centre of mass, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.torque[2]" valueReference="261" description="net-on-target contact torque about the target centre of mass, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.torque[3]" valueReference="262" description="net-on-target contact torque about the target centre of mass, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.count" valueReference="263" description="number of active net-target contacts" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.impact" valueReference="264" description="true while a contact is active" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.kinetic" valueReference="265" description="kinetic energy, absolute velocities" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.elastic" valueReference="266" description="elastic energy of tether and net threads" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.potential" valueReference="267" description="gravitational potential energy (0 without gravity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.dissipated" valueReference="268" description="energy dissipated by thread damping since t = 0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.external_work" valueReference="269" description="work done by the host inputs since t = 0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="work.rhs_evals" valueReference="270" description="force (right-hand-side) evaluations so far" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

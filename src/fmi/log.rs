@@ -1,0 +1,131 @@
+//! Logging through the host's logger only: instance name, one of the
+//! declared categories, and `fmi2SetDebugLogging` respected.
+
+use super::types::{fmi2CallbackFunctions, fmi2Status};
+use std::ffi::CString;
+
+/// Declared log categories (also written to `LogCategories`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Category {
+    StatusError,
+    StatusWarning,
+    Events,
+    Solver,
+    All,
+}
+
+/// (category, name, description), in `LogCategories` order.
+pub const CATEGORIES: &[(Category, &str, &str)] = &[
+    (
+        Category::StatusError,
+        "logStatusError",
+        "errors: the function, the variable, the expected and the actual value",
+    ),
+    (
+        Category::StatusWarning,
+        "logStatusWarning",
+        "warnings (e.g. an input without effect in this scene)",
+    ),
+    (
+        Category::Events,
+        "logEvents",
+        "mode changes: initialization, scene built, reset, FMU state restored",
+    ),
+    (
+        Category::Solver,
+        "logSolver",
+        "per step: integrator, force evaluations, steps taken",
+    ),
+    (Category::All, "logAll", "every message"),
+];
+
+impl Category {
+    pub fn name(self) -> &'static str {
+        CATEGORIES[self as usize].1
+    }
+    pub fn from_name(name: &str) -> Option<Category> {
+        CATEGORIES.iter().find(|c| c.1 == name).map(|c| c.0)
+    }
+}
+
+/// The host's callbacks and which categories are on.
+pub struct Logger {
+    callbacks: fmi2CallbackFunctions,
+    instance_name: CString,
+    enabled: [bool; 5],
+}
+
+impl Logger {
+    /// Errors and warnings are on unless switched off; the debug categories
+    /// follow `logging_on`.
+    pub fn new(callbacks: fmi2CallbackFunctions, instance_name: CString, logging_on: bool) -> Self {
+        let mut l = Self {
+            callbacks,
+            instance_name,
+            enabled: [true; 5],
+        };
+        l.set_all(logging_on);
+        l.enabled[Category::StatusError as usize] = true;
+        l.enabled[Category::StatusWarning as usize] = true;
+        l
+    }
+
+    pub fn set_all(&mut self, on: bool) {
+        self.enabled = [on; 5];
+    }
+
+    pub fn set(&mut self, c: Category, on: bool) {
+        if c == Category::All {
+            self.set_all(on);
+        } else {
+            self.enabled[c as usize] = on;
+        }
+    }
+
+    pub fn is_on(&self, c: Category) -> bool {
+        self.enabled[c as usize] || self.enabled[Category::All as usize]
+    }
+
+    pub fn instance_name(&self) -> &str {
+        self.instance_name.to_str().unwrap_or("?")
+    }
+
+    /// Send `message` (as is: `%` is escaped here) when `category` is on.
+    pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
+        if !self.is_on(category) {
+            return;
+        }
+        send(
+            &self.callbacks,
+            &self.instance_name,
+            status,
+            category,
+            message,
+        );
+    }
+}
+
+/// Call the host logger, whatever the categories say (used before an
+/// instance exists, e.g. when `fmi2Instantiate` refuses).
+pub fn send(
+    cb: &fmi2CallbackFunctions,
+    instance_name: &CString,
+    status: fmi2Status,
+    category: Category,
+    message: &str,
+) {
+    let Some(logger) = cb.logger else { return };
+    let msg = CString::new(message.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
+    let cat = CString::new(category.name()).unwrap_or_default();
+    // SAFETY: the host promised a valid logger; all strings outlive the call
+    // and the message holds no format directive, so no variadic argument is read.
+    unsafe {
+        logger(
+            cb.component_environment,
+            instance_name.as_ptr(),
+            status,
+            cat.as_ptr(),
+            msg.as_ptr(),
+        )
+    };
+}

@@ -1,0 +1,358 @@
+//! The variable table: one row per FMI scalar variable. It drives the
+//! get/set dispatch of the adapter AND the generated `modelDescription.xml`
+//! (and the HTML variable list), so the two cannot drift apart.
+//!
+//! Value references are unique over all types: parameters 1.., inputs
+//! 100.., outputs 200... Vectors are 1-based (`rcs.force[1]` is body x).
+//! Quaternions rotate ECI to body, scalar last (SPEC section 1).
+
+/// FMI 2.0 base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    /// Read and written with `fmi2GetInteger`/`fmi2SetInteger`.
+    Enumeration,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Fixed,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Calculated,
+}
+
+/// Start value (only inputs and parameters have one).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    None,
+    Real(f64),
+    Integer(i32),
+    String(&'static str),
+}
+
+/// Parameters (causality parameter, variability fixed).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Param {
+    Scene,
+    Method,
+    Rtol,
+    Atol,
+    Step,
+    TetherYoungs,
+    TetherDamping,
+    TetherSegments,
+    NetYoungs,
+    NetDamping,
+}
+
+/// Inputs; the index is 0-based.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Input {
+    Thrust,
+    Rcs(usize),
+    Torque(usize),
+    Winch(usize),
+}
+
+/// Energy ledger terms.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EnergyTerm {
+    Kinetic,
+    Elastic,
+    Potential,
+    Dissipated,
+    ExternalWork,
+}
+
+/// Outputs; indices are 0-based.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Output {
+    TetherTension,
+    TetherTensionMax,
+    NetTensionMax,
+    RelR(usize),
+    RelV(usize),
+    RelDistance,
+    ChaserR(usize),
+    ChaserV(usize),
+    ChaserQ(usize),
+    ChaserOmega(usize),
+    TargetQ(usize),
+    TargetOmega(usize),
+    TargetH(usize),
+    /// (bullet, axis)
+    Bullet(usize, usize),
+    ContactForce(usize),
+    ContactTorque(usize),
+    ContactCount,
+    ContactImpact,
+    Energy(EnergyTerm),
+    RhsEvals,
+}
+
+/// Where a variable's value lives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Slot {
+    Param(Param),
+    Input(Input),
+    Output(Output),
+}
+
+/// One row of the table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Var {
+    pub name: &'static str,
+    pub vr: u32,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None` for inputs (the standard forbids `initial` there).
+    pub initial: Option<Initial>,
+    pub start: Start,
+    /// Unit name from [`UNITS`], or "" when dimensionless.
+    pub unit: &'static str,
+    pub description: &'static str,
+    pub slot: Slot,
+}
+
+const fn input(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    i: Input,
+) -> Var {
+    Var {
+        name,
+        vr,
+        ty: VarType::Real,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: None,
+        start: Start::Real(0.0),
+        unit,
+        description,
+        slot: Slot::Input(i),
+    }
+}
+
+const fn output(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    o: Output,
+) -> Var {
+    Var {
+        name,
+        vr,
+        ty: VarType::Real,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        initial: Some(Initial::Calculated),
+        start: Start::None,
+        unit,
+        description,
+        slot: Slot::Output(o),
+    }
+}
+
+/// Integer and Boolean outputs are discrete (FMI 2.0 forbids continuous).
+const fn output_discrete(
+    name: &'static str,
+    vr: u32,
+    ty: VarType,
+    description: &'static str,
+    o: Output,
+) -> Var {
+    Var {
+        ty,
+        variability: Variability::Discrete,
+        ..output(name, vr, "", description, o)
+    }
+}
+
+const fn param(
+    name: &'static str,
+    vr: u32,
+    ty: VarType,
+    start: Start,
+    unit: &'static str,
+    description: &'static str,
+    p: Param,
+) -> Var {
+    Var {
+        name,
+        vr,
+        ty,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        start,
+        unit,
+        description,
+        slot: Slot::Param(p),
+    }
+}
+
+use EnergyTerm as E;
+use Input as I;
+use Output as O;
+use Param as P;
+use VarType::{Boolean, Enumeration, Integer, Real, String as Str};
+
+/// Items of the `SolverMethod` enumeration (`solver.method`): (value, name, description).
+pub const SOLVER_METHODS: &[(i32, &str, &str)] = &[
+    (1, "scene", "the scene's own integrator"),
+    (
+        2,
+        "verlet",
+        "kick-drift-kick leapfrog, substeps from a stiffness bound",
+    ),
+    (3, "rk4", "classical Runge-Kutta, fixed step"),
+    (4, "dopri5", "Dormand-Prince 5(4), adaptive"),
+    (5, "implicit", "linearly implicit backward Euler"),
+];
+
+/// Unit definitions: (name, exponents of kg, m, s, rad).
+pub const UNITS: &[(&str, [i32; 4])] = &[
+    ("N", [1, 1, -2, 0]),
+    ("N.m", [1, 2, -2, 0]),
+    ("N.m.s", [1, 2, -1, 0]),
+    ("J", [1, 2, -2, 0]),
+    ("Pa", [1, -1, -2, 0]),
+    ("m", [0, 1, 0, 0]),
+    ("m/s", [0, 1, -1, 0]),
+    ("s", [0, 0, 1, 0]),
+    ("rad/s", [0, 0, -1, 1]),
+];
+
+/// The table, in `ModelVariables` order.
+#[rustfmt::skip]
+pub static VARIABLES: &[Var] = &[
+    // parameters: set before or during initialization; 0 (or -1) keeps the scene's value
+    param("scene", 1, Str, Start::String("iod"), "", "scene: a preset (deploy, tug, iod, deorbit) or a .toml path, relative paths resolved in the FMU resources", P::Scene),
+    param("solver.method", 2, Enumeration, Start::Integer(1), "", "integrator (1 = the scene's own)", P::Method),
+    param("solver.rtol", 3, Real, Start::Real(0.0), "", "dopri5 relative tolerance (0 = the scene's)", P::Rtol),
+    param("solver.atol", 4, Real, Start::Real(0.0), "m", "dopri5 absolute tolerance (0 = the scene's)", P::Atol),
+    param("solver.step", 5, Real, Start::Real(0.0), "s", "integrator step or step bound (0 = the scene's or automatic)", P::Step),
+    param("tether.youngs_modulus", 6, Real, Start::Real(0.0), "Pa", "tether Young's modulus (0 = the scene's)", P::TetherYoungs),
+    param("tether.damping_ratio", 7, Real, Start::Real(-1.0), "", "tether damping ratio xi (-1 = the scene's)", P::TetherDamping),
+    param("tether.segments", 8, Integer, Start::Integer(0), "", "tether segment count (0 = the scene's)", P::TetherSegments),
+    param("net.youngs_modulus", 9, Real, Start::Real(0.0), "Pa", "net thread Young's modulus (0 = the scene's)", P::NetYoungs),
+    param("net.damping_ratio", 10, Real, Start::Real(-1.0), "", "net thread damping ratio xi (-1 = the scene's)", P::NetDamping),
+    // inputs: held constant over a communication step
+    input("thrust", 100, "N", "main thrust along the chaser thrust axis", I::Thrust),
+    input("rcs.force[1]", 101, "N", "RCS force, chaser body x", I::Rcs(0)),
+    input("rcs.force[2]", 102, "N", "RCS force, chaser body y", I::Rcs(1)),
+    input("rcs.force[3]", 103, "N", "RCS force, chaser body z", I::Rcs(2)),
+    input("control.torque[1]", 104, "N.m", "attitude control torque, chaser body x", I::Torque(0)),
+    input("control.torque[2]", 105, "N.m", "attitude control torque, chaser body y", I::Torque(1)),
+    input("control.torque[3]", 106, "N.m", "attitude control torque, chaser body z", I::Torque(2)),
+    input("winch[1].reeled", 107, "m", "length reeled in by closing winch 1 (no closing threads modelled yet)", I::Winch(0)),
+    input("winch[2].reeled", 108, "m", "length reeled in by closing winch 2 (no closing threads modelled yet)", I::Winch(1)),
+    input("winch[3].reeled", 109, "m", "length reeled in by closing winch 3 (no closing threads modelled yet)", I::Winch(2)),
+    input("winch[4].reeled", 110, "m", "length reeled in by closing winch 4 (no closing threads modelled yet)", I::Winch(3)),
+    input("winch[5].reeled", 111, "m", "length reeled in by closing winch 5 (no closing threads modelled yet)", I::Winch(4)),
+    input("winch[6].reeled", 112, "m", "length reeled in by closing winch 6 (no closing threads modelled yet)", I::Winch(5)),
+    input("winch[7].reeled", 113, "m", "length reeled in by closing winch 7 (no closing threads modelled yet)", I::Winch(6)),
+    input("winch[8].reeled", 114, "m", "length reeled in by closing winch 8 (no closing threads modelled yet)", I::Winch(7)),
+    // outputs
+    output("tether.tension", 200, "N", "tension of the tether segment at its first end (the chaser)", O::TetherTension),
+    output("tether.tension_max", 201, "N", "largest tether segment tension", O::TetherTensionMax),
+    output("net.tension_max", 202, "N", "largest net thread tension", O::NetTensionMax),
+    output("rel.r_lvlh[1]", 203, "m", "target position relative to the chaser, chaser LVLH x (R-bar)", O::RelR(0)),
+    output("rel.r_lvlh[2]", 204, "m", "target position relative to the chaser, chaser LVLH y (V-bar)", O::RelR(1)),
+    output("rel.r_lvlh[3]", 205, "m", "target position relative to the chaser, chaser LVLH z (H-bar)", O::RelR(2)),
+    output("rel.v_lvlh[1]", 206, "m/s", "target velocity relative to the chaser, seen in the rotating LVLH, x", O::RelV(0)),
+    output("rel.v_lvlh[2]", 207, "m/s", "target velocity relative to the chaser, seen in the rotating LVLH, y", O::RelV(1)),
+    output("rel.v_lvlh[3]", 208, "m/s", "target velocity relative to the chaser, seen in the rotating LVLH, z", O::RelV(2)),
+    output("rel.distance", 209, "m", "distance between the chaser and target centres of mass", O::RelDistance),
+    output("chaser.r_eci[1]", 210, "m", "chaser position, ECI x (scene axes in free space)", O::ChaserR(0)),
+    output("chaser.r_eci[2]", 211, "m", "chaser position, ECI y", O::ChaserR(1)),
+    output("chaser.r_eci[3]", 212, "m", "chaser position, ECI z", O::ChaserR(2)),
+    output("chaser.v_eci[1]", 213, "m/s", "chaser velocity, ECI x", O::ChaserV(0)),
+    output("chaser.v_eci[2]", 214, "m/s", "chaser velocity, ECI y", O::ChaserV(1)),
+    output("chaser.v_eci[3]", 215, "m/s", "chaser velocity, ECI z", O::ChaserV(2)),
+    output("chaser.q.x", 216, "", "chaser attitude quaternion ECI to body, x", O::ChaserQ(0)),
+    output("chaser.q.y", 217, "", "chaser attitude quaternion ECI to body, y", O::ChaserQ(1)),
+    output("chaser.q.z", 218, "", "chaser attitude quaternion ECI to body, z", O::ChaserQ(2)),
+    output("chaser.q.w", 219, "", "chaser attitude quaternion ECI to body, w (scalar)", O::ChaserQ(3)),
+    output("chaser.omega_body[1]", 220, "rad/s", "chaser angular velocity, body x", O::ChaserOmega(0)),
+    output("chaser.omega_body[2]", 221, "rad/s", "chaser angular velocity, body y", O::ChaserOmega(1)),
+    output("chaser.omega_body[3]", 222, "rad/s", "chaser angular velocity, body z", O::ChaserOmega(2)),
+    output("target.q.x", 223, "", "target attitude quaternion ECI to body, x", O::TargetQ(0)),
+    output("target.q.y", 224, "", "target attitude quaternion ECI to body, y", O::TargetQ(1)),
+    output("target.q.z", 225, "", "target attitude quaternion ECI to body, z", O::TargetQ(2)),
+    output("target.q.w", 226, "", "target attitude quaternion ECI to body, w (scalar)", O::TargetQ(3)),
+    output("target.omega_body[1]", 227, "rad/s", "target angular velocity, body x", O::TargetOmega(0)),
+    output("target.omega_body[2]", 228, "rad/s", "target angular velocity, body y", O::TargetOmega(1)),
+    output("target.omega_body[3]", 229, "rad/s", "target angular velocity, body z", O::TargetOmega(2)),
+    output("target.h_body[1]", 230, "N.m.s", "target angular momentum I w, body x", O::TargetH(0)),
+    output("target.h_body[2]", 231, "N.m.s", "target angular momentum I w, body y", O::TargetH(1)),
+    output("target.h_body[3]", 232, "N.m.s", "target angular momentum I w, body z", O::TargetH(2)),
+    output("bullet[1].r_lvlh[1]", 233, "m", "bullet 1 relative to the chaser, chaser LVLH x", O::Bullet(0, 0)),
+    output("bullet[1].r_lvlh[2]", 234, "m", "bullet 1 relative to the chaser, chaser LVLH y", O::Bullet(0, 1)),
+    output("bullet[1].r_lvlh[3]", 235, "m", "bullet 1 relative to the chaser, chaser LVLH z", O::Bullet(0, 2)),
+    output("bullet[2].r_lvlh[1]", 236, "m", "bullet 2 relative to the chaser, chaser LVLH x", O::Bullet(1, 0)),
+    output("bullet[2].r_lvlh[2]", 237, "m", "bullet 2 relative to the chaser, chaser LVLH y", O::Bullet(1, 1)),
+    output("bullet[2].r_lvlh[3]", 238, "m", "bullet 2 relative to the chaser, chaser LVLH z", O::Bullet(1, 2)),
+    output("bullet[3].r_lvlh[1]", 239, "m", "bullet 3 relative to the chaser, chaser LVLH x", O::Bullet(2, 0)),
+    output("bullet[3].r_lvlh[2]", 240, "m", "bullet 3 relative to the chaser, chaser LVLH y", O::Bullet(2, 1)),
+    output("bullet[3].r_lvlh[3]", 241, "m", "bullet 3 relative to the chaser, chaser LVLH z", O::Bullet(2, 2)),
+    output("bullet[4].r_lvlh[1]", 242, "m", "bullet 4 relative to the chaser, chaser LVLH x", O::Bullet(3, 0)),
+    output("bullet[4].r_lvlh[2]", 243, "m", "bullet 4 relative to the chaser, chaser LVLH y", O::Bullet(3, 1)),
+    output("bullet[4].r_lvlh[3]", 244, "m", "bullet 4 relative to the chaser, chaser LVLH z", O::Bullet(3, 2)),
+    output("bullet[5].r_lvlh[1]", 245, "m", "bullet 5 relative to the chaser, chaser LVLH x", O::Bullet(4, 0)),
+    output("bullet[5].r_lvlh[2]", 246, "m", "bullet 5 relative to the chaser, chaser LVLH y", O::Bullet(4, 1)),
+    output("bullet[5].r_lvlh[3]", 247, "m", "bullet 5 relative to the chaser, chaser LVLH z", O::Bullet(4, 2)),
+    output("bullet[6].r_lvlh[1]", 248, "m", "bullet 6 relative to the chaser, chaser LVLH x", O::Bullet(5, 0)),
+    output("bullet[6].r_lvlh[2]", 249, "m", "bullet 6 relative to the chaser, chaser LVLH y", O::Bullet(5, 1)),
+    output("bullet[6].r_lvlh[3]", 250, "m", "bullet 6 relative to the chaser, chaser LVLH z", O::Bullet(5, 2)),
+    output("bullet[7].r_lvlh[1]", 251, "m", "bullet 7 relative to the chaser, chaser LVLH x", O::Bullet(6, 0)),
+    output("bullet[7].r_lvlh[2]", 252, "m", "bullet 7 relative to the chaser, chaser LVLH y", O::Bullet(6, 1)),
+    output("bullet[7].r_lvlh[3]", 253, "m", "bullet 7 relative to the chaser, chaser LVLH z", O::Bullet(6, 2)),
+    output("bullet[8].r_lvlh[1]", 254, "m", "bullet 8 relative to the chaser, chaser LVLH x", O::Bullet(7, 0)),
+    output("bullet[8].r_lvlh[2]", 255, "m", "bullet 8 relative to the chaser, chaser LVLH y", O::Bullet(7, 1)),
+    output("bullet[8].r_lvlh[3]", 256, "m", "bullet 8 relative to the chaser, chaser LVLH z", O::Bullet(7, 2)),
+    output("contact.force[1]", 257, "N", "net-on-target contact force, x", O::ContactForce(0)),
+    output("contact.force[2]", 258, "N", "net-on-target contact force, y", O::ContactForce(1)),
+    output("contact.force[3]", 259, "N", "net-on-target contact force, z", O::ContactForce(2)),
+    output("contact.torque[1]", 260, "N.m", "net-on-target contact torque about the target centre of mass, x", O::ContactTorque(0)),
+    output("contact.torque[2]", 261, "N.m", "net-on-target contact torque about the target centre of mass, y", O::ContactTorque(1)),
+    output("contact.torque[3]", 262, "N.m", "net-on-target contact torque about the target centre of mass, z", O::ContactTorque(2)),
+    output_discrete("contact.count", 263, Integer, "number of active net-target contacts", O::ContactCount),
+    output_discrete("contact.impact", 264, Boolean, "true while a contact is active", O::ContactImpact),
+    output("energy.kinetic", 265, "J", "kinetic energy, absolute velocities", O::Energy(E::Kinetic)),
+    output("energy.elastic", 266, "J", "elastic energy of tether and net threads", O::Energy(E::Elastic)),
+    output("energy.potential", 267, "J", "gravitational potential energy (0 without gravity)", O::Energy(E::Potential)),
+    output("energy.dissipated", 268, "J", "energy dissipated by thread damping since t = 0", O::Energy(E::Dissipated)),
+    output("energy.external_work", 269, "J", "work done by the host inputs since t = 0", O::Energy(E::ExternalWork)),
+    output_discrete("work.rhs_evals", 270, Integer, "force (right-hand-side) evaluations so far", O::RhsEvals),
+];
+
+/// The row of value reference `vr`, if any.
+pub fn by_vr(vr: u32) -> Option<&'static Var> {
+    VARIABLES.iter().find(|v| v.vr == vr)
+}
+
+/// The row named `name`, if any.
+pub fn by_name(name: &str) -> Option<&'static Var> {
+    VARIABLES.iter().find(|v| v.name == name)
+}

@@ -1,0 +1,344 @@
+//! `modelDescription.xml` (FMI 2.0, elements in fmi2ModelDescription.xsd
+//! order), the GUID and the HTML variable list, all generated from the
+//! variable table in [`super::variables`].
+
+use super::hash::{fnv1a64, fnv1a64_from};
+use super::log::CATEGORIES;
+use super::variables::{
+    Causality, Initial, SOLVER_METHODS, Start, UNITS, VARIABLES, Var, VarType, Variability,
+};
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
+
+/// Default experiment: start, stop and communication step [s].
+pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 10.0, 0.01);
+
+/// The interface as text: what the GUID hashes.
+fn interface_text() -> String {
+    let mut s = String::from("tethernet FMI 2.0 CS\n");
+    for v in VARIABLES {
+        s += &format!("{v:?}\n");
+    }
+    s += &format!("{SOLVER_METHODS:?}\n{UNITS:?}\n");
+    for c in CATEGORIES {
+        s += c.1;
+    }
+    s
+}
+
+/// `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}` from two FNV-1a 64 hashes of the interface.
+pub fn guid() -> String {
+    let text = interface_text();
+    let h1 = fnv1a64(text.as_bytes());
+    let h2 = fnv1a64_from(h1 ^ 0x9e37_79b9_7f4a_7c15, text.as_bytes());
+    let x = ((h1 as u128) << 64) | h2 as u128;
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        (x >> 96) as u32,
+        (x >> 80) as u16,
+        (x >> 64) as u16,
+        (x >> 48) as u16,
+        x & 0xffff_ffff_ffff
+    )
+}
+
+fn num(x: f64) -> String {
+    format!("{x}")
+}
+
+struct X(Writer<Vec<u8>>);
+
+impl X {
+    fn ev(&mut self, e: Event<'_>) {
+        self.0
+            .write_event(e)
+            .expect("writing to memory cannot fail");
+    }
+    fn tag<'a>(name: &'a str, attrs: &[(&str, &str)]) -> BytesStart<'a> {
+        let mut b = BytesStart::new(name);
+        for &a in attrs {
+            b.push_attribute(a);
+        }
+        b
+    }
+    fn empty(&mut self, name: &str, attrs: &[(&str, &str)]) {
+        self.ev(Event::Empty(Self::tag(name, attrs)));
+    }
+    fn start(&mut self, name: &str, attrs: &[(&str, &str)]) {
+        self.ev(Event::Start(Self::tag(name, attrs)));
+    }
+    fn end(&mut self, name: &str) {
+        self.ev(Event::End(BytesEnd::new(name)));
+    }
+    fn text_elem(&mut self, name: &str, attrs: &[(&str, &str)], text: &str) {
+        self.start(name, attrs);
+        self.ev(Event::Text(BytesText::new(text)));
+        self.end(name);
+    }
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn type_name(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+        VarType::Enumeration => "Enumeration",
+    }
+}
+
+fn start_text(s: Start) -> Option<String> {
+    match s {
+        Start::None => None,
+        Start::Real(x) => Some(num(x)),
+        Start::Integer(i) => Some(i.to_string()),
+        Start::String(t) => Some(t.to_string()),
+    }
+}
+
+fn variable(x: &mut X, v: &Var) {
+    let vr = v.vr.to_string();
+    let mut attrs = vec![
+        ("name", v.name),
+        ("valueReference", vr.as_str()),
+        ("description", v.description),
+        ("causality", causality(v.causality)),
+        ("variability", variability(v.variability)),
+    ];
+    match v.initial {
+        Some(Initial::Exact) => attrs.push(("initial", "exact")),
+        Some(Initial::Calculated) => attrs.push(("initial", "calculated")),
+        None => {}
+    }
+    x.start("ScalarVariable", &attrs);
+    let start = start_text(v.start);
+    let mut a: Vec<(&str, &str)> = Vec::new();
+    if v.ty == VarType::Enumeration {
+        a.push(("declaredType", "SolverMethod"));
+    }
+    if !v.unit.is_empty() {
+        a.push(("unit", v.unit));
+    }
+    if let Some(s) = &start {
+        a.push(("start", s));
+    }
+    x.empty(type_name(v.ty), &a);
+    x.end("ScalarVariable");
+}
+
+/// The whole `modelDescription.xml`.
+pub fn model_description() -> String {
+    let mut x = X(Writer::new_with_indent(Vec::new(), b' ', 2));
+    x.ev(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)));
+    let guid = guid();
+    x.start(
+        "fmiModelDescription",
+        &[
+            ("fmiVersion", "2.0"),
+            ("modelName", "tethernet"),
+            ("guid", &guid),
+            ("description", env!("CARGO_PKG_DESCRIPTION")),
+            ("version", env!("CARGO_PKG_VERSION")),
+            (
+                "generationTool",
+                concat!(
+                    "tethernet ",
+                    env!("CARGO_PKG_VERSION"),
+                    " (examples/gen_model_description.rs)"
+                ),
+            ),
+            ("variableNamingConvention", "structured"),
+            ("numberOfEventIndicators", "0"),
+        ],
+    );
+    x.empty(
+        "CoSimulation",
+        &[
+            ("modelIdentifier", "tethernet"),
+            ("needsExecutionTool", "false"),
+            ("canHandleVariableCommunicationStepSize", "true"),
+            ("canInterpolateInputs", "false"),
+            ("maxOutputDerivativeOrder", "0"),
+            ("canRunAsynchronuously", "false"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("providesDirectionalDerivative", "false"),
+        ],
+    );
+    x.start("UnitDefinitions", &[]);
+    for (name, [kg, m, s, rad]) in UNITS {
+        x.start("Unit", &[("name", name)]);
+        let vals =
+            [("kg", *kg), ("m", *m), ("s", *s), ("rad", *rad)].map(|(k, e)| (k, e.to_string()));
+        let a: Vec<(&str, &str)> = vals
+            .iter()
+            .filter(|(_, e)| e != "0")
+            .map(|(k, e)| (*k, e.as_str()))
+            .collect();
+        x.empty("BaseUnit", &a);
+        x.end("Unit");
+    }
+    x.end("UnitDefinitions");
+    x.start("TypeDefinitions", &[]);
+    x.start(
+        "SimpleType",
+        &[
+            ("name", "SolverMethod"),
+            ("description", "integration scheme"),
+        ],
+    );
+    x.start("Enumeration", &[]);
+    for (value, name, description) in SOLVER_METHODS {
+        x.empty(
+            "Item",
+            &[
+                ("name", name),
+                ("value", &value.to_string()),
+                ("description", description),
+            ],
+        );
+    }
+    x.end("Enumeration");
+    x.end("SimpleType");
+    x.end("TypeDefinitions");
+    x.start("LogCategories", &[]);
+    for (_, name, description) in CATEGORIES {
+        x.empty("Category", &[("name", name), ("description", description)]);
+    }
+    x.end("LogCategories");
+    let (t0, t1, h) = DEFAULT_EXPERIMENT;
+    x.empty(
+        "DefaultExperiment",
+        &[
+            ("startTime", &num(t0)),
+            ("stopTime", &num(t1)),
+            ("stepSize", &num(h)),
+        ],
+    );
+    x.start("ModelVariables", &[]);
+    for v in VARIABLES {
+        variable(&mut x, v);
+    }
+    x.end("ModelVariables");
+    // 1-based indices of the outputs; all are calculated, so all are initial unknowns
+    let outputs: Vec<String> = VARIABLES
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(k, _)| (k + 1).to_string())
+        .collect();
+    x.start("ModelStructure", &[]);
+    for list in ["Outputs", "InitialUnknowns"] {
+        x.start(list, &[]);
+        for i in &outputs {
+            x.empty("Unknown", &[("index", i)]);
+        }
+        x.end(list);
+    }
+    x.end("ModelStructure");
+    x.end("fmiModelDescription");
+    let mut s = String::from_utf8(x.0.into_inner()).expect("UTF-8");
+    s.push('\n');
+    s
+}
+
+/// A self-contained HTML page listing the variables and the shipped scenes.
+pub fn variables_html() -> String {
+    let mut x = X(Writer::new_with_indent(Vec::new(), b' ', 1));
+    x.ev(Event::DocType(BytesText::from_escaped("html")));
+    x.start("html", &[("lang", "en")]);
+    x.start("head", &[]);
+    x.empty("meta", &[("charset", "utf-8")]);
+    x.text_elem("title", &[], "tethernet FMU: variables");
+    x.end("head");
+    x.start("body", &[]);
+    x.text_elem("h1", &[], "tethernet FMU: variables");
+    x.text_elem(
+        "p",
+        &[],
+        &format!(
+            "Generated from the variable table (src/fmi/variables.rs). GUID {}.",
+            guid()
+        ),
+    );
+    for (title, c) in [
+        ("Parameters", Causality::Parameter),
+        ("Inputs", Causality::Input),
+        ("Outputs", Causality::Output),
+    ] {
+        x.text_elem("h2", &[], title);
+        x.start("table", &[("border", "1")]);
+        x.start("tr", &[]);
+        for h in [
+            "name",
+            "value reference",
+            "type",
+            "variability",
+            "start",
+            "unit",
+            "description",
+        ] {
+            x.text_elem("th", &[], h);
+        }
+        x.end("tr");
+        for v in VARIABLES.iter().filter(|v| v.causality == c) {
+            x.start("tr", &[]);
+            let cells = [
+                v.name.to_string(),
+                v.vr.to_string(),
+                type_name(v.ty).to_string(),
+                variability(v.variability).to_string(),
+                start_text(v.start).unwrap_or_default(),
+                v.unit.to_string(),
+                v.description.to_string(),
+            ];
+            for cell in &cells {
+                x.text_elem("td", &[], cell);
+            }
+            x.end("tr");
+        }
+        x.end("table");
+    }
+    x.text_elem("h2", &[], "solver.method");
+    x.start("ul", &[]);
+    for (value, name, description) in SOLVER_METHODS {
+        x.text_elem("li", &[], &format!("{value} = {name}: {description}"));
+    }
+    x.end("ul");
+    x.text_elem(
+        "h2",
+        &[],
+        "Scenes shipped (resources/scenes/*.toml, also built into the library)",
+    );
+    x.start("ul", &[]);
+    for (name, text) in crate::scene::PRESETS {
+        let description = crate::scene::parse(text, name)
+            .map(|s| s.description)
+            .unwrap_or_default();
+        x.text_elem("li", &[], &format!("{name}: {description}"));
+    }
+    x.end("ul");
+    x.end("body");
+    x.end("html");
+    let mut s = String::from_utf8(x.0.into_inner()).expect("UTF-8");
+    s.push('\n');
+    s
+}
