@@ -346,7 +346,11 @@ fn thrust_on_tug_gives_momentum_f_t_and_a_closed_energy_ledger() {
         unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t_last) },
         fmi2Status::OK
     );
-    assert_eq!(t_last, (n - 1) as f64 * h_s + h_s, "the FMU time is the last communication point plus h");
+    assert_eq!(
+        t_last,
+        (n - 1) as f64 * h_s + h_s,
+        "the FMU time is the last communication point plus h"
+    );
     // momentum along z: chaser 1300 kg, target 5000 kg, tether ~0.98 kg moving with their mean (tug.toml)
     let m_tether_kg = 100.0 * std::f64::consts::PI * 0.0015f64.powi(2) * 1390.0;
     let v_c = f.get_real("chaser.v_eci[3]");
