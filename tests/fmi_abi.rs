@@ -381,7 +381,7 @@ fn thrust_on_tug_gives_momentum_f_t_and_a_closed_energy_ledger() {
         (e - w).abs() < 1e-3 * w,
         "ledger {e} J vs external work {w} J"
     );
-    assert!(f.get_int("work.rhs_evals") > n as i32);
+    assert!(f.get_int("work.rhs_evals") > n);
 }
 
 #[test]
