@@ -50,7 +50,10 @@ unsafe fn with(
     // SAFETY: `c` is a live instance (FMI contract).
     let mode = unsafe { (*p).mode };
     if !f.allowed_in(mode) {
-        let msg = format!("{name}: not allowed in mode {mode:?}");
+        let msg = format!(
+            "{name}: not allowed in mode {mode:?}, expected one of {:?}",
+            f.allowed_modes()
+        );
         unsafe { &*p }
             .log
             .log(fmi2Status::Error, Category::StatusError, &msg);

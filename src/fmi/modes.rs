@@ -124,6 +124,14 @@ impl Func {
         self.spec().0
     }
 
+    /// The modes this function may be called in, for messages.
+    pub fn allowed_modes(self) -> Vec<Mode> {
+        (0..6)
+            .filter_map(Mode::from_u32)
+            .filter(|&m| self.allowed_in(m))
+            .collect()
+    }
+
     pub const fn allowed_in(self, mode: Mode) -> bool {
         self.spec().1 & mode.bit() != 0
     }
