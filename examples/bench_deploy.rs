@@ -12,7 +12,10 @@ use tethernet::scene::{Method, Overrides};
 use tethernet::sim::Simulation;
 
 fn cpu_seconds() -> f64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
     // SAFETY: clock_gettime writes into the timespec we own.
     unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
     ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
@@ -41,7 +44,12 @@ struct Row {
     err_m: f64,
 }
 
-fn run(label: &str, ov: Overrides, reference: Option<&[Vec3]>, until: f64) -> Result<(Row, Vec<Vec3>), String> {
+fn run(
+    label: &str,
+    ov: Overrides,
+    reference: Option<&[Vec3]>,
+    until: f64,
+) -> Result<(Row, Vec<Vec3>), String> {
     let mut sim = Simulation::from_source("deploy", None, &ov).map_err(|e| e.to_string())?;
     let t0 = cpu_seconds();
     sim.advance_to(0.5).map_err(|e| e.to_string())?;
@@ -50,7 +58,13 @@ fn run(label: &str, ov: Overrides, reference: Option<&[Vec3]>, until: f64) -> Re
         sim.advance_to(until).map_err(|e| e.to_string())?;
     }
     let cpu = cpu_seconds() - t0;
-    let err = reference.map_or(0.0, |r| at_half.iter().zip(r).map(|(a, b)| (a - b).norm()).fold(0.0, f64::max));
+    let err = reference.map_or(0.0, |r| {
+        at_half
+            .iter()
+            .zip(r)
+            .map(|(a, b)| (a - b).norm())
+            .fold(0.0, f64::max)
+    });
     let w = sim.state().work;
     let row = Row {
         label: label.to_string(),
@@ -66,44 +80,82 @@ fn run(label: &str, ov: Overrides, reference: Option<&[Vec3]>, until: f64) -> Re
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let csv = args.iter().position(|a| a == "--csv").and_then(|i| args.get(i + 1).cloned());
+    let csv = args
+        .iter()
+        .position(|a| a == "--csv")
+        .and_then(|i| args.get(i + 1).cloned());
     let until = 1.5;
 
     let (ref_row, reference) = run(
         "dopri5 rtol 1e-10 (reference)",
-        Overrides { method: Some(Method::Dopri5), rtol: Some(1e-10), atol_m: Some(1e-12), ..Default::default() },
+        Overrides {
+            method: Some(Method::Dopri5),
+            rtol: Some(1e-10),
+            atol_m: Some(1e-12),
+            ..Default::default()
+        },
         None,
         0.5,
     )
     .expect("reference run");
-    println!("reference: {} ({:.3} s CPU to t = 0.5 s, {} evaluations)\n", ref_row.label, ref_row.cpu_s, ref_row.evals);
+    println!(
+        "reference: {} ({:.3} s CPU to t = 0.5 s, {} evaluations)\n",
+        ref_row.label, ref_row.cpu_s, ref_row.evals
+    );
 
     let mut cases: Vec<(String, Overrides)> = vec![];
-    for s in [1.0, 0.9, 0.5, 0.25] {
-        // safety is a scene value; the override path sets it through the step bound
-        cases.push((format!("verlet safety {s}"), Overrides { method: Some(Method::Verlet), ..Default::default() }));
-        let _ = s;
-        break;
-    }
-    for h in [4e-5, 2e-5, 1e-5] {
-        cases.push((format!("verlet step <= {h:e} s"), Overrides { method: Some(Method::Verlet), step_s: Some(h), ..Default::default() }));
+    for s in [1.0, 0.9, 0.5, 0.25, 0.1] {
+        cases.push((
+            format!("verlet safety {s}"),
+            Overrides {
+                method: Some(Method::Verlet),
+                safety: Some(s),
+                ..Default::default()
+            },
+        ));
     }
     for h in [5e-5, 2.5e-5, 1e-5] {
-        cases.push((format!("rk4 step {h:e} s"), Overrides { method: Some(Method::Rk4), step_s: Some(h), ..Default::default() }));
+        cases.push((
+            format!("rk4 step {h:e} s"),
+            Overrides {
+                method: Some(Method::Rk4),
+                step_s: Some(h),
+                ..Default::default()
+            },
+        ));
     }
     for rtol in [1e-4, 1e-6, 1e-8] {
         cases.push((
             format!("dopri5 rtol {rtol:e}"),
-            Overrides { method: Some(Method::Dopri5), rtol: Some(rtol), atol_m: Some(rtol * 1e-2), ..Default::default() },
+            Overrides {
+                method: Some(Method::Dopri5),
+                rtol: Some(rtol),
+                atol_m: Some(rtol * 1e-2),
+                ..Default::default()
+            },
         ));
     }
     for h in [1e-3, 1e-4, 1e-5] {
-        cases.push((format!("implicit step {h:e} s"), Overrides { method: Some(Method::Implicit), step_s: Some(h), ..Default::default() }));
+        cases.push((
+            format!("implicit step {h:e} s"),
+            Overrides {
+                method: Some(Method::Implicit),
+                step_s: Some(h),
+                ..Default::default()
+            },
+        ));
     }
 
     println!(
         "{:<30} {:>12} {:>12} {:>10} {:>10} {:>9} {:>8} {:>14}",
-        "case", "CPU s/sim s", "x real time", "evals", "steps", "rejected", "factor.", "corner err m"
+        "case",
+        "CPU s/sim s",
+        "x real time",
+        "evals",
+        "steps",
+        "rejected",
+        "factor.",
+        "corner err m"
     );
     let mut rows = vec![];
     for (label, ov) in cases {
@@ -126,9 +178,19 @@ fn main() {
         }
     }
     if let Some(path) = csv {
-        let mut s = String::from("case,cpu_s_per_sim_s,evals,steps,rejected,factorizations,corner_err_m\n");
+        let mut s =
+            String::from("case,cpu_s_per_sim_s,evals,steps,rejected,factorizations,corner_err_m\n");
         for r in &rows {
-            s += &format!("{},{},{},{},{},{},{}\n", r.label, r.cpu_s / until, r.evals, r.steps, r.rejected, r.factorizations, r.err_m);
+            s += &format!(
+                "{},{},{},{},{},{},{}\n",
+                r.label,
+                r.cpu_s / until,
+                r.evals,
+                r.steps,
+                r.rejected,
+                r.factorizations,
+                r.err_m
+            );
         }
         if let Some(dir) = std::path::Path::new(&path).parent() {
             let _ = std::fs::create_dir_all(dir);

@@ -58,7 +58,9 @@ impl System for Dynamics<'_> {
             }
             let mut w1 = w0;
             for _ in 0..4 {
-                w1 = w0 + half_h * (body.inv_inertia_body * (tau - w1.cross(&(body.inertia_body * w1))));
+                w1 = w0
+                    + half_h
+                        * (body.inv_inertia_body * (tau - w1.cross(&(body.inertia_body * w1))));
             }
             y[o..o + 3].copy_from_slice(w1.as_slice());
             // the next opening kick needs the rate derivative at w1, not at w0
@@ -176,7 +178,7 @@ impl Simulation {
     /// last good point and the error names the element and time.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SimError> {
         let t0 = self.state.t_s;
-        if !(t_end > t0) || !t_end.is_finite() {
+        if t_end.is_nan() || t_end <= t0 || !t_end.is_finite() {
             return Err(SimError {
                 t_s: t0,
                 message: format!(

@@ -95,8 +95,15 @@ impl Dynamics<'_> {
         let lay = &m.layout;
         let n = m.n_nodes();
         let ws = &mut *self.ws;
-        let (r, v) = (&y[lay.node_r(0)..lay.node_r(n)], &y[lay.node_v(0)..lay.node_v(n)]);
-        for ((dst, src), (dv, sv)) in ws.r[..n].iter_mut().zip(r.chunks_exact(3)).zip(ws.v[..n].iter_mut().zip(v.chunks_exact(3))) {
+        let (r, v) = (
+            &y[lay.node_r(0)..lay.node_r(n)],
+            &y[lay.node_v(0)..lay.node_v(n)],
+        );
+        for ((dst, src), (dv, sv)) in ws.r[..n]
+            .iter_mut()
+            .zip(r.chunks_exact(3))
+            .zip(ws.v[..n].iter_mut().zip(v.chunks_exact(3)))
+        {
             *dst = Vec3::new(src[0], src[1], src[2]);
             *dv = Vec3::new(sv[0], sv[1], sv[2]);
         }
@@ -191,7 +198,10 @@ impl Dynamics<'_> {
         }
 
         // stage 5: derivatives
-        for (d, v) in dy[lay.node_r(0)..lay.node_r(n)].chunks_exact_mut(3).zip(&ws.v[..n]) {
+        for (d, v) in dy[lay.node_r(0)..lay.node_r(n)]
+            .chunks_exact_mut(3)
+            .zip(&ws.v[..n])
+        {
             d.copy_from_slice(v.as_slice());
         }
         let acc = dy[lay.node_v(0)..lay.node_v(n)].chunks_exact_mut(3);

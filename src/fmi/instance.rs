@@ -162,6 +162,7 @@ impl Params {
             rtol: pos(self.rtol),
             atol_m: pos(self.atol_m),
             step_s: pos(self.step_s),
+            safety: None,
             tether_youngs_modulus_pa: pos(self.tether_youngs_pa),
             tether_damping_ratio: xi(self.tether_damping_ratio),
             tether_segments: segments,

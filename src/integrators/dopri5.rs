@@ -66,6 +66,7 @@ struct Stages {
 impl Dopri5 {
     /// One step from (t, y) with k[0] = f(t, y); writes the 5th-order result
     /// to `out`, leaves k[6] = f(t + h, out); returns the error norm.
+    #[allow(clippy::too_many_arguments)] // scratch buffers passed in to stay allocation-free
     fn step(
         &self,
         sys: &mut dyn System,

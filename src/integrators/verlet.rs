@@ -37,7 +37,7 @@ impl Integrator for Verlet {
         let t0 = *t;
         let bound = sys.stable_step(t0, y) * self.safety;
         let h_max = self.max_step_s.map_or(bound, |m| m.min(bound));
-        if !(h_max > 0.0) {
+        if h_max.is_nan() || h_max <= 0.0 {
             return Err(IntegrationError {
                 t_s: t0,
                 message: format!("verlet: stability bound is {h_max} s (non-finite state?)"),

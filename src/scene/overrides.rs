@@ -13,6 +13,8 @@ pub struct Overrides {
     pub atol_m: Option<f64>,
     /// [s]
     pub step_s: Option<f64>,
+    /// Verlet fraction of its stability bound [-].
+    pub safety: Option<f64>,
     /// Tether Young's modulus [Pa].
     pub tether_youngs_modulus_pa: Option<f64>,
     /// Tether damping ratio [-] (replaces any damping coefficient).
@@ -40,6 +42,9 @@ impl Overrides {
         }
         if let Some(v) = self.step_s {
             it.step_s = Some(v);
+        }
+        if let Some(v) = self.safety {
+            it.safety = v;
         }
         let wants_tether = self.tether_youngs_modulus_pa.is_some()
             || self.tether_damping_ratio.is_some()
