@@ -1,5 +1,6 @@
-//! Writes `modelDescription/modelDescription.xml` and
-//! `fmu/documentation/variables.html` from the variable table.
+//! Writes `modelDescription/modelDescription.xml`,
+//! `fmu/documentation/variables.html` and the README's variable section
+//! from the variable table.
 //! With `--check`, writes nothing and exits 1 when either file is stale.
 //!
 //! `cargo run --release --example gen_model_description [-- --check]`
@@ -10,7 +11,8 @@ use std::process::ExitCode;
 fn main() -> ExitCode {
     let check = std::env::args().skip(1).any(|a| a == "--check");
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let files = [
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap_or_default();
+    let mut files = vec![
         (
             root.join("modelDescription/modelDescription.xml"),
             tethernet::fmi::model_description(),
@@ -20,6 +22,15 @@ fn main() -> ExitCode {
             tethernet::fmi::variables_html(),
         ),
     ];
+    match tethernet::fmi::docs::readme_with_variables(&readme) {
+        Some(fresh) => files.push((root.join("README.md"), fresh)),
+        None => {
+            eprintln!(
+                "gen_model_description: README.md lacks the <!-- variables:begin --> / <!-- variables:end --> markers"
+            );
+            return ExitCode::FAILURE;
+        }
+    }
     let mut stale = false;
     for (path, fresh) in &files {
         let current = std::fs::read_to_string(path).unwrap_or_default();

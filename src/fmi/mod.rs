@@ -6,10 +6,12 @@
 //! - [`instance`]: the safe instance (parameters, inputs, output cache);
 //! - [`variables`]: the variable table driving get/set AND
 //! - [`xml`]: the generated `modelDescription.xml`, GUID and HTML list;
+//! - [`docs`]: the same list as Markdown for the README;
 //! - [`fmu_state`]: FMU state capture and its serialized format;
 //! - [`log`], [`resources`], [`hash`]: host logger, resource URI, FNV-1a.
 
 pub mod abi;
+pub mod docs;
 pub mod fmu_state;
 pub mod hash;
 pub mod instance;

@@ -85,7 +85,7 @@ fn causality(c: Causality) -> &'static str {
     }
 }
 
-fn variability(v: Variability) -> &'static str {
+pub(crate) fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
         Variability::Discrete => "discrete",
@@ -93,7 +93,7 @@ fn variability(v: Variability) -> &'static str {
     }
 }
 
-fn type_name(t: VarType) -> &'static str {
+pub(crate) fn type_name(t: VarType) -> &'static str {
     match t {
         VarType::Real => "Real",
         VarType::Integer => "Integer",
@@ -103,7 +103,7 @@ fn type_name(t: VarType) -> &'static str {
     }
 }
 
-fn start_text(s: Start) -> Option<String> {
+pub(crate) fn start_text(s: Start) -> Option<String> {
     match s {
         Start::None => None,
         Start::Real(x) => Some(num(x)),
