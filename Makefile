@@ -1,0 +1,46 @@
+# Host-side entry points: `make demo` and `make test` on a fresh machine.
+# Needs cargo (Rust 1.95) and python3 (3.11) with venv; PyPI reachable.
+
+PYTHON ?= python3
+VENV := .venv
+VPY := $(VENV)/bin/python
+REQS := tests/python/requirements.txt
+STAMP := $(VENV)/.installed
+FMU := target/fmu/tethernet.fmu
+
+.PHONY: venv fmu demo test rust-test python-test examples clean-out
+
+venv: $(STAMP)
+
+# re-installs only when the pinned requirements change
+$(STAMP): $(REQS)
+	test -x $(VPY) || $(PYTHON) -m venv $(VENV)
+	$(VPY) -m pip install --disable-pip-version-check -q -r $(REQS)
+	touch $@
+
+fmu:
+	cargo build --release
+	$(PYTHON) fmu/package.py
+
+demo: fmu venv
+	$(VPY) examples/demo.py
+
+rust-test:
+	cargo fmt --check
+	cargo clippy --all-targets -- -D warnings
+	cargo test --release
+
+python-test: fmu venv
+	$(VPY) -m pytest tests/python -q
+
+examples: fmu venv
+	$(VPY) examples/closed_loop.py
+
+# each stage timed, so a slow one shows in CI's log
+test:
+	@set -e; for t in rust-test python-test examples; do \
+	  s=$$(date +%s); $(MAKE) --no-print-directory $$t; \
+	  echo "make test: stage $$t took $$(( $$(date +%s) - s )) s"; done
+
+clean-out:
+	rm -rf out

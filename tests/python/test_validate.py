@@ -1,0 +1,42 @@
+"""The FMU passes fmpy's validation (modelDescription schema, names,
+ModelStructure, start values, causality/variability, units), as a library
+call and through the `fmpy validate` command line."""
+
+import subprocess
+import sys
+
+from fmpy.validation import validate_fmu
+
+
+def test_validate_fmu_finds_no_problem(fmu_path):
+    assert validate_fmu(fmu_path) == []
+
+
+def test_fmpy_validate_cli_prints_no_problem(fmu_path):
+    p = subprocess.run(
+        [sys.executable, "-m", "fmpy", "validate", fmu_path], capture_output=True, text=True, timeout=120
+    )
+    print(p.stdout, p.stderr)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert p.stdout.strip() == "No problems found."
+
+
+def test_model_description_offers_the_contract_variables(model_description):
+    names = {v.name: v for v in model_description.modelVariables}
+    inputs = ["thrust"] + [f"rcs.force[{i}]" for i in (1, 2, 3)] + [f"control.torque[{i}]" for i in (1, 2, 3)]
+    inputs += [f"winch[{k}].reeled" for k in range(1, 9)]
+    outputs = ["tether.tension", "tether.tension_max", "net.tension_max", "rel.distance", "contact.count"]
+    outputs += [f"rel.r_lvlh[{i}]" for i in (1, 2, 3)] + [f"rel.v_lvlh[{i}]" for i in (1, 2, 3)]
+    outputs += [f"chaser.q.{c}" for c in "xyzw"] + [f"target.q.{c}" for c in "xyzw"]
+    outputs += [f"bullet[{k}].r_lvlh[{i}]" for k in range(1, 9) for i in (1, 2, 3)]
+    outputs += ["contact.impact", "work.rhs_evals"]
+    outputs += [f"energy.{e}" for e in ("kinetic", "elastic", "potential", "dissipated", "external_work")]
+    for n in inputs:
+        assert names[n].causality == "input", n
+    for n in outputs:
+        assert names[n].causality == "output", n
+    assert names["contact.count"].type == "Integer"
+    assert names["contact.impact"].type == "Boolean"
+    assert names["scene"].type == "String" and names["scene"].causality == "parameter"
+    assert names["scene"].start == "iod"
+    assert names["solver.method"].type == "Enumeration"
