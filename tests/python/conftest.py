@@ -96,8 +96,8 @@ def new_slave(unzipped, model_description):
     """Factory: `new_slave(name) -> (slave, log)`, instantiated with logging on; freed after the test."""
     made = []
 
-    def make(name="tn", guid=None):
-        log = Log()
+    def make(name="tn", guid=None, log=None):
+        log = Log() if log is None else log
         cb = make_callbacks(log)
         s = FMU2Slave(
             guid=guid or model_description.guid,
@@ -112,10 +112,14 @@ def new_slave(unzipped, model_description):
 
     yield make
     for s in made:
-        try:
+        if not getattr(s, "freed", False):
             s.freeInstance()
-        except Exception:
-            pass
+
+
+def free(slave):
+    """Free an instance made by `new_slave` before the test ends."""
+    slave.freeInstance()
+    slave.freed = True
 
 
 def load_csv(path):
