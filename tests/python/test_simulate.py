@@ -61,16 +61,23 @@ def test_tug_tension_matches_reference(fmu_path):
     assert np.max(np.abs(res["rel.distance"] - ref["rel_distance_m"])) <= 1e-5
 
 
-# deploy: bullet positions over the first 0.6 s (the motion turns chaotic later), 1 mm
-DEPLOY_TOL_M = 1e-3
+# deploy: bullet positions over the first 0.6 s (the motion turns chaotic later).
+# The scene's own integrator (verlet, automatic substeps) within 2 mm (0.1 % of the
+# 2 m net); rk4 at 5 us within 0.5 mm shows the FMU converges to the reference.
+DEPLOY_CASES = {
+    "scene integrator": ({}, 2e-3),
+    "rk4 5 us": ({"solver.method": 3, "solver.step": 5e-6}, 0.5e-3),
+}
 
 
-def test_deploy_bullets_match_reference(fmu_path):
+@pytest.mark.parametrize("case", DEPLOY_CASES)
+def test_deploy_bullets_match_reference(fmu_path, case):
+    solver, tol_m = DEPLOY_CASES[case]
     ref = load_reference("deploy_reference.csv")
     names = [f"bullet[{k}].r_lvlh[{i}]" for k in range(1, 5) for i in (1, 2, 3)]
     res = simulate_fmu(
         fmu_path,
-        start_values={"scene": "deploy"},
+        start_values={"scene": "deploy", **solver},
         stop_time=float(ref["t_s"][-1]),
         output_interval=0.01,
         output=names,
@@ -82,5 +89,5 @@ def test_deploy_bullets_match_reference(fmu_path):
             got = res[f"bullet[{k}].r_lvlh[{i}]"]
             want = ref[f"bullet{k}_{a}_m"]
             worst = max(worst, float(np.max(np.abs(got - want))))
-    print(f"deploy: max bullet position error {worst * 1e3:.4f} mm")
-    assert worst <= DEPLOY_TOL_M
+    print(f"deploy, {case}: max bullet position error {worst * 1e3:.4f} mm")
+    assert worst <= tol_m

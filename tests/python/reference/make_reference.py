@@ -10,16 +10,18 @@ Model (point masses only, valid for these two scenes):
 - segment i-j of nominal length l0, diameter D: A = pi D^2 / 4,
   k = E A / l0, m_s = rho A l0, c = 2 xi sqrt(m_s k) or the scene's
   damping_n_s_m; half of m_s is lumped on each end;
-- tension T = k (|R_ij| - l0) + c (V_ij . u) while taut, 0 while slack;
-  force +T u on i, -T u on j;
-- a segment is taut iff g = k (|R_ij| - l0) + min(0, c V_ij . u) > 0
-  (g is continuous in the state, so a switch is a root of g);
+- tension T = max(0, k (|R_ij| - l0) + c (V_ij . u)) while taut
+  (|R_ij| > l0), 0 while slack; force +T u on i, -T u on j;
+- the switch that matters is |R_ij| = l0: T jumps there from 0 to
+  max(0, c V_ij . u). The clamp at k x + c x_dot = 0 keeps T continuous (a
+  kink only, left to the error control; locating it would chatter, as the
+  thread slides along T = 0 while it relaxes);
 - the rigid bodies of these scenes move as point masses: in `tug` the
   thrust axis, both tether points and the centres of mass lie on one line
   (no torque); in `deploy` a bullet holds its knot at its centre of mass.
 
 Integration: within one mode (the set of taut segments) the right-hand
-side is smooth; the solver object is stepped manually, g is checked at the
+side is continuous; the solver object is stepped manually, g is checked at the
 end and at interior points of every step through the dense output, the
 first switch is located with `brentq`, and the solver restarts there in
 the new mode. The number of switches is printed and written to the header.
@@ -78,13 +80,13 @@ class PointSystem:
         return d, u, xdot
 
     def switching(self, y):
-        """g per segment: > 0 taut, <= 0 slack."""
-        d, _, xdot = self.kinematics(y)
-        return self.k * (d - self.l0) + np.minimum(0.0, self.c * xdot)
+        """g = |R_ij| - l0 per segment: > 0 taut, <= 0 slack."""
+        d, _, _ = self.kinematics(y)
+        return d - self.l0
 
     def tension(self, y):
         d, u, xdot = self.kinematics(y)
-        t = self.k * (d - self.l0) + self.c * xdot
+        t = np.maximum(0.0, self.k * (d - self.l0) + self.c * xdot)
         return np.where(self.taut, t, 0.0), u
 
     def rhs(self, _t, y):
@@ -129,10 +131,16 @@ def integrate(sys_, y0, t_grid, record, max_step=np.inf):
                     best = None
                     for s in np.flatnonzero(wrong):
                         fn = lambda tt, s=s: sys_.switching(dense(tt))[s]  # noqa: E731
-                        if np.sign(g_prev[s]) == np.sign(g[s]) or g_prev[s] == 0.0:
-                            ts = t_prev  # already on the boundary at the left end
-                        else:
+                        if np.sign(g_prev[s]) != np.sign(g[s]) and g_prev[s] != 0.0:
                             ts = brentq(fn, t_prev, tp, xtol=1e-15, rtol=1e-15)
+                        else:
+                            # g = 0 at the restart point: a crossing inside, or already past it
+                            ta = t_prev + 1e-9 * (tp - t_prev)
+                            ga = fn(ta)
+                            if (ga < 0.0) if sys_.taut[s] else (ga > 0.0):
+                                ts = t_prev
+                            else:
+                                ts = brentq(fn, ta, tp, xtol=1e-15, rtol=1e-15)
                         if best is None or ts < best:
                             best, seg_sw = ts, s
                     t_sw = best
@@ -148,6 +156,8 @@ def integrate(sys_, y0, t_grid, record, max_step=np.inf):
                 # other segments on the wrong side are caught at the restart point
                 sys_.taut[seg_sw] = not sys_.taut[seg_sw]
                 switches += 1
+                if switches % 500 == 0:
+                    print(f"  t = {t:.6f} s: {switches} switches, {sys_.evals} rhs evals", file=sys.stderr)
                 restart = True
             else:
                 t, y = t_new, solver.y
