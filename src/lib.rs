@@ -11,11 +11,14 @@
 //!   and work counters;
 //! - [`step`]: one right-hand-side evaluation as ordered stages;
 //! - [`forces`]: one file per force law; [`orbit`]: Kepler, frames;
+//! - [`closing`]: the closing ring and its winches (run-time segments and
+//!   masses, rewritten between steps from the reeled lengths in the state);
 //! - [`integrators`]: verlet, rk4, dopri5, implicit behind one trait;
 //! - [`diagnostics`]: energies, momenta, the non-finite check;
 //! - [`sim`]: the safe API a host (CLI, FMU adapter) drives;
 //! - `fmi`: the FMI 2.0 C ABI, the only module with `unsafe`.
 
+pub mod closing;
 pub mod diagnostics;
 pub mod fmi;
 pub mod forces;

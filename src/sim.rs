@@ -77,6 +77,8 @@ pub struct Simulation {
     state: State,
     ws: Workspace,
     integrator: Box<dyn Integrator + Send>,
+    /// Warnings not yet collected by the host ([`Simulation::take_warnings`]).
+    warnings: Vec<String>,
 }
 
 impl Simulation {
@@ -105,6 +107,7 @@ impl Simulation {
             state: initial.clone(),
             initial,
             model,
+            warnings: vec![],
         }
     }
 
@@ -122,7 +125,16 @@ impl Simulation {
         &self.state.inputs
     }
 
+    /// Warnings raised since the last call (e.g. a clamped winch command);
+    /// the FMU adapter logs them.
+    pub fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.warnings)
+    }
+
     /// Set the inputs held over the next steps; non-finite values are refused.
+    /// Winch commands act at once on the closing ring ([`crate::closing::apply`]):
+    /// a command out of range is clamped and leaves a warning
+    /// ([`Simulation::take_warnings`]).
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), SimError> {
         let named = [
             ("thrust", inputs.thrust_n),
@@ -149,13 +161,17 @@ impl Simulation {
                 });
             }
         }
+        let previous = self.state.inputs.winch_reeled_m;
         self.state.inputs = inputs;
+        let w = crate::closing::apply(&mut self.model, &mut self.state, &previous);
+        self.warnings.extend(w);
         Ok(())
     }
 
     /// Back to the initial state (time 0, inputs zero).
     pub fn reset(&mut self) {
         self.state = self.initial.clone();
+        crate::closing::configure(&mut self.model, &self.state.closing_reeled_m);
     }
 
     /// Replace the state (e.g. an FMU state restored by the host).
@@ -170,7 +186,36 @@ impl Simulation {
                 ),
             });
         }
+        if let Some(ring) = &self.model.closing {
+            let n = ring.spans.len();
+            if state.closing_reeled_m.len() != n {
+                return Err(SimError {
+                    t_s: self.state.t_s,
+                    message: format!(
+                        "state has {} closing spans, the model {n}",
+                        state.closing_reeled_m.len()
+                    ),
+                });
+            }
+            for (k, &s) in state.closing_reeled_m.iter().enumerate() {
+                if !(s.is_finite() && ring.clamp(k, s) == (s, false)) {
+                    return Err(SimError {
+                        t_s: self.state.t_s,
+                        message: format!(
+                            "state reels closing span {k} by {s} m: expected 0..={} m",
+                            ring.max_reel_m(k)
+                        ),
+                    });
+                }
+            }
+        } else if !state.closing_reeled_m.is_empty() {
+            return Err(SimError {
+                t_s: self.state.t_s,
+                message: "state has closing spans, the model has no closing ring".into(),
+            });
+        }
         self.state = state;
+        crate::closing::configure(&mut self.model, &self.state.closing_reeled_m);
         Ok(())
     }
 

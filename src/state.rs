@@ -16,6 +16,10 @@ pub struct State {
     pub y: Vec<f64>,
     pub reference: Reference,
     pub inputs: Inputs,
+    /// Length reeled in by each closing-ring span as applied (clamped) [m];
+    /// empty without a ring. The ring's segments and masses follow from it
+    /// ([`crate::closing::configure`]).
+    pub closing_reeled_m: Vec<f64>,
     pub solver: SolverState,
     pub work: Work,
     /// Times the reference orbit was re-centred.
@@ -30,6 +34,7 @@ impl State {
             y: model.y0.clone(),
             reference,
             inputs: Inputs::default(),
+            closing_reeled_m: vec![0.0; model.winches()],
             solver: SolverState::default(),
             work: Work::default(),
             recenterings: 0,
@@ -63,6 +68,10 @@ impl State {
         }
         for &w in &i.winch_reeled_m {
             f(&mut b, w);
+        }
+        u(&mut b, self.closing_reeled_m.len() as u64);
+        for &s in &self.closing_reeled_m {
+            f(&mut b, s);
         }
         f(&mut b, self.solver.h_next_s);
         f(&mut b, self.solver.err_prev);
@@ -112,6 +121,18 @@ impl State {
         for w in &mut winch {
             *w = fv()?;
         }
+        let n_spans = fv()?.to_bits(); // a u64 word: the bits are the count
+        // a ring has at most 8 spans (one per winch input)
+        if n_spans > winch.len() as u64 {
+            return Err(format!(
+                "state payload has {n_spans} closing spans, at most {}",
+                winch.len()
+            ));
+        }
+        let mut closing_reeled_m = Vec::with_capacity(n_spans as usize);
+        for _ in 0..n_spans {
+            closing_reeled_m.push(fv()?);
+        }
         let h_next_s = fv()?;
         let err_prev = fv()?;
         let mut uv = || -> Result<u64, String> { Ok(u64::from_le_bytes(take()?)) };
@@ -143,6 +164,7 @@ impl State {
                 control_torque_body_n_m: tau,
                 winch_reeled_m: winch,
             },
+            closing_reeled_m,
             solver: SolverState { h_next_s, err_prev },
             work,
             recenterings,

@@ -184,9 +184,10 @@ struct Snapshot {
     rhs_evals: u64,
 }
 
-/// Closing winches in the model: none until closing threads exist.
-fn winches_present(_sim: Option<&Simulation>) -> usize {
-    0
+/// Closing winches in the model (one per bullet when the scene has a closing
+/// ring); before the simulation is built, none are known.
+fn winches_present(sim: Option<&Simulation>) -> usize {
+    sim.map_or(0, |s| s.model().winches())
 }
 
 pub struct Instance {
@@ -282,6 +283,9 @@ impl Instance {
     /// initialization mode so the host may correct a parameter (or reset).
     pub fn exit_initialization(&mut self) -> FmiResult {
         self.ensure_sim()?;
+        for k in 0..self.inputs.winch_reeled_m.len() {
+            self.warn_absent_winch(k, self.inputs.winch_reeled_m[k]);
+        }
         self.refresh();
         self.mode = Mode::StepComplete;
         let sim = self.sim.as_ref().expect("built");
@@ -317,6 +321,11 @@ impl Instance {
         }
         let sim = self.sim.as_mut().expect("built above");
         sim.set_inputs(self.inputs).map_err(|e| error(e.message))?;
+        // clamped winch commands: the core clamps, the host hears of it here
+        for w in sim.take_warnings() {
+            self.log
+                .log(fmi2Status::Warning, Category::StatusWarning, &w);
+        }
         Ok(sim)
     }
 
@@ -403,6 +412,25 @@ impl Instance {
         }
     }
 
+    /// Warn once per winch that a nonzero command on a winch the scene does
+    /// not have has no effect; `true` when it warned.
+    fn warn_absent_winch(&mut self, k: usize, x: f64) -> bool {
+        let present = winches_present(self.sim.as_ref());
+        if x == 0.0 || k < present || self.winch_warned & (1 << k) != 0 {
+            return false;
+        }
+        self.winch_warned |= 1 << k;
+        self.log.log(
+            fmi2Status::Warning,
+            Category::StatusWarning,
+            &format!(
+                "fmi2SetReal: winch[{}].reeled = {x}: this scene has {present} closing winches, the input has no effect (warned once)",
+                k + 1
+            ),
+        );
+        true
+    }
+
     /// A parameter changed: the simulation is rebuilt when next needed.
     fn invalidate(&mut self) {
         self.sim = None;
@@ -423,18 +451,12 @@ impl Instance {
             }
             Slot::Input(i) => {
                 *input_mut(&mut self.inputs, i) = x;
-                let present = winches_present(self.sim.as_ref());
+                // before the scene is built the winch count is unknown:
+                // exit_initialization checks the inputs then
                 if let Input::Winch(k) = i
-                    && x != 0.0
-                    && k >= present
-                    && self.winch_warned & (1 << k) == 0
+                    && self.sim.is_some()
+                    && self.warn_absent_winch(k, x)
                 {
-                    self.winch_warned |= 1 << k;
-                    self.log.log(
-                        fmi2Status::Warning,
-                        Category::StatusWarning,
-                        &format!("fmi2SetReal: {} = {x}: this scene has {present} closing winches, the input has no effect (warned once)", v.name),
-                    );
                     return Ok(fmi2Status::Warning);
                 }
                 Ok(fmi2Status::OK)

@@ -427,6 +427,129 @@ fn effect_name(e: Effect) -> &'static str {
     }
 }
 
+/// The closing ring before points are numbered.
+struct RingPre {
+    /// (bullet number, bullet body, provisional points from its knot to the next bullet's).
+    spans: Vec<(usize, usize, Vec<usize>)>,
+    mesh_m: f64,
+    ea_n: f64,
+    rho_a_kg_m: f64,
+    c_n_s_m: f64,
+    min_segment_m: f64,
+}
+
+/// Most closing winches (FMU inputs `winch[1..8].reeled`).
+const MAX_WINCHES: usize = 8;
+
+/// Validate `[net.closing]` and lay the ring along the planar net's
+/// perimeter through the bullets' knots (`holder[knot]` = bullet number).
+fn closing_ring(
+    spec: &ClosingSpec,
+    net_mat: &Material,
+    mesh_m: f64,
+    side: usize,
+    holder: &[Option<usize>],
+    bullet_bodies: &[usize],
+    net_first: usize,
+) -> R<RingPre> {
+    let d = positive("net.closing.diameter_m", spec.diameter_m, "m")?;
+    let mat = spec.material(net_mat);
+    material("net.closing", &mat)?;
+    let min_segment_m = match spec.min_segment_m {
+        Some(l) => {
+            let l = positive("net.closing.min_segment_m", l, "m")?;
+            if l > mesh_m {
+                return Err(SceneError::value(
+                    "net.closing.min_segment_m",
+                    l,
+                    format!(
+                        "must be <= net.mesh_m = {mesh_m} m (the ring starts at one segment per mesh)"
+                    ),
+                ));
+            }
+            l
+        }
+        None => 0.5 * mesh_m,
+    };
+    if bullet_bodies.is_empty() {
+        return Err(SceneError::new(
+            "net.closing",
+            "the closing ring needs at least one [[bullet]] to hold a winch",
+        ));
+    }
+    if bullet_bodies.len() > MAX_WINCHES {
+        return Err(SceneError::value(
+            "net.closing",
+            format!("{} bullets", bullet_bodies.len()),
+            format!(
+                "every bullet holds a winch: at most {MAX_WINCHES} (FMU inputs winch[1..{MAX_WINCHES}])"
+            ),
+        ));
+    }
+    // perimeter knots in order: row 0, last column, last row back, first column back
+    let n = side;
+    let mut perimeter: Vec<usize> = (0..n).collect();
+    perimeter.extend((1..n).map(|r| r * n + n - 1));
+    perimeter.extend((0..n - 1).rev().map(|c| (n - 1) * n + c));
+    perimeter.extend((1..n - 1).rev().map(|r| r * n));
+    let on_ring: Vec<(usize, usize)> = perimeter
+        .iter()
+        .enumerate()
+        .filter_map(|(pos, &knot)| holder[knot].map(|b| (pos, b)))
+        .collect();
+    if on_ring.len() != bullet_bodies.len() {
+        let off = (0..bullet_bodies.len())
+            .find(|b| !on_ring.iter().any(|(_, x)| x == b))
+            .unwrap_or(0);
+        return Err(SceneError::new(
+            format!("bullet[{off}].node"),
+            "is not on the net's perimeter: with [net.closing] every bullet holds a winch on the mouth",
+        ));
+    }
+    let np = perimeter.len();
+    let mut spans = vec![];
+    for (i, &(pos, bullet)) in on_ring.iter().enumerate() {
+        let next = on_ring[(i + 1) % on_ring.len()].0;
+        let gaps = if next > pos {
+            next - pos
+        } else {
+            next + np - pos
+        };
+        let pts = (0..=gaps)
+            .map(|g| net_first + perimeter[(pos + g) % np])
+            .collect();
+        spans.push((bullet, bullet_bodies[bullet], pts));
+    }
+    spans.sort_by_key(|s| s.0);
+    let area = std::f64::consts::PI * d * d / 4.0;
+    let ea_n = mat.youngs_modulus_pa * area;
+    let rho_a_kg_m = mat.density_kg_m3 * area;
+    let c_n_s_m = match (mat.damping_ratio, mat.damping_n_s_m) {
+        // c = 2 xi sqrt(m_s k) = 2 xi sqrt(rho E) A: no l0 in it
+        (Some(xi), _) => 2.0 * xi * (rho_a_kg_m * ea_n).sqrt(),
+        (None, Some(c)) => c,
+        (None, None) => 0.0,
+    };
+    let ring_kg = rho_a_kg_m * np as f64 * mesh_m;
+    if !(ring_kg.is_finite() && ring_kg > 0.0 && ea_n.is_finite() && c_n_s_m.is_finite()) {
+        return Err(SceneError::new(
+            "net.closing",
+            format!(
+                "ring mass {ring_kg} kg, E A = {ea_n} N, c = {c_n_s_m} N s/m: must be finite and > 0 \
+                 (diameter, modulus or density out of range)"
+            ),
+        ));
+    }
+    Ok(RingPre {
+        spans,
+        mesh_m,
+        ea_n,
+        rho_a_kg_m,
+        c_n_s_m,
+        min_segment_m,
+    })
+}
+
 impl Model {
     /// Validate `scene` and compile it. Never panics on any input.
     pub fn build(scene: &Scene) -> R<(Model, Reference)> {
@@ -514,6 +637,7 @@ impl Model {
         // net
         let net_first = bld.pts.len();
         let mut net_side = 0;
+        let mut ring_pre: Option<RingPre> = None;
         if let Some(net) = &scene.net {
             let size = positive("net.size_m", net.size_m, "m")?;
             let mesh = positive("net.mesh_m", net.mesh_m, "m")?;
@@ -684,6 +808,17 @@ impl Model {
                     p_body: Vec3::zeros(),
                 };
             }
+            if let Some(spec) = &net.closing {
+                ring_pre = Some(closing_ring(
+                    spec,
+                    &mat,
+                    mesh,
+                    geo.side,
+                    &holder,
+                    &roles.bullets,
+                    net_first,
+                )?);
+            }
         } else if !scene.bullet.is_empty() {
             return Err(SceneError::new(
                 "bullet",
@@ -788,6 +923,19 @@ impl Model {
             tether_segments = start..bld.segs.len();
         }
 
+        // closing ring: segments now, masses once the model exists (closing::configure)
+        let mut closing_segments = bld.segs.len()..bld.segs.len();
+        if let Some(pre) = &ring_pre {
+            for (_, _, pts) in &pre.spans {
+                for w in pts.windows(2) {
+                    let (l0, k) = (pre.mesh_m, pre.ea_n / pre.mesh_m);
+                    bld.segs
+                        .push((w[0], w[1], l0, k, pre.c_n_s_m, SegmentKind::Closing));
+                }
+            }
+            closing_segments.end = bld.segs.len();
+        }
+
         // number free nodes first, then attachments
         let mut index = vec![0u32; bld.pts.len()];
         let mut nodes = Nodes::default();
@@ -828,10 +976,10 @@ impl Model {
         // derived values overflow or underflow for extreme inputs that each passed alone
         for (s, &(_, _, l0, k, c, kind)) in bld.segs.iter().enumerate() {
             if !(l0 > 0.0 && l0.is_finite() && k > 0.0 && k.is_finite() && c.is_finite()) {
-                let (part, first) = if kind == SegmentKind::Tether {
-                    ("tether", tether_segments.start)
-                } else {
-                    ("net", 0)
+                let (part, first) = match kind {
+                    SegmentKind::Tether => ("tether", tether_segments.start),
+                    SegmentKind::Closing => ("net.closing", closing_segments.start),
+                    _ => ("net", 0),
                 };
                 return Err(SceneError::new(
                     part,
@@ -868,6 +1016,7 @@ impl Model {
         }
         roles.net = net_segments;
         roles.tether = tether_segments;
+        roles.closing = closing_segments.clone();
         roles.net_side = net_side;
         roles.net_points = (0..net_side * net_side)
             .map(|k| index[net_first + k])
@@ -952,7 +1101,62 @@ impl Model {
             integrator,
             layout,
             y0,
+            closing: None,
         };
+        let mut model = model;
+        if let Some(pre) = ring_pre {
+            let spans: Vec<crate::closing::Span> = pre
+                .spans
+                .iter()
+                .scan(closing_segments.start, |next, (bullet, body, pts)| {
+                    let m = pts.len() - 1;
+                    let segs = *next..*next + m;
+                    *next += m;
+                    Some(crate::closing::Span {
+                        winch_body: *body,
+                        bullet: *bullet,
+                        points: pts.iter().map(|&p| index[p]).collect(),
+                        segments: segs,
+                        length_m: m as f64 * pre.mesh_m,
+                    })
+                })
+                .collect();
+            let mut particles: Vec<usize> = spans
+                .iter()
+                .flat_map(|s| s.points.iter())
+                .map(|&p| {
+                    let p = p as usize;
+                    if p < n_nodes {
+                        p
+                    } else {
+                        n_nodes + model.attachments[p - n_nodes].body
+                    }
+                })
+                .collect();
+            particles.sort_unstable();
+            particles.dedup();
+            let base_mass_kg = particles
+                .iter()
+                .map(|&q| {
+                    if q < n_nodes {
+                        model.nodes.mass_kg[q]
+                    } else {
+                        model.bodies[q - n_nodes].mass_kg
+                    }
+                })
+                .collect();
+            let n_spans = spans.len();
+            model.closing = Some(crate::closing::ClosingRing {
+                spans,
+                ea_n: pre.ea_n,
+                rho_a_kg_m: pre.rho_a_kg_m,
+                c_n_s_m: pre.c_n_s_m,
+                min_segment_m: pre.min_segment_m,
+                particles,
+                base_mass_kg,
+            });
+            crate::closing::configure(&mut model, &vec![0.0; n_spans]);
+        }
         Ok((model, reference))
     }
 }

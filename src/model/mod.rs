@@ -42,6 +42,8 @@ pub enum SegmentKind {
     NetPerimeter,
     NetMedian,
     NetOther,
+    /// Closing ring along the mouth (see [`crate::closing`]).
+    Closing,
 }
 
 /// Kelvin-Voigt thread segments between two points (flat arrays, one entry per segment).
@@ -186,6 +188,8 @@ pub struct Roles {
     pub net_side: usize,
     /// Point index of net knot (row, col) is `net_points[row * side + col]`.
     pub net_points: Vec<u32>,
+    /// Closing-ring segments (empty without a ring), after the tether's.
+    pub closing: Range<usize>,
 }
 
 /// The compiled scene.
@@ -206,6 +210,11 @@ pub struct Model {
     pub layout: Layout,
     /// Initial state vector (see [`Layout`]).
     pub y0: Vec<f64>,
+    /// Closing ring and its nominal values; `None` without `[net.closing]`.
+    /// The ring's segments (`roles.closing`) and the masses of the points it
+    /// touches are run-time values: [`crate::closing::configure`] rewrites
+    /// them from the reeled lengths in [`crate::state::State`].
+    pub closing: Option<crate::closing::ClosingRing>,
 }
 
 impl Model {
@@ -227,6 +236,11 @@ impl Model {
             let a = &self.attachments[p - self.n_nodes()];
             format!("{} attachment", self.bodies[a.body].name())
         }
+    }
+
+    /// Closing winches (one per bullet with a closing ring, else 0).
+    pub fn winches(&self) -> usize {
+        self.closing.as_ref().map_or(0, |c| c.spans.len())
     }
 
     /// Total mass of the system [kg].

@@ -334,6 +334,57 @@ pub struct NetSpec {
     pub damping_n_s_m: Option<f64>,
     pub threads: ThreadClasses,
     pub initial: NetInitial,
+    /// Closing ring along the mouth, reeled by winches in the bullets; default none.
+    #[serde(default)]
+    pub closing: Option<ClosingSpec>,
+}
+
+/// The closing thread: a ring along the net's perimeter knots through every
+/// bullet's knot; each bullet holds a winch that reels the span from its knot
+/// to the next bullet's knot (see [`crate::closing`]).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ClosingSpec {
+    /// Thread diameter [m], > 0.
+    pub diameter_m: f64,
+    /// Young's modulus [Pa], > 0; default the net's.
+    #[serde(default)]
+    pub youngs_modulus_pa: Option<f64>,
+    /// Density [kg/m^3], > 0; default the net's.
+    #[serde(default)]
+    pub density_kg_m3: Option<f64>,
+    /// Damping ratio xi [-], >= 0; default (with `damping_n_s_m` absent) the net's damping.
+    #[serde(default)]
+    pub damping_ratio: Option<f64>,
+    /// Or the damping coefficient of every ring segment [N s/m], >= 0.
+    #[serde(default)]
+    pub damping_n_s_m: Option<f64>,
+    /// Shortest ring segment [m], in (0, net.mesh_m]: a span reeled so far
+    /// that its segments would be shorter is re-discretised with fewer
+    /// segments; default half the mesh.
+    #[serde(default)]
+    pub min_segment_m: Option<f64>,
+}
+
+impl ClosingSpec {
+    /// The ring's material: each field given here, else the net's.
+    pub fn material(&self, net: &Material) -> Material {
+        let own_damping = self.damping_ratio.is_some() || self.damping_n_s_m.is_some();
+        Material {
+            youngs_modulus_pa: self.youngs_modulus_pa.unwrap_or(net.youngs_modulus_pa),
+            density_kg_m3: self.density_kg_m3.unwrap_or(net.density_kg_m3),
+            damping_ratio: if own_damping {
+                self.damping_ratio
+            } else {
+                net.damping_ratio
+            },
+            damping_n_s_m: if own_damping {
+                self.damping_n_s_m
+            } else {
+                net.damping_n_s_m
+            },
+        }
+    }
 }
 
 /// A bullet: a small rigid body holding one net knot at its centre of mass.

@@ -1,0 +1,276 @@
+//! Closing threads: a ring along the net mouth, reeled by winches in the
+//! bullets (paper sections 2.3 and 4.2, SPEC sections 2 and 6).
+//!
+//! Topology. The ring runs through the net's perimeter knots, parallel to
+//! the perimeter threads, and through every bullet's knot. It is cut into
+//! *spans*: span k runs from bullet k's knot, along the perimeter in the
+//! generator's order (row 0 by increasing column, then the last column, the
+//! last row backwards, the first column backwards), to the next bullet's
+//! knot met on the way. Bullet k's winch reels span k, so input
+//! `winch[k+1].reeled` acts on span k (4 bullets: 4 spans, 4 winches).
+//!
+//! Reeling (equal sharing, SPEC section 2). A span of m perimeter gaps and
+//! stored length L0 = m mesh, reeled by s, clamped to [0, L0 - l_min] (a
+//! warning when clamped), keeps L = L0 - s of thread paid out, cut into n
+//! equal segments with
+//!   n = min(m, max(1, floor(L / l_min))),   l0 = L / n,
+//!   k = E A / l0,   c = 2 xi sqrt(rho E) A (or the given coefficient:
+//!   neither depends on l0),   m_seg = rho A l0 lumped half to each end,
+//! and the reeled mass rho A s sits on the winch's bullet. The span's mass
+//! rho A L0 is therefore constant.
+//!
+//! Merging instead of infinitely stiff segments. While L / m >= l_min the
+//! ring passes through every perimeter knot of the span. Below, the span
+//! is re-discretised with n < m segments whose ends are the knots of index
+//! floor(j m / n), j = 0..=n: the ring skips the other knots (they stay net
+//! knots with their own thread and knot mass, so no node becomes massless
+//! and the state layout is fixed). Each segment is then at least l_min
+//! long, k <= E A / l_min and the explicit step stays bounded. The unused
+//! segment slots keep their ends with k = c = 0 (they carry no force). The
+//! rule is a pure function of s: paying out again un-merges.
+//!
+//! Mass moves with momentum. When the lumped masses change, every particle
+//! (node or bullet body) that loses dm keeps its velocity and the lost mass
+//! carries dm v into a pool; the particles that gain mass take from the pool
+//! at its mean velocity, v' = (m v + dm v_pool) / (m + dm). Total mass and
+//! linear momentum are conserved up to round-off; this perfectly inelastic
+//! exchange never creates kinetic energy.
+//!
+//! Energy ledger. A winch command changes the elastic energy at fixed
+//! positions (the winch motor's work) and the potential energy of the moved
+//! mass: both go to the external work; the kinetic energy lost in the
+//! exchange goes to the dissipated energy, so the balance closes.
+//!
+//! Run-time values. The compiled [`Model`] keeps the nominal ring here
+//! ([`ClosingRing`]); the reeled lengths live in [`State::closing_reeled_m`]
+//! and [`configure`] rewrites the ring's segments and the touched masses of
+//! the simulation's own model copy from them, so every reader of the model
+//! (the step, the stability bound, the Jacobian, diagnostics) sees the
+//! current ring.
+
+use crate::diagnostics;
+use crate::math::Vec3;
+use crate::model::Model;
+use crate::state::State;
+use std::ops::Range;
+
+/// One span of the ring, reeled by one bullet's winch.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Span {
+    /// Body index of the bullet holding this span's winch (at `points[0]`).
+    pub winch_body: usize,
+    /// Bullet number in scene order (0-based): input `winch[bullet + 1]`.
+    pub bullet: usize,
+    /// Model points along the mouth, from the winch's knot to the next
+    /// bullet's knot (m + 1 points for m perimeter gaps).
+    pub points: Vec<u32>,
+    /// This span's slots in `model.segments` (m of them).
+    pub segments: Range<usize>,
+    /// Stored (nominal) length L0 [m].
+    pub length_m: f64,
+}
+
+/// The closing ring's nominal description.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClosingRing {
+    pub spans: Vec<Span>,
+    /// Axial rigidity E A [N].
+    pub ea_n: f64,
+    /// Linear density rho A [kg/m].
+    pub rho_a_kg_m: f64,
+    /// Damping coefficient of every active segment [N s/m] (independent of l0).
+    pub c_n_s_m: f64,
+    /// Shortest segment l_min [m].
+    pub min_segment_m: f64,
+    /// Particles (layout numbering: nodes, then bodies) whose mass the ring touches.
+    pub particles: Vec<usize>,
+    /// Their mass without any ring thread [kg], aligned with `particles`.
+    pub base_mass_kg: Vec<f64>,
+}
+
+impl ClosingRing {
+    /// Number of segment gaps m of span `k`.
+    pub fn gaps(&self, k: usize) -> usize {
+        self.spans[k].points.len() - 1
+    }
+
+    /// Longest length span `k` can reel in [m]: one segment of l_min stays out.
+    pub fn max_reel_m(&self, k: usize) -> f64 {
+        (self.spans[k].length_m - self.min_segment_m).max(0.0)
+    }
+
+    /// Command `s` [m] clamped to [0, max_reel]; `true` when it was clamped.
+    pub fn clamp(&self, k: usize, s: f64) -> (f64, bool) {
+        let hi = self.max_reel_m(k);
+        if s < 0.0 {
+            (0.0, true)
+        } else if s > hi {
+            (hi, true)
+        } else {
+            (s, false)
+        }
+    }
+
+    /// Active segments n of span `k` reeled by `s` (clamped) [m].
+    pub fn active_segments(&self, k: usize, s: f64) -> usize {
+        let paid_out = self.spans[k].length_m - s;
+        // the tolerance keeps n = m at s = 0 when L0 / m = l_min exactly
+        let n = (paid_out / self.min_segment_m * (1.0 + 1e-12)).floor();
+        (n.max(1.0) as usize).min(self.gaps(k))
+    }
+
+    /// Nominal length of every active segment of span `k` reeled by `s` [m].
+    pub fn segment_length_m(&self, k: usize, s: f64) -> f64 {
+        (self.spans[k].length_m - s) / self.active_segments(k, s) as f64
+    }
+}
+
+/// Layout particle of model point `p`: a node is itself, an attachment its body.
+fn particle(model: &Model, p: usize) -> usize {
+    let n = model.n_nodes();
+    if p < n {
+        p
+    } else {
+        n + model.attachments[p - n].body
+    }
+}
+
+/// Write the ring's segments and the masses it touches for the reeled
+/// lengths `reeled_m` (one per span, already clamped). Touches nothing else;
+/// a model without a ring is left as is.
+pub fn configure(model: &mut Model, reeled_m: &[f64]) {
+    let Some(ring) = model.closing.take() else {
+        return;
+    };
+    let n = model.n_nodes();
+    let mut lumped = vec![0.0; n + model.bodies.len()];
+    for (k, span) in ring.spans.iter().enumerate() {
+        let s = reeled_m[k];
+        let m = ring.gaps(k);
+        let na = ring.active_segments(k, s);
+        let l0 = ring.segment_length_m(k, s);
+        let half = 0.5 * ring.rho_a_kg_m * l0;
+        lumped[n + span.winch_body] += ring.rho_a_kg_m * s;
+        let seg = &mut model.segments;
+        for (j, slot) in span.segments.clone().enumerate() {
+            if j < na {
+                let (a, b) = (span.points[j * m / na], span.points[(j + 1) * m / na]);
+                (seg.i[slot], seg.j[slot]) = (a, b);
+                seg.l0_m[slot] = l0;
+                seg.k_n_m[slot] = ring.ea_n / l0;
+                seg.c_n_s_m[slot] = ring.c_n_s_m;
+            } else {
+                // unused slot: its own gap, no force
+                (seg.i[slot], seg.j[slot]) = (span.points[j], span.points[j + 1]);
+                seg.l0_m[slot] = span.length_m / m as f64;
+                seg.k_n_m[slot] = 0.0;
+                seg.c_n_s_m[slot] = 0.0;
+            }
+        }
+        for j in 0..na {
+            for p in [span.points[j * m / na], span.points[(j + 1) * m / na]] {
+                lumped[particle(model, p as usize)] += half;
+            }
+        }
+    }
+    for (&q, &base) in ring.particles.iter().zip(&ring.base_mass_kg) {
+        let mass = base + lumped[q];
+        if q < n {
+            model.nodes.mass_kg[q] = mass;
+            model.nodes.inv_mass[q] = 1.0 / mass;
+        } else {
+            model.bodies[q - n].mass_kg = mass;
+        }
+    }
+    model.closing = Some(ring);
+}
+
+fn mass_of(model: &Model, q: usize) -> f64 {
+    let n = model.n_nodes();
+    if q < n {
+        model.nodes.mass_kg[q]
+    } else {
+        model.bodies[q - n].mass_kg
+    }
+}
+
+/// Velocity offset of particle `q` in `y`.
+fn vel_index(model: &Model, q: usize) -> usize {
+    let n = model.n_nodes();
+    if q < n {
+        model.layout.node_v(q)
+    } else {
+        model.layout.body_v(q - n)
+    }
+}
+
+/// Apply the winch commands in `state.inputs` to the ring: clamp, rewrite
+/// the model's ring, move mass with its momentum, book the energy change.
+/// `previous` are the commands before this call (a clamped command warns
+/// once, when it changes). Returns the warnings.
+pub fn apply(model: &mut Model, state: &mut State, previous: &[f64]) -> Vec<String> {
+    let Some(ring) = model.closing.as_ref() else {
+        return vec![];
+    };
+    let mut warnings = vec![];
+    let mut reeled = Vec::with_capacity(ring.spans.len());
+    for (k, span) in ring.spans.iter().enumerate() {
+        let cmd = state.inputs.winch_reeled_m[span.bullet];
+        let (s, clamped) = ring.clamp(k, cmd);
+        if clamped && cmd != previous[span.bullet] {
+            let why = if cmd < 0.0 {
+                "a winch cannot pay out more than its stored thread".to_string()
+            } else {
+                format!(
+                    "the span stores {} m and keeps at least one segment of {} m paid out",
+                    span.length_m, ring.min_segment_m
+                )
+            };
+            warnings.push(format!(
+                "winch[{}].reeled = {cmd} m clamped to {s} m: {why}",
+                span.bullet + 1
+            ));
+        }
+        reeled.push(s);
+    }
+    if reeled == state.closing_reeled_m {
+        return warnings;
+    }
+    let particles = ring.particles.clone();
+    let before = diagnostics::energy(model, state);
+    let old_mass: Vec<f64> = particles.iter().map(|&q| mass_of(model, q)).collect();
+    configure(model, &reeled);
+
+    // mass leaves with its velocity into a pool; gainers take the pool's mean velocity
+    let y = &mut state.y;
+    let (mut pool_m, mut pool_p) = (0.0, Vec3::zeros());
+    for (&q, &m0) in particles.iter().zip(&old_mass) {
+        let dm = mass_of(model, q) - m0;
+        if dm < 0.0 {
+            let o = vel_index(model, q);
+            pool_m -= dm;
+            pool_p -= dm * Vec3::new(y[o], y[o + 1], y[o + 2]);
+        }
+    }
+    if pool_m > 0.0 {
+        let v_pool = pool_p / pool_m;
+        for (&q, &m0) in particles.iter().zip(&old_mass) {
+            let m1 = mass_of(model, q);
+            let dm = m1 - m0;
+            if dm > 0.0 {
+                let o = vel_index(model, q);
+                let v = Vec3::new(y[o], y[o + 1], y[o + 2]);
+                let v1 = (m0 * v + dm * v_pool) / m1;
+                y[o..o + 3].copy_from_slice(v1.as_slice());
+            }
+        }
+    }
+    state.closing_reeled_m = reeled;
+
+    let after = diagnostics::energy(model, state);
+    let lay = model.layout;
+    state.y[lay.dissipated()] += before.kinetic_j - after.kinetic_j;
+    state.y[lay.external_work()] +=
+        (after.elastic_j - before.elastic_j) + (after.potential_j - before.potential_j);
+    warnings
+}
