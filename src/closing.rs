@@ -41,6 +41,12 @@
 //! mass: both go to the external work; the kinetic energy lost in the
 //! exchange goes to the dissipated energy, so the balance closes.
 //!
+//! Warnings. A clamped command is reported once (when the command changes):
+//! [`apply`] returns the sentences, `Simulation::set_inputs` queues them,
+//! `Simulation::take_warnings` drains them and the FMU adapter logs each as
+//! an fmi2Warning. Commands on winches the scene does not have are ignored
+//! here (the FMU adapter warns once per winch).
+//!
 //! Run-time values. The compiled [`Model`] keeps the nominal ring here
 //! ([`ClosingRing`]); the reeled lengths live in [`State::closing_reeled_m`]
 //! and [`configure`] rewrites the ring's segments and the touched masses of

@@ -465,3 +465,30 @@ mod fmu {
         );
     }
 }
+
+#[test]
+fn implicit_integrator_follows_the_rewired_ring() {
+    // the implicit scheme's matrix pattern follows the ring's changing pairs
+    let text = ring_scene("").replacen(
+        "method = \"verlet\"",
+        "method = \"implicit\"\nstep_s = 1e-4",
+        1,
+    );
+    let mut sim = common::sim(&text);
+    let mass0 = sim.model().total_mass_kg();
+    let (p0, _) = momentum(sim.model(), &sim.state().y);
+    for k in 0..40 {
+        let s = 1.9 * (k as f64 / 39.0);
+        reel(&mut sim, [s, s, s, s]);
+        sim.advance_to(0.3 + 0.01 * (k + 1) as f64)
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    assert!(sim.state().y.iter().all(|x| x.is_finite()));
+    assert!((sim.model().total_mass_kg() - mass0).abs() <= 1e-14 * mass0);
+    let (p, _) = momentum(sim.model(), &sim.state().y);
+    assert!(
+        (p - p0).norm() <= 1e-10 * p0.norm(),
+        "momentum drift {:e}",
+        (p - p0).norm() / p0.norm()
+    );
+}
