@@ -3,7 +3,8 @@
 //! sphere (0.5 m cube: radius 0.433 m) far away (20 m) and near (inside the
 //! net's hull). Rows: brute force (every knot against the target, O(N));
 //! eager refit + query (O(N) refit, O(1) / O(k log N) query); lazy fat-root
-//! query (O(1) far, refit only when the drift bound eats the gap). Ends by
+//! query (O(1) far, refit only when the drift bound eats the gap; near,
+//! fat descent with a refit every margin / drift steps). Ends by
 //! checking every mode's contact set against brute force and that the lazy
 //! far query is cheaper than brute force.
 //!
@@ -32,6 +33,8 @@ const STEPS: usize = 2000;
 const AMP_M: f64 = 0.05;
 const OMEGA: f64 = 20.0;
 const V_DRIFT: [f64; 3] = [0.5, 0.2, 2.0];
+/// Lazy refit margin: a quarter of the mesh.
+const MARGIN_M: f64 = 0.01;
 
 /// Knot positions at time t: flat perturbed grid, a travelling billow of
 /// amplitude AMP_M, and a uniform drift V_DRIFT.
@@ -63,7 +66,8 @@ fn drift_bound_m() -> f64 {
 enum Mode {
     Brute,
     Eager,
-    Lazy,
+    /// Lazy with this refit margin [m].
+    Lazy(f64),
 }
 
 /// CPU seconds per step and total contacts found, target at `offset` from
@@ -80,6 +84,9 @@ fn run(
     let mut r = r0.to_vec();
     let mut tree = SphereTree::build(&points, r0);
     tree.refit(r0, LEAF_M);
+    if let Mode::Lazy(margin_m) = mode {
+        tree.set_refit_margin(margin_m);
+    }
     let refits0 = tree.refit_count();
     let centre0 = r0[r0.len() / 2];
     let v = Vec3::new(V_DRIFT[0], V_DRIFT[1], V_DRIFT[2]);
@@ -106,7 +113,7 @@ fn run(
                 tree.refit(&r, LEAF_M);
                 tree.query_sphere(&target, TARGET_M, &mut out);
             }
-            Mode::Lazy => {
+            Mode::Lazy(_) => {
                 tree.inflate(drift_bound_m());
                 tree.query_sphere_lazy(&r, LEAF_M, &target, TARGET_M, &mut out);
             }
@@ -163,7 +170,7 @@ fn main() {
         overhead_s * 1e9
     );
     println!(
-        "{:<34} {:>12} {:>14} {:>8} {:>10}",
+        "{:<40} {:>12} {:>14} {:>8} {:>10}",
         "case", "ns/step", "contacts/step", "refits", "vs brute"
     );
     let mut rows = vec![];
@@ -172,7 +179,8 @@ fn main() {
         for (name, mode) in [
             ("brute force O(N)", Mode::Brute),
             ("eager refit + query", Mode::Eager),
-            ("lazy fat-root query", Mode::Lazy),
+            ("lazy, refit margin 0", Mode::Lazy(0.0)),
+            ("lazy, refit margin 0.01 m", Mode::Lazy(MARGIN_M)),
         ] {
             let row = if mode == Mode::Brute {
                 brute
@@ -180,7 +188,7 @@ fn main() {
                 run(mode, &r0, &phase, offset, false, overhead_s)
             };
             println!(
-                "{:<34} {:>12.0} {:>14.1} {:>8} {:>10.3}",
+                "{:<40} {:>12.0} {:>14.1} {:>8} {:>10.3}",
                 format!("{label}: {name}"),
                 row.0 * 1e9,
                 row.1 as f64 / STEPS as f64,
@@ -193,7 +201,7 @@ fn main() {
 
     // correctness: every mode finds exactly the brute-force set
     for offset in [far, near] {
-        for mode in [Mode::Eager, Mode::Lazy] {
+        for mode in [Mode::Eager, Mode::Lazy(0.0), Mode::Lazy(MARGIN_M)] {
             let (_, _, _, bad) = run(mode, &r0, &phase, offset, true, overhead_s);
             assert_eq!(
                 bad, 0,
@@ -207,7 +215,7 @@ fn main() {
             .map(|r| r.2)
             .expect("row")
     };
-    let (lazy_far, brute_far) = (cost(true, Mode::Lazy), cost(true, Mode::Brute));
+    let (lazy_far, brute_far) = (cost(true, Mode::Lazy(0.0)), cost(true, Mode::Brute));
     assert_eq!(lazy_far.2, 0, "the lazy far query refitted");
     assert!(
         lazy_far.0 < 0.1 * brute_far.0,
@@ -215,6 +223,14 @@ fn main() {
         lazy_far.0 * 1e9,
         brute_far.0 * 1e9
     );
-    assert!(cost(false, Mode::Lazy).1 > 0, "near target found no knot");
-    println!("checks passed: contact sets equal brute force, lazy far query O(1)");
+    let lazy_near = cost(false, Mode::Lazy(MARGIN_M));
+    assert!(lazy_near.1 > 0, "near target found no knot");
+    assert!(
+        lazy_near.2 < STEPS as u64 / 5,
+        "lazy near refitted {} times",
+        lazy_near.2
+    );
+    println!(
+        "checks passed: contact sets equal brute force, lazy far query O(1), lazy near refits rarely"
+    );
 }

@@ -206,53 +206,64 @@ fn lazy_queries_equal_brute_force_with_a_true_drift_bound() {
     let n = 25;
     let r0 = grid(n, 0.1);
     let points: Vec<u32> = (0..(n * n) as u32).collect();
-    let mut tree = SphereTree::build(&points, &r0);
     let leaf_m = 0.02;
     let amp_m = 0.3;
     let dt = 0.02;
-    // the bound the caller supplies: max point displacement over the step,
-    // measured here (the test's truth, independent of the tree)
-    let mut r_prev = deform(&r0, 0.0, amp_m);
-    tree.refit(&r_prev, leaf_m);
-    let mut rng = Rng(9);
-    let mut far_tests = 0usize;
-    let mut far_queries = 0usize;
-    for step in 1..400 {
-        let t = step as f64 * dt;
-        let r = deform(&r0, t, amp_m);
-        let drift = r
-            .iter()
-            .zip(&r_prev)
-            .map(|(a, b)| (a - b).norm())
-            .fold(0.0, f64::max);
-        tree.inflate(drift);
-        let mid = r[(n * n) / 2];
-        // a target that swings through the net and out beyond its root
-        // sphere, and one that stays far
-        let swing_m = 2.5 + 2.0 * (0.9 * t).sin();
-        let near = mid + Vec3::new(swing_m * (0.7 * t).cos(), swing_m * (0.7 * t).sin(), 0.2);
-        let far = mid + Vec3::new(40.0, 0.0, 0.0);
-        for (c, is_far) in [(near, false), (far, true)] {
-            let rad_m = rng.uniform(0.1, 0.5);
-            let mut out = vec![];
-            let tested = tree.query_sphere_lazy(&r, leaf_m, &c, rad_m, &mut out);
-            assert_eq!(
-                as_set(&out),
-                brute_query(&points, &r, leaf_m, &c, rad_m),
-                "step {step}, far = {is_far}"
-            );
-            if is_far {
-                far_tests += tested;
-                far_queries += 1;
+    let mut refits_by_margin = vec![];
+    // margin 0: refit on every hit; 0.2 m and 5 m: fat descents in between
+    for margin_m in [0.0, 0.2, 5.0] {
+        let mut tree = SphereTree::build(&points, &r0);
+        tree.set_refit_margin(margin_m);
+        // the bound the caller supplies: max point displacement over the
+        // step, measured here (the test's truth, independent of the tree)
+        let mut r_prev = deform(&r0, 0.0, amp_m);
+        tree.refit(&r_prev, leaf_m);
+        let refits0 = tree.refit_count();
+        let mut rng = Rng(9);
+        let mut far_tests = 0usize;
+        let mut far_queries = 0usize;
+        for step in 1..400 {
+            let t = step as f64 * dt;
+            let r = deform(&r0, t, amp_m);
+            let drift = r
+                .iter()
+                .zip(&r_prev)
+                .map(|(a, b)| (a - b).norm())
+                .fold(0.0, f64::max);
+            tree.inflate(drift);
+            let mid = r[(n * n) / 2];
+            // a target that swings through the net and out beyond its root
+            // sphere, and one that stays far
+            let swing_m = 2.5 + 2.0 * (0.9 * t).sin();
+            let near = mid + Vec3::new(swing_m * (0.7 * t).cos(), swing_m * (0.7 * t).sin(), 0.2);
+            let far = mid + Vec3::new(40.0, 0.0, 0.0);
+            for (c, is_far) in [(near, false), (far, true)] {
+                let rad_m = rng.uniform(0.1, 0.5);
+                let mut out = vec![];
+                let tested = tree.query_sphere_lazy(&r, leaf_m, &c, rad_m, &mut out);
+                assert_eq!(
+                    as_set(&out),
+                    brute_query(&points, &r, leaf_m, &c, rad_m),
+                    "margin {margin_m}, step {step}, far = {is_far}"
+                );
+                if is_far {
+                    far_tests += tested;
+                    far_queries += 1;
+                }
             }
+            r_prev = r;
         }
-        r_prev = r;
+        // the far target costs the root alone on every step
+        assert_eq!(far_tests, far_queries, "margin {margin_m}");
+        refits_by_margin.push(tree.refit_count() - refits0);
     }
-    // the far target costs the root alone on every step
-    assert_eq!(far_tests, far_queries);
-    // and the swinging target was answered without a refit on some steps
-    let refits = tree.refit_count();
-    assert!(refits > 10 && refits < 300, "{refits} refits in 399 steps");
+    // margin 0: the swinging target is answered without a refit on the
+    // steps it misses the root; larger margins refit less and less
+    let [m0, m1, m2] = refits_by_margin[..] else {
+        unreachable!()
+    };
+    assert!(m0 > 10 && m0 < 300, "{m0} refits in 399 steps");
+    assert!(m1 < m0 / 2 && m2 <= 5, "refits {refits_by_margin:?}");
 }
 
 #[test]
@@ -357,7 +368,9 @@ fn empty_and_single_point_trees_do_not_panic() {
     let mut one = SphereTree::build(&[1], &r);
     one.refit(&r, 0.1);
     assert_eq!(one.len(), 1);
-    assert_eq!(one.root(), (r[1], 0.1));
+    let (c, rad_m) = one.root();
+    assert_eq!(c, r[1]);
+    assert!((0.1..0.1 + 1e-12).contains(&rad_m), "root radius {rad_m}");
     one.query_sphere(&Vec3::new(1.0, 2.0, 3.25), 0.2, &mut out);
     assert_eq!(out, vec![1]);
     out.clear();

@@ -3,21 +3,24 @@
 //! 2000; SPEC section 3).
 //!
 //! Tree: built once by recursive median split along the longest axis of the
-//! points' bounding box, one point per leaf, `2N - 1` nodes in preorder
-//! (left child of `i` is `i + 1`, so every child has a larger index than its
-//! parent and a reverse sweep is bottom-up). Topology is fixed afterwards:
-//! the net's connectivity keeps neighbours neighbours, so only the spheres
-//! move.
+//! points' bounding box down to buckets of at most `LEAF_SIZE` points, nodes
+//! in preorder (left child of `i` is `i + 1`, so every child has a larger
+//! index than its parent and a reverse sweep is bottom-up); the points are
+//! permuted so each bucket is contiguous, and refit gathers their current
+//! positions into that order (queries then read memory in sequence).
+//! Topology is fixed afterwards: the net's connectivity keeps neighbours
+//! neighbours, so only the spheres move.
 //!
-//! Bounds: a leaf is the point's sphere of radius `radius_m`; an internal
-//! node is the smallest sphere around its two children's spheres, which for
-//! two spheres (c_a, r_a), (c_b, r_b) at distance d is exact: the larger
-//! one if d + r_small <= r_large, else r = (d + r_a + r_b)/2 with the centre
-//! on the segment c_a c_b at r - r_a from c_a. A node thus bounds all its
-//! leaves (not minimally over the leaves, but cheaply). Each internal radius
-//! gets a rounding margin `1e-14 (|c|_inf + r)` so pruning never cuts a true
-//! overlap, and leaves are tested exactly (touching counts), so results
-//! equal a brute-force test.
+//! Bounds: a point's sphere has radius `radius_m`. A bucket's sphere is
+//! centred on the middle of the points' box with radius max |p - c| +
+//! `radius_m`. An internal node is the smallest sphere around its two
+//! children's spheres, exact for two spheres (c_a, r_a), (c_b, r_b) at
+//! distance d: the larger one if d + r_small <= r_large, else
+//! r = (d + r_a + r_b)/2 with the centre on c_a c_b at r - r_a from c_a. A
+//! node thus bounds all its points' spheres (not minimally, but cheaply).
+//! Every radius gets a rounding margin `1e-14 (|c|_inf + r)` so pruning
+//! never cuts a true overlap, and points are tested exactly (touching
+//! counts), so results equal a brute-force test.
 //!
 //! Two ways to keep the bounds current:
 //! - eager: [`SphereTree::refit`] sweeps every node bottom-up, O(N); then
@@ -28,13 +31,16 @@
 //!   speed x dt, taken from the O(N) pass the integrator already makes) to a
 //!   slack that every node's radius carries; bounds stay conservative, never
 //!   tight. [`SphereTree::query_sphere_lazy`] tests the fat root: if it
-//!   misses, that is the whole cost, O(1), no refit; if it hits while slack
-//!   is left, it refits (O(N), slack back to 0) and then queries exactly,
-//!   O(k log N). So with the target at gap g from the net's root sphere and
-//!   drift d per step, the broad phase costs O(1) per step for g/d steps and
-//!   one O(N) refit each time the drift eats the gap; near the target
-//!   (g < d) it is the eager O(N) per step. It never misses a contact while
-//!   the drift bounds hold, and its results equal brute force.
+//!   misses, that is the whole cost, O(1), no refit. If it hits, it refits
+//!   first (O(N), slack back to 0) only when the slack exceeds the refit
+//!   margin m ([`SphereTree::set_refit_margin`], default 0), then descends
+//!   with the fat bounds and tests the reached points exactly at their
+//!   current positions, O(k log N) for k candidates. With drift d per step
+//!   and the target at gap g from the net's root sphere: far, O(1) per step
+//!   and one O(N) refit each time the drift eats the gap (every g/d steps);
+//!   near, O(k log N) per step plus one O(N) refit every m/d steps (m = 0:
+//!   every step, the eager cost). It never misses a contact while the drift
+//!   bounds hold, and its results equal brute force.
 //!
 //! [`SphereTree::self_pairs`] is a dual traversal of the tree against
 //! itself (node-node self contact), O(N log N) for a net whose spheres
@@ -42,10 +48,10 @@
 
 use crate::math::Vec3;
 
-/// Marks a leaf in `right` (the root is never a right child).
-const LEAF: u32 = 0;
+/// Most points in one leaf bucket: fewer nodes to refit, a short exact scan.
+const LEAF_SIZE: usize = 8;
 
-/// Relative rounding margin on internal radii, see the module header.
+/// Relative rounding margin on radii, see the module header.
 const ROUND_REL: f64 = 1e-14;
 
 /// Bounding-sphere hierarchy over a fixed set of points (net knots, tether beads).
@@ -55,16 +61,22 @@ pub struct SphereTree {
     centre: Vec<Vec3>,
     /// Sphere radius per node at the last refit [m]; bounds add `slack_m`.
     radius_m: Vec<f64>,
-    /// Right child per node, or `LEAF`.
-    right: Vec<u32>,
-    /// Point index per leaf (unused for internal nodes).
-    point: Vec<u32>,
-    /// Leaf radius of the last refit [m].
+    /// Per node: right child (internal) or first slot in `order` (leaf).
+    link: Vec<u32>,
+    /// Per node: 0 for an internal node, else the leaf's number of points.
+    count: Vec<u32>,
+    /// Point indices, permuted so each leaf's points are contiguous.
+    order: Vec<u32>,
+    /// Positions of `order` at the last refit [m].
+    pos: Vec<Vec3>,
+    /// Point radius of the last refit [m].
     leaf_radius_m: f64,
     /// Sum of the drift bounds passed to `inflate` since the last refit [m].
     slack_m: f64,
     /// Number of refits so far (eager and lazy).
     refits: u64,
+    /// Lazy mode: slack above which a hit triggers a refit [m]; default 0.
+    refit_margin_m: f64,
 }
 
 /// Smallest sphere around two spheres, plus the rounding margin.
@@ -84,6 +96,24 @@ fn enclose(ca: &Vec3, ra: f64, cb: &Vec3, rb: f64) -> (Vec3, f64) {
     (c, r + ROUND_REL * (c.amax() + r))
 }
 
+/// Sphere around the spheres of radius `radius_m` at `pts`, plus the margin.
+#[inline]
+fn bucket_sphere(pts: &[Vec3], radius_m: f64) -> (Vec3, f64) {
+    let mut lo = pts[0];
+    let mut hi = pts[0];
+    for p in &pts[1..] {
+        lo = lo.inf(p);
+        hi = hi.sup(p);
+    }
+    let c = (lo + hi) * 0.5;
+    let d2 = pts
+        .iter()
+        .map(|p| (p - c).norm_squared())
+        .fold(0.0, f64::max);
+    let r = d2.sqrt() + radius_m;
+    (c, r + ROUND_REL * (c.amax() + r))
+}
+
 /// Whether two spheres overlap or touch.
 #[inline]
 fn overlaps(ca: &Vec3, ra: f64, cb: &Vec3, rb: f64) -> bool {
@@ -95,38 +125,36 @@ impl SphereTree {
     /// caller passes to `refit`) from their positions `r` (spatially coherent
     /// grouping, e.g. recursive median split); topology fixed afterwards.
     ///
-    /// Indices should be distinct. The spheres are fitted to `r` with leaf
+    /// Indices should be distinct. The spheres are fitted to `r` with point
     /// radius 0 until the first [`SphereTree::refit`]. O(N log N).
     pub fn build(points: &[u32], r: &[Vec3]) -> Self {
-        let n = points.len();
-        let nodes = if n == 0 { 0 } else { 2 * n - 1 };
         let mut tree = SphereTree {
-            centre: vec![Vec3::zeros(); nodes],
-            radius_m: vec![0.0; nodes],
-            right: vec![LEAF; nodes],
-            point: vec![0; nodes],
-            leaf_radius_m: 0.0,
-            slack_m: 0.0,
-            refits: 0,
+            order: points.to_vec(),
+            ..Default::default()
         };
-        if n > 0 {
-            let mut work = points.to_vec();
-            let mut next = 0usize;
-            tree.split(&mut work, r, &mut next);
-            debug_assert_eq!(next, nodes);
+        if !points.is_empty() {
+            let mut order = std::mem::take(&mut tree.order);
+            tree.split(&mut order, 0, r);
+            tree.order = order;
+            tree.pos = vec![Vec3::zeros(); points.len()];
             tree.refit(r, 0.0);
         }
         tree
     }
 
-    /// Lay out the subtree over `pts` in preorder from node `*next`.
-    fn split(&mut self, pts: &mut [u32], r: &[Vec3], next: &mut usize) {
-        let node = *next;
-        *next += 1;
-        if pts.len() == 1 {
-            self.point[node] = pts[0];
+    /// Lay out the subtree over `pts` (slots from `first` in `order`) in
+    /// preorder, appending its nodes.
+    fn split(&mut self, pts: &mut [u32], first: usize, r: &[Vec3]) {
+        let node = self.centre.len();
+        self.centre.push(Vec3::zeros());
+        self.radius_m.push(0.0);
+        if pts.len() <= LEAF_SIZE {
+            self.link.push(first as u32);
+            self.count.push(pts.len() as u32);
             return;
         }
+        self.link.push(0);
+        self.count.push(0);
         let mut lo = Vec3::repeat(f64::INFINITY);
         let mut hi = Vec3::repeat(f64::NEG_INFINITY);
         for &p in pts.iter() {
@@ -139,19 +167,19 @@ impl SphereTree {
             r[a as usize][axis].total_cmp(&r[b as usize][axis])
         });
         let (left, right) = pts.split_at_mut(mid);
-        self.split(left, r, next);
-        self.right[node] = *next as u32;
-        self.split(right, r, next);
+        self.split(left, first, r);
+        self.link[node] = self.centre.len() as u32;
+        self.split(right, first + mid, r);
     }
 
     /// Number of points in the tree.
     pub fn len(&self) -> usize {
-        self.centre.len().div_ceil(2)
+        self.order.len()
     }
 
     /// Whether the tree holds no point.
     pub fn is_empty(&self) -> bool {
-        self.centre.is_empty()
+        self.order.is_empty()
     }
 
     /// Number of refits so far, eager and lazy (the build counts one).
@@ -165,25 +193,33 @@ impl SphereTree {
         self.radius_m[i] + self.slack_m
     }
 
+    /// Slots in `order` of leaf `i`.
+    #[inline]
+    fn slots(&self, i: usize) -> std::ops::Range<usize> {
+        let first = self.link[i] as usize;
+        first..first + self.count[i] as usize
+    }
+
     /// Refit every node's sphere bottom-up to the current positions, leaves of radius `radius_m` [m]. O(N).
     pub fn refit(&mut self, r: &[Vec3], radius_m: f64) {
         self.leaf_radius_m = radius_m;
+        for (slot, &p) in self.pos.iter_mut().zip(&self.order) {
+            *slot = r[p as usize];
+        }
         for i in (0..self.centre.len()).rev() {
-            let rc = self.right[i] as usize;
-            if rc == LEAF as usize {
-                self.centre[i] = r[self.point[i] as usize];
-                self.radius_m[i] = radius_m;
+            let (c, rad) = if self.count[i] > 0 {
+                bucket_sphere(&self.pos[self.slots(i)], radius_m)
             } else {
-                let l = i + 1;
-                let (c, rad) = enclose(
+                let (l, rc) = (i + 1, self.link[i] as usize);
+                enclose(
                     &self.centre[l],
                     self.radius_m[l],
                     &self.centre[rc],
                     self.radius_m[rc],
-                );
-                self.centre[i] = c;
-                self.radius_m[i] = rad;
-            }
+                )
+            };
+            self.centre[i] = c;
+            self.radius_m[i] = rad;
         }
         self.slack_m = 0.0;
         self.refits += 1;
@@ -192,7 +228,7 @@ impl SphereTree {
     /// Point indices whose leaf sphere overlaps the sphere (centre, radius); appends to `out`.
     ///
     /// Exact after [`SphereTree::refit`]; after [`SphereTree::inflate`]
-    /// without a refit, a superset (leaves at their last fitted place, grown
+    /// without a refit, a superset (points at their last fitted place, grown
     /// by the drift).
     pub fn query_sphere(&self, centre: &Vec3, radius_m: f64, out: &mut Vec<u32>) {
         self.query_sphere_counted(centre, radius_m, out);
@@ -201,6 +237,22 @@ impl SphereTree {
     /// As [`SphereTree::query_sphere`], returning the number of nodes tested
     /// (the cost: 1 when the root misses).
     pub fn query_sphere_counted(&self, centre: &Vec3, radius_m: f64, out: &mut Vec<u32>) -> usize {
+        let reach = self.leaf_radius_m + self.slack_m + radius_m;
+        self.descend(centre, radius_m, out, |k| {
+            (self.pos[k] - centre).norm() <= reach
+        })
+    }
+
+    /// Walk the nodes whose (fat) sphere overlaps (centre, radius_m); push
+    /// the points of the reached leaves for which `hit(slot)` holds.
+    #[inline]
+    fn descend(
+        &self,
+        centre: &Vec3,
+        radius_m: f64,
+        out: &mut Vec<u32>,
+        hit: impl Fn(usize) -> bool,
+    ) -> usize {
         if self.is_empty() {
             return 0;
         }
@@ -217,11 +269,14 @@ impl SphereTree {
             if !overlaps(&self.centre[i], self.eff_radius(i), centre, radius_m) {
                 continue;
             }
-            let rc = self.right[i];
-            if rc == LEAF {
-                out.push(self.point[i]);
+            if self.count[i] > 0 {
+                for k in self.slots(i) {
+                    if hit(k) {
+                        out.push(self.order[k]);
+                    }
+                }
             } else {
-                stack.push(rc);
+                stack.push(self.link[i]);
                 stack.push(i as u32 + 1);
             }
         }
@@ -236,12 +291,26 @@ impl SphereTree {
         self.slack_m += drift_m.max(0.0);
     }
 
+    /// Lazy mode: the slack [m] above which a lazy query that reaches the
+    /// tree refits it first (default 0: refit on every hit). A margin of a
+    /// fraction of the mesh keeps the fat bounds useful near the target
+    /// while refitting once per `margin / drift` steps.
+    pub fn set_refit_margin(&mut self, margin_m: f64) {
+        self.refit_margin_m = margin_m.max(0.0);
+    }
+
+    /// Accumulated drift slack since the last refit [m].
+    pub fn slack(&self) -> f64 {
+        self.slack_m
+    }
+
     /// Lazy query: the points whose sphere of radius `radius_m` [m] at the
     /// current positions `r` overlaps the sphere (centre, query_radius_m);
     /// appends to `out` and returns the number of nodes tested. O(1) when
-    /// the fat root misses; otherwise refits first if any slack is left (or
-    /// the leaf radius changed), then queries exactly. Equals brute force
-    /// whenever the drift bounds passed to [`SphereTree::inflate`] hold.
+    /// the fat root misses. Otherwise refits first if the slack exceeds the
+    /// refit margin (or the leaf radius changed), then descends with the fat
+    /// bounds and tests the reached points exactly at `r`. Equals brute
+    /// force whenever the drift bounds passed to [`SphereTree::inflate`] hold.
     pub fn query_sphere_lazy(
         &mut self,
         r: &[Vec3],
@@ -259,10 +328,13 @@ impl SphereTree {
         if !overlaps(&self.centre[0], self.eff_radius(0), centre, query_radius_m) {
             return 1;
         }
-        if self.slack_m > 0.0 {
+        if self.slack_m > self.refit_margin_m {
             self.refit(r, radius_m);
         }
-        self.query_sphere_counted(centre, query_radius_m, out)
+        let reach = radius_m + query_radius_m;
+        self.descend(centre, query_radius_m, out, |k| {
+            (r[self.order[k] as usize] - centre).norm() <= reach
+        })
     }
 
     /// Root bounding sphere (centre, radius) after the last refit.
@@ -285,18 +357,35 @@ impl SphereTree {
         if self.is_empty() {
             return;
         }
-        // (a, b) node pairs still to test; (i, i) means "pairs within i"
+        let reach = 2.0 * (self.leaf_radius_m + self.slack_m);
+        let mut emit = |ka: usize, kb: usize| {
+            if (self.pos[ka] - self.pos[kb]).norm() <= reach {
+                let (pa, pb) = (self.order[ka], self.order[kb]);
+                let (lo, hi) = if pa < pb { (pa, pb) } else { (pb, pa) };
+                if !skip(lo, hi) {
+                    out.push((lo, hi));
+                }
+            }
+        };
+        // node pairs still to test; (i, i) means "pairs within i"
         let mut stack: Vec<(u32, u32)> = Vec::with_capacity(64);
         stack.push((0, 0));
         while let Some((a, b)) = stack.pop() {
             let (a, b) = (a as usize, b as usize);
-            let (ra, rb) = (self.right[a], self.right[b]);
+            let (leaf_a, leaf_b) = (self.count[a] > 0, self.count[b] > 0);
             if a == b {
-                if ra != LEAF {
-                    let l = a as u32 + 1;
+                if leaf_a {
+                    let s = self.slots(a);
+                    for ka in s.clone() {
+                        for kb in ka + 1..s.end {
+                            emit(ka, kb);
+                        }
+                    }
+                } else {
+                    let (l, rc) = (a as u32 + 1, self.link[a]);
                     stack.push((l, l));
-                    stack.push((ra, ra));
-                    stack.push((l, ra));
+                    stack.push((rc, rc));
+                    stack.push((l, rc));
                 }
                 continue;
             }
@@ -308,32 +397,26 @@ impl SphereTree {
             ) {
                 continue;
             }
-            match (ra == LEAF, rb == LEAF) {
+            // open the larger internal node; two leaves: scan all pairs
+            let open_a = match (leaf_a, leaf_b) {
                 (true, true) => {
-                    let (pa, pb) = (self.point[a], self.point[b]);
-                    let (lo, hi) = if pa < pb { (pa, pb) } else { (pb, pa) };
-                    if !skip(lo, hi) {
-                        out.push((lo, hi));
+                    for ka in self.slots(a) {
+                        for kb in self.slots(b) {
+                            emit(ka, kb);
+                        }
                     }
+                    continue;
                 }
-                // open the larger internal node
-                (false, true) => {
-                    stack.push((a as u32 + 1, b as u32));
-                    stack.push((ra, b as u32));
-                }
-                (true, false) => {
-                    stack.push((a as u32, b as u32 + 1));
-                    stack.push((a as u32, rb));
-                }
-                (false, false) => {
-                    if self.radius_m[a] >= self.radius_m[b] {
-                        stack.push((a as u32 + 1, b as u32));
-                        stack.push((ra, b as u32));
-                    } else {
-                        stack.push((a as u32, b as u32 + 1));
-                        stack.push((a as u32, rb));
-                    }
-                }
+                (false, true) => true,
+                (true, false) => false,
+                (false, false) => self.radius_m[a] >= self.radius_m[b],
+            };
+            if open_a {
+                stack.push((a as u32 + 1, b as u32));
+                stack.push((self.link[a], b as u32));
+            } else {
+                stack.push((a as u32, b as u32 + 1));
+                stack.push((a as u32, self.link[b]));
             }
         }
     }
