@@ -139,8 +139,9 @@ fn run(
     ((cpu / STEPS as f64).max(0.0), found, refits, mismatches)
 }
 
-fn main() {
-    // perturbed grid: each knot jittered by up to 30% of the mesh
+/// Perturbed `knots x knots` grid (each knot jittered by up to 30% of the
+/// mesh) and the billow phase per knot.
+fn make_net(knots: usize) -> (Vec<Vec3>, Vec<f64>) {
     let mut seed = 0x2545_f491_4f6c_dd1du64;
     let mut jitter = || {
         seed ^= seed << 13;
@@ -148,10 +149,10 @@ fn main() {
         seed ^= seed << 17;
         ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 0.6 * MESH_M
     };
-    let mut r0 = Vec::with_capacity(KNOTS * KNOTS);
-    let mut phase = Vec::with_capacity(KNOTS * KNOTS);
-    for i in 0..KNOTS {
-        for j in 0..KNOTS {
+    let mut r0 = Vec::with_capacity(knots * knots);
+    let mut phase = Vec::with_capacity(knots * knots);
+    for i in 0..knots {
+        for j in 0..knots {
             r0.push(Vec3::new(
                 i as f64 * MESH_M + jitter(),
                 j as f64 * MESH_M + jitter(),
@@ -160,6 +161,11 @@ fn main() {
             phase.push(0.8 * (i as f64 * MESH_M) + 1.3 * (j as f64 * MESH_M));
         }
     }
+    (r0, phase)
+}
+
+fn main() {
+    let (r0, phase) = make_net(KNOTS);
     let n = r0.len();
     let far = Vec3::new(0.0, 0.0, 20.0);
     let near = Vec3::new(0.1, -0.2, 0.3);
@@ -230,6 +236,29 @@ fn main() {
         "lazy near refitted {} times",
         lazy_near.2
     );
+
+    // scaling at a fixed mesh and target: brute force grows with N, the
+    // lazy far query stays O(1), the lazy near query with the candidate
+    // count k (fixed here) and log N, plus refits every margin / drift steps
+    println!(
+        "\n{:>8} {:>14} {:>14} {:>14} {:>14}",
+        "knots", "brute ns", "lazy far ns", "brute near ns", "lazy near ns"
+    );
+    for knots in [21usize, 55, 101] {
+        let (r0, phase) = make_net(knots);
+        let bf = run(Mode::Brute, &r0, &phase, far, false, overhead_s);
+        let lf = run(Mode::Lazy(MARGIN_M), &r0, &phase, far, false, overhead_s);
+        let bn = run(Mode::Brute, &r0, &phase, near, false, overhead_s);
+        let ln = run(Mode::Lazy(MARGIN_M), &r0, &phase, near, false, overhead_s);
+        println!(
+            "{:>8} {:>14.0} {:>14.0} {:>14.0} {:>14.0}",
+            knots * knots,
+            bf.0 * 1e9,
+            lf.0 * 1e9,
+            bn.0 * 1e9,
+            ln.0 * 1e9
+        );
+    }
     println!(
         "checks passed: contact sets equal brute force, lazy far query O(1), lazy near refits rarely"
     );
