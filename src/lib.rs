@@ -19,6 +19,7 @@
 //! - `fmi`: the FMI 2.0 C ABI, the only module with `unsafe`.
 
 pub mod closing;
+pub mod contact;
 pub mod diagnostics;
 pub mod fmi;
 pub mod forces;
