@@ -17,7 +17,8 @@ pub struct Energy {
     pub elastic_j: f64,
     /// Gravitational potential (0 without gravity).
     pub potential_j: f64,
-    /// Dissipated by thread damping (and the tension clamp) since t = 0.
+    /// Dissipated by thread damping, contact hysteresis and friction (and
+    /// the clamps) since t = 0. `elastic_j` includes contact k_c x^2.5/2.5.
     pub dissipated_j: f64,
     /// Work done by host inputs since t = 0.
     pub external_work_j: f64,
@@ -94,6 +95,9 @@ pub fn energy(model: &Model, state: &State) -> Energy {
             s.l0_m[k],
             s.k_n_m[k],
         );
+    }
+    if let Some(cm) = &model.contact {
+        e.elastic_j += crate::contact::stage::elastic_energy(model, cm, y, &r);
     }
     e
 }

@@ -16,6 +16,7 @@
 //! - [`sim`]: the safe API a host (CLI, FMU adapter) drives;
 //! - `fmi`: the FMI 2.0 C ABI, the only module with `unsafe`.
 
+pub mod contact;
 pub mod diagnostics;
 pub mod fmi;
 pub mod forces;

@@ -5,6 +5,7 @@
 //! that rotating frame. Without an orbit, LVLH means the scene's inertial
 //! axes; without a chaser, the reference point is the origin.
 
+use crate::contact::stage::Scratch;
 use crate::diagnostics::{self, Energy};
 use crate::math::{Vec3, quat_to_xyzw};
 use crate::model::Model;
@@ -44,11 +45,13 @@ pub struct Outputs {
     pub target_h_body_n_m_s: [f64; 3],
     /// Bullets relative to the chaser, chaser LVLH [m].
     pub bullet_r_lvlh_m: [[f64; 3]; MAX_BULLETS],
-    /// Net on target (contact arrives with the contact model) [N].
+    /// Contact force of the nodes on the target, chaser LVLH axes [N].
     pub contact_force_n: [f64; 3],
-    /// [N m]
+    /// Contact torque on the target about its centre of mass, target body axes [N m].
     pub contact_torque_n_m: [f64; 3],
+    /// Active node-target contacts.
     pub contact_count: i32,
+    /// Latched at the first node-target contact (or active now).
     pub contact_impact: bool,
     pub energy: Energy,
 }
@@ -62,8 +65,9 @@ fn arr(v: Vec3) -> [f64; 3] {
     [v.x, v.y, v.z]
 }
 
-/// Outputs at `state`; `tension` holds the segment tensions at that state.
-pub fn compute(model: &Model, state: &State, tension: &[f64]) -> Outputs {
+/// Outputs at `state`; `tension` holds the segment tensions and `contact`
+/// the contact results of an evaluation at that state.
+pub fn compute(model: &Model, state: &State, tension: &[f64], contact: &Scratch) -> Outputs {
     let y = &state.y;
     let lay = &model.layout;
     let mut o = Outputs {
@@ -114,6 +118,10 @@ pub fn compute(model: &Model, state: &State, tension: &[f64]) -> Outputs {
         o.target_omega_body_rad_s = arr(w);
         o.target_h_body_n_m_s = arr(model.bodies[t].inertia_body * w);
     }
+    o.contact_force_n = arr(c_lvlh * contact.target_force_eci_n);
+    o.contact_torque_n_m = arr(contact.target_torque_body_n_m);
+    o.contact_count = contact.target_count.min(i32::MAX as usize) as i32;
+    o.contact_impact = state.contact_impact || contact.target_count > 0;
     for (k, &b) in roles.bullets.iter().take(MAX_BULLETS).enumerate() {
         o.bullet_r_lvlh_m[k] = arr(rel(get3(y, lay.body_r(b)), get3(y, lay.body_v(b))).0);
     }

@@ -44,6 +44,11 @@ impl System for Dynamics<'_> {
     fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut Jacobian) -> bool {
         Dynamics::jacobian(self, t, y, jac)
     }
+    fn kick_implicit(&mut self, y: &mut [f64], c: f64) {
+        if let Some(cm) = &self.model.contact {
+            crate::contact::stage::kick_friction(self.model, cm, self.ws, y, c);
+        }
+    }
     /// w1 = w0 + h/2 I^-1 (tau - w1 x I w1) by fixed point (h |w| << 1),
     /// tau from the last `rhs`: trapezoidal in the gyroscopic term.
     fn kick_rates(&mut self, y: &mut [f64], dy: &mut [f64], half_h: f64) {
@@ -197,6 +202,7 @@ impl Simulation {
     }
 
     fn integrate(&mut self, t_end: f64) -> Result<(), SimError> {
+        self.ws.contact.target_seen = false;
         let st = &mut self.state;
         let mut dynamics = Dynamics {
             model: &self.model,
@@ -221,7 +227,9 @@ impl Simulation {
         diagnostics::check_finite(&self.model, &st.y).map_err(|m| SimError {
             t_s: t_end,
             message: m,
-        })
+        })?;
+        st.contact_impact |= self.ws.contact.target_seen;
+        Ok(())
     }
 
     /// Move the reference orbit onto the centre of mass when it is too far.
@@ -263,7 +271,7 @@ impl Simulation {
             evals: 0,
         };
         dynamics.rhs(st.t_s, &st.y, &mut dy);
-        outputs::compute(&self.model, st, &self.ws.tension)
+        outputs::compute(&self.model, st, &self.ws.tension, &self.ws.contact)
     }
 
     /// Segment tensions at the current state [N].

@@ -20,6 +20,8 @@ pub struct State {
     pub work: Work,
     /// Times the reference orbit was re-centred.
     pub recenterings: u64,
+    /// Latched when the net first touched the target (`contact.impact`).
+    pub contact_impact: bool,
 }
 
 impl State {
@@ -33,6 +35,7 @@ impl State {
             solver: SolverState::default(),
             work: Work::default(),
             recenterings: 0,
+            contact_impact: false,
         }
     }
 
@@ -73,6 +76,7 @@ impl State {
             w.rejected,
             w.factorizations,
             self.recenterings,
+            self.contact_impact as u64,
         ] {
             u(&mut b, x);
         }
@@ -122,6 +126,15 @@ impl State {
             factorizations: uv()?,
         };
         let recenterings = uv()?;
+        let contact_impact = match uv()? {
+            0 => false,
+            1 => true,
+            x => {
+                return Err(format!(
+                    "state payload: contact impact flag {x} is not 0 or 1"
+                ));
+            }
+        };
         if pos != bytes.len() {
             return Err(format!(
                 "state payload has {} trailing bytes",
@@ -146,6 +159,7 @@ impl State {
             solver: SolverState { h_next_s, err_prev },
             work,
             recenterings,
+            contact_impact,
         })
     }
 }

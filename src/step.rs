@@ -4,7 +4,7 @@
 //!    attachments from their body's pose);
 //! 2. tension of every segment (always: threads are the model);
 //! 3. the scene's stages, in order ([`Stage`]): gravity, J2, gravity
-//!    gradient, chaser inputs; absent stages are not visited;
+//!    gradient, chaser inputs, contact; absent stages are not visited;
 //! 4. attachment forces moved onto their bodies as force and torque;
 //! 5. derivatives: Newton for nodes and bodies, Euler and the quaternion
 //!    kinematics for bodies, and the ledger rates.
@@ -38,6 +38,8 @@ pub struct Workspace {
     /// Power dissipated by threads [W] and done by host inputs [W].
     pub p_dissipated: f64,
     pub p_external: f64,
+    /// Contact records and net-on-target sums of the last evaluation.
+    pub contact: crate::contact::stage::Scratch,
 }
 
 impl Workspace {
@@ -186,6 +188,11 @@ impl Dynamics<'_> {
                         ws.p_external += f.dot(&v_abs) + tau.dot(&get3(y, lay.body_w(c)));
                     }
                 }
+                Stage::Contact => {
+                    if let Some(cm) = &m.contact {
+                        crate::contact::stage::apply(m, cm, y, ws);
+                    }
+                }
             }
         }
 
@@ -241,6 +248,7 @@ impl Dynamics<'_> {
         let mut ksum = vec![0.0; np];
         let mut csum = vec![0.0; np];
         let mut meff = vec![f64::INFINITY; np];
+        let mut tsum = vec![0.0; np];
         let seg = &m.segments;
         for s in 0..seg.len() {
             let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
@@ -256,6 +264,7 @@ impl Dynamics<'_> {
             let k = seg.k_n_m[s] + t / seg.l0_m[s];
             for (p, q) in [(i, j), (j, i)] {
                 ksum[p] += k;
+                tsum[p] += t;
                 csum[p] += seg.c_n_s_m[s];
                 if p >= n {
                     let att = &m.attachments[p - n];
@@ -269,6 +278,21 @@ impl Dynamics<'_> {
                     meff[p] = meff[p].min(1.0 / inv);
                 }
             }
+        }
+        // contact normal stiffness, estimated ahead (friction is implicit in verlet)
+        if let Some(cm) = &m.contact {
+            let mass = |p: usize| {
+                if p < n {
+                    m.nodes.mass_kg[p]
+                } else {
+                    meff[p].min(m.bodies[m.attachments[p - n].body].mass_kg)
+                }
+            };
+            crate::contact::stage::stiffness_estimate(
+                m, cm, y, &*self.ws, &tsum, &mass, &mut ksum, &mut csum,
+            );
+            let bodies: Vec<f64> = (n..np).map(mass).collect();
+            meff[n..].copy_from_slice(&bodies);
         }
         let mut h = f64::INFINITY;
         for p in 0..np {

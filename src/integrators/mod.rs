@@ -31,6 +31,10 @@ pub trait System {
     fn jacobian(&mut self, _t: f64, _y: &[f64], _jac: &mut implicit::Jacobian) -> bool {
         false
     }
+    /// Locally implicit velocity corrections right after a verlet velocity
+    /// kick of length `c` [s] (contact friction, see
+    /// [`crate::contact::friction`]); default none.
+    fn kick_implicit(&mut self, _y: &mut [f64], _c: f64) {}
     /// Closing half kick of the body rates after `rhs` over `half_h` [s]; it
     /// may leave in `dy` the rate derivative at the kicked rates. Default explicit.
     fn kick_rates(&mut self, y: &mut [f64], dy: &mut [f64], half_h: f64) {

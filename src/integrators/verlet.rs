@@ -11,7 +11,10 @@
 //! stability near the bound. Body rates close their kick implicitly in the
 //! gyroscopic term w x I w ([`System::kick_rates`]), which also refreshes the
 //! rate derivative for the next opening kick: with the explicit kick
-//! rotation was first order (tests/rigid_body.rs).
+//! rotation was first order (tests/rigid_body.rs). Contact friction is
+//! kicked locally implicitly after each velocity kick
+//! ([`System::kick_implicit`]), so a tiny friction threshold v_s does not
+//! bound the step.
 
 use super::{IntegrationError, Integrator, SolverState, System, Work, substeps};
 use crate::math::{Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
@@ -75,6 +78,7 @@ impl Integrator for Verlet {
             }
         };
         vel_ledger(y, &dy, 0.5 * h);
+        sys.kick_implicit(y, 0.5 * h);
         open_rates(y, &dy);
         for s in 0..steps {
             let (x, rest) = y.split_at_mut(vel.start);
@@ -95,7 +99,9 @@ impl Integrator for Verlet {
             let last = s + 1 == steps;
             let ts = if last { t_end } else { t0 + (s + 1) as f64 * h };
             sys.rhs(ts, y, &mut dy);
-            vel_ledger(y, &dy, if last { 0.5 * h } else { h });
+            let c = if last { 0.5 * h } else { h };
+            vel_ledger(y, &dy, c);
+            sys.kick_implicit(y, c);
             sys.kick_rates(y, &mut dy, 0.5 * h);
             if !last {
                 open_rates(y, &dy);

@@ -19,6 +19,8 @@
 
 use super::net::{planar, plane_axes};
 use super::*;
+use crate::contact::compound::{Compound, OrientedBox};
+use crate::contact::hunt_crossley::{hertz_stiffness, lambda};
 use crate::math::{Quat, quat_from_xyzw, v3};
 use crate::orbit::{MU_EARTH, R_EARTH, Reference, elements_to_eci, lvlh_axes, lvlh_omega_lvlh};
 use crate::scene::*;
@@ -424,7 +426,138 @@ fn effect_name(e: Effect) -> &'static str {
         Effect::Gravity => "\"gravity\"",
         Effect::J2 => "\"j2\"",
         Effect::GravityGradient => "\"gravity_gradient\"",
+        Effect::Contact => "\"contact\"",
+        Effect::Friction => "\"friction\"",
     }
+}
+
+/// A body's contact shape from its `box` entries (default: one box of `size_m`).
+fn shape(path: &str, spec: &BodySpec) -> R<Compound> {
+    if spec.boxes.is_empty() {
+        return Ok(Compound::single(v3(spec.size_m)));
+    }
+    let mut boxes = vec![];
+    for (k, b) in spec.boxes.iter().enumerate() {
+        let p = format!("{path}.box[{k}]");
+        for (a, x) in b.size_m.iter().enumerate() {
+            positive(&format!("{p}.size_m[{a}]"), *x, "m")?;
+        }
+        let c = finite3(&format!("{p}.center_body_m"), b.center_body_m)?;
+        let q = b.q_body_to_box;
+        for (a, x) in q.iter().enumerate() {
+            finite(&format!("{p}.q_body_to_box[{a}]"), *x)?;
+        }
+        let qn = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if (qn - 1.0).abs() > 1e-6 {
+            return Err(SceneError::value(
+                format!("{p}.q_body_to_box"),
+                format!("{q:?}"),
+                format!("must be a unit quaternion [x, y, z, w] (norm is {qn})"),
+            ));
+        }
+        boxes.push(OrientedBox {
+            center_body_m: c,
+            c_body_to_box: quat_from_xyzw(q).to_rotation_matrix().into_inner(),
+            half_m: 0.5 * v3(b.size_m),
+        });
+    }
+    Ok(Compound::new(boxes))
+}
+
+/// The `[contact]` table, validated (shapes and points are filled by the caller).
+fn contact(spec: &ContactSpec, effects: &Effects) -> R<ContactModel> {
+    let r = positive("contact.node_radius_m", spec.node_radius_m, "m")?;
+    let k_c = match (spec.stiffness_n_m1_5, &spec.hertz) {
+        (Some(_), Some(_)) => {
+            return Err(SceneError::new(
+                "contact",
+                "give either stiffness_n_m1_5 or hertz, not both",
+            ));
+        }
+        (None, None) => {
+            return Err(SceneError::new(
+                "contact",
+                "missing stiffness: give stiffness_n_m1_5 or a hertz table",
+            ));
+        }
+        (Some(k), None) => positive("contact.stiffness_n_m1_5", k, "N/m^1.5")?,
+        (None, Some(h)) => {
+            let e1 = positive(
+                "contact.hertz.node_youngs_modulus_pa",
+                h.node_youngs_modulus_pa,
+                "Pa",
+            )?;
+            let e2 = positive(
+                "contact.hertz.body_youngs_modulus_pa",
+                h.body_youngs_modulus_pa,
+                "Pa",
+            )?;
+            for (p, nu) in [
+                ("contact.hertz.node_poisson", h.node_poisson),
+                ("contact.hertz.body_poisson", h.body_poisson),
+            ] {
+                if !(0.0..0.5).contains(&finite(p, nu)?) {
+                    return Err(SceneError::value(p, nu, "must be in [0, 0.5)"));
+                }
+            }
+            let k = hertz_stiffness(r, e1, h.node_poisson, e2, h.body_poisson);
+            if !(k.is_finite() && k > 0.0) {
+                return Err(SceneError::value(
+                    "contact.hertz",
+                    k,
+                    "gives a non-finite contact stiffness: moduli out of range",
+                ));
+            }
+            k
+        }
+    };
+    let alpha = non_negative(
+        "contact.hysteresis_alpha_s_m",
+        spec.hysteresis_alpha_s_m,
+        "s/m",
+    )?;
+    let mu = non_negative("contact.friction_mu", spec.friction_mu, "")?;
+    let v_s = positive("contact.friction_v_s_m_s", spec.friction_v_s_m_s, "m/s")?;
+    if effects.friction && mu == 0.0 {
+        return Err(SceneError::value(
+            "contact.friction_mu",
+            mu,
+            "must be > 0 with the \"friction\" effect",
+        ));
+    }
+    if !effects.friction && mu > 0.0 {
+        return Err(SceneError::value(
+            "contact.friction_mu",
+            mu,
+            "needs \"friction\" in effects",
+        ));
+    }
+    for (k, b) in spec.bodies.iter().enumerate() {
+        if spec.bodies[..k].contains(b) {
+            return Err(SceneError::value(
+                format!("contact.bodies[{k}]"),
+                format!("\"{b:?}\"").to_lowercase(),
+                "listed twice",
+            ));
+        }
+    }
+    if spec.bodies.is_empty() && !spec.self_contact {
+        return Err(SceneError::new(
+            "contact.bodies",
+            "no body collides and self_contact is off: nothing to contact",
+        ));
+    }
+    Ok(ContactModel {
+        node_radius_m: r,
+        k_c,
+        lambda: lambda(alpha, k_c),
+        alpha_s_m: alpha,
+        mu,
+        v_s_m_s: v_s,
+        self_contact: spec.self_contact,
+        shapes: vec![],
+        points: vec![],
+    })
 }
 
 impl Model {
@@ -447,6 +580,8 @@ impl Model {
                 Effect::Gravity => effects.gravity = true,
                 Effect::J2 => effects.j2 = true,
                 Effect::GravityGradient => effects.gravity_gradient = true,
+                Effect::Contact => effects.contact = true,
+                Effect::Friction => effects.friction = true,
             }
         }
         if effects.gravity && orbit_state.is_none() {
@@ -468,6 +603,30 @@ impl Model {
                 "needs \"gravity\" in effects too",
             ));
         }
+        if effects.friction && !effects.contact {
+            return Err(SceneError::value(
+                "effects",
+                effect_name(Effect::Friction),
+                "needs \"contact\" in effects too",
+            ));
+        }
+        let mut contact_model = match (&scene.contact, effects.contact) {
+            (Some(c), true) => Some(contact(c, &effects)?),
+            (None, true) => {
+                return Err(SceneError::value(
+                    "effects",
+                    effect_name(Effect::Contact),
+                    "needs a [contact] table",
+                ));
+            }
+            (Some(_), false) => {
+                return Err(SceneError::new(
+                    "contact",
+                    "the [contact] table needs \"contact\" in effects",
+                ));
+            }
+            (None, false) => None,
+        };
         let frames = match orbit_state {
             Some((r, v)) => Frames {
                 lvlh_to_eci: lvlh_axes(&r, &v).transpose(),
@@ -500,6 +659,42 @@ impl Model {
                 body_tether_point.push((bld.bodies.len(), v3(spec.tether_point_body_m)));
                 bld.bodies.push(b);
                 bld.inits.push(init);
+            }
+        }
+        if let Some(cm) = &mut contact_model {
+            let bodies = scene
+                .contact
+                .as_ref()
+                .map(|c| c.bodies.clone())
+                .unwrap_or_default();
+            for (k, which) in bodies.iter().enumerate() {
+                let (name, spec, index) = match which {
+                    ContactBody::Target => ("target", &scene.target, roles.target),
+                    ContactBody::Chaser => ("chaser", &scene.chaser, roles.chaser),
+                };
+                let (Some(spec), Some(b)) = (spec, index) else {
+                    return Err(SceneError::value(
+                        format!("contact.bodies[{k}]"),
+                        format!("\"{name}\""),
+                        format!("the scene has no [{name}]"),
+                    ));
+                };
+                cm.shapes.push((b, shape(name, spec)?));
+            }
+        }
+        for (name, spec) in [("chaser", &scene.chaser), ("target", &scene.target)] {
+            if let Some(s) = spec
+                && !s.boxes.is_empty()
+                && !contact_model
+                    .as_ref()
+                    .is_some_and(|c| c.shapes.iter().any(|(b, _)| bld.bodies[*b].name() == name))
+            {
+                return Err(SceneError::new(
+                    format!("{name}.box"),
+                    format!(
+                        "contact boxes need \"contact\" in effects and \"{name}\" in contact.bodies"
+                    ),
+                ));
             }
         }
         if let Some(t) = &scene.target
@@ -893,6 +1088,16 @@ impl Model {
         if roles.chaser.is_some() {
             stages.push(Stage::ChaserInputs);
         }
+        if let Some(cm) = &mut contact_model {
+            // free nodes, then bullet knots (bullets are small: their knot is the contact sphere)
+            cm.points = (0..n_nodes as u32).collect();
+            for (a, att) in attachments.iter().enumerate() {
+                if matches!(bld.bodies[att.body].role, BodyRole::Bullet(_)) {
+                    cm.points.push((n_nodes + a) as u32);
+                }
+            }
+            stages.push(Stage::Contact);
+        }
 
         let layout = Layout::new(n_nodes, bld.bodies.len());
         let mut y0 = vec![0.0; layout.len()];
@@ -949,6 +1154,7 @@ impl Model {
             orbit: orbit_model,
             effects,
             stages,
+            contact: contact_model,
             integrator,
             layout,
             y0,

@@ -116,6 +116,8 @@ pub struct Effects {
     pub gravity: bool,
     pub j2: bool,
     pub gravity_gradient: bool,
+    pub contact: bool,
+    pub friction: bool,
 }
 
 /// One stage of the right-hand side beyond tension; only the stages a scene
@@ -130,6 +132,31 @@ pub enum Stage {
     GravityGradient,
     /// Thrust, RCS and control torque on the chaser.
     ChaserInputs,
+    /// Node-body (and node-node) contact with friction, [`crate::contact::stage`].
+    Contact,
+}
+
+/// Contact settings after validation (scene `[contact]`, SPEC section 3).
+#[derive(Debug, Clone)]
+pub struct ContactModel {
+    /// Radius of every node's contact sphere [m].
+    pub node_radius_m: f64,
+    /// Hertz stiffness k_c [N/m^1.5] (given, or from eq. 9-10).
+    pub k_c: f64,
+    /// Hysteresis factor lambda = 1.5 alpha k_c [N s/m^2.5].
+    pub lambda: f64,
+    /// alpha [s/m] (restitution e ~ 1 - alpha v).
+    pub alpha_s_m: f64,
+    /// Dynamic friction coefficient (0 when the friction effect is off).
+    pub mu: f64,
+    /// Friction velocity threshold v_s [m/s].
+    pub v_s_m_s: f64,
+    /// Node-node contact among free nodes.
+    pub self_contact: bool,
+    /// Bodies that collide with the points, each with its shape.
+    pub shapes: Vec<(usize, crate::contact::compound::Compound)>,
+    /// Points that collide with the shapes: free nodes, then bullet attachments.
+    pub points: Vec<u32>,
 }
 
 /// Reference orbit at t = 0 (ECI) and its constants.
@@ -202,6 +229,8 @@ pub struct Model {
     pub orbit: Option<OrbitModel>,
     pub effects: Effects,
     pub stages: Vec<Stage>,
+    /// Contact settings; `None` when the contact effect is off.
+    pub contact: Option<ContactModel>,
     pub integrator: IntegratorSettings,
     pub layout: Layout,
     /// Initial state vector (see [`Layout`]).

@@ -32,6 +32,8 @@ pub struct Scene {
     pub bullet: Vec<BulletSpec>,
     #[serde(default)]
     pub integrator: IntegratorSpec,
+    /// Contact settings, needed by the `contact` effect.
+    pub contact: Option<ContactSpec>,
 }
 
 /// Effects a scene can switch on.
@@ -44,6 +46,82 @@ pub enum Effect {
     J2,
     /// Gravity-gradient torque on rigid bodies.
     GravityGradient,
+    /// Hunt-Crossley node-body contact (needs a `[contact]` table).
+    Contact,
+    /// Regularised Coulomb friction on contacts (needs `contact`).
+    Friction,
+}
+
+/// Which bodies the net and tether nodes collide with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactBody {
+    Target,
+    Chaser,
+}
+
+fn default_contact_bodies() -> Vec<ContactBody> {
+    vec![ContactBody::Target]
+}
+fn default_v_s() -> f64 {
+    1e-4
+}
+
+/// Hertz material pair for k_c (paper eq. 9-10).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HertzSpec {
+    /// Node (thread) Young's modulus [Pa], > 0.
+    pub node_youngs_modulus_pa: f64,
+    /// Node Poisson ratio [-], in [0, 0.5).
+    pub node_poisson: f64,
+    /// Body surface Young's modulus [Pa], > 0.
+    pub body_youngs_modulus_pa: f64,
+    /// Body surface Poisson ratio [-], in [0, 0.5).
+    pub body_poisson: f64,
+}
+
+/// Contact model (SPEC section 3): nodes are spheres, bodies are boxes.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactSpec {
+    /// Radius of each node's contact sphere [m], > 0.
+    pub node_radius_m: f64,
+    /// Contact stiffness k_c [N/m^1.5], > 0; give this or `hertz`.
+    #[serde(default)]
+    pub stiffness_n_m1_5: Option<f64>,
+    /// Or k_c from the Hertz materials (eq. 9-10) with `node_radius_m`.
+    #[serde(default)]
+    pub hertz: Option<HertzSpec>,
+    /// Hysteresis alpha [s/m], >= 0 (paper range 0.08-0.32; e ~ 1 - alpha v); default 0.
+    #[serde(default)]
+    pub hysteresis_alpha_s_m: f64,
+    /// Dynamic friction coefficient [-], >= 0, used with the `friction` effect; default 0.
+    #[serde(default)]
+    pub friction_mu: f64,
+    /// Friction velocity threshold v_s [m/s], > 0 (paper: 1e-6..1e-4); default 1e-4.
+    #[serde(default = "default_v_s")]
+    pub friction_v_s_m_s: f64,
+    /// Bodies that collide; default `["target"]`.
+    #[serde(default = "default_contact_bodies")]
+    pub bodies: Vec<ContactBody>,
+    /// Node-node contact among free nodes; default false.
+    #[serde(default)]
+    pub self_contact: bool,
+}
+
+/// One box of a body's contact shape (default: one box of `size_m`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BoxSpec {
+    /// Edge lengths along the box axes [m], > 0.
+    pub size_m: [f64; 3],
+    /// Box centre from the centre of mass, body axes [m]; default 0.
+    #[serde(default)]
+    pub center_body_m: [f64; 3],
+    /// Rotation body -> box, scalar last `[x, y, z, w]`; default identity.
+    #[serde(default = "identity_q")]
+    pub q_body_to_box: [f64; 4],
 }
 
 /// Reference orbit: Keplerian elements or an ECI state, at the scene epoch.
@@ -191,6 +269,9 @@ pub struct BodySpec {
     /// Chaser only: unit direction of the main thrust in body axes; default `[0, 0, 1]`.
     #[serde(default)]
     pub thrust_axis_body: Option<[f64; 3]>,
+    /// Contact shape as a compound of boxes (`[[target.box]]`); default one box of `size_m`.
+    #[serde(default, rename = "box")]
+    pub boxes: Vec<BoxSpec>,
 }
 
 /// What a tether end is fixed to.

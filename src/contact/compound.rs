@@ -1,0 +1,85 @@
+//! A body's contact shape: a compound of oriented boxes (a bus, plus
+//! panels), each placed in body axes. A sphere gets one contact per box it
+//! overlaps, summed: at a concave seam (panel meets bus) a node pressed
+//! into both surfaces feels both normals; the summed energy is still a
+//! function of the configuration, so the ledger closes.
+
+use super::box_point::{BoxContact, sphere_box};
+use crate::math::{Mat3, Vec3};
+
+/// One box of a compound.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OrientedBox {
+    /// Box centre from the body's centre of mass, body axes [m]; default 0.
+    pub center_body_m: Vec3,
+    /// Rotation body axes -> box axes; default identity.
+    pub c_body_to_box: Mat3,
+    /// Half edge lengths along the box axes [m], > 0.
+    pub half_m: Vec3,
+}
+
+/// A contact in body axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyContact {
+    /// Outward unit normal, body axes.
+    pub normal_body: Vec3,
+    /// Surface point from the centre of mass, body axes [m].
+    pub point_body_m: Vec3,
+    /// Penetration depth > 0 [m].
+    pub depth_m: f64,
+    /// Index of the box in the compound.
+    pub box_index: usize,
+}
+
+/// A union of boxes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Compound {
+    pub boxes: Vec<OrientedBox>,
+    /// Radius of a sphere about the centre of mass enclosing every box [m].
+    pub bound_radius_m: f64,
+}
+
+impl Compound {
+    pub fn new(boxes: Vec<OrientedBox>) -> Self {
+        let bound_radius_m = boxes
+            .iter()
+            .map(|b| b.center_body_m.norm() + b.half_m.norm())
+            .fold(0.0, f64::max);
+        Self {
+            boxes,
+            bound_radius_m,
+        }
+    }
+
+    /// A single box of edge lengths `size_m` centred on the centre of mass.
+    pub fn single(size_m: Vec3) -> Self {
+        Self::new(vec![OrientedBox {
+            center_body_m: Vec3::zeros(),
+            c_body_to_box: Mat3::identity(),
+            half_m: 0.5 * size_m,
+        }])
+    }
+
+    /// Every contact of a sphere at `p_body` (body axes, from the centre of
+    /// mass) [m] of radius `radius_m`, passed to `out`.
+    pub fn contacts(&self, p_body: &Vec3, radius_m: f64, mut out: impl FnMut(BodyContact)) {
+        for (k, b) in self.boxes.iter().enumerate() {
+            let p_box = b.c_body_to_box * (p_body - b.center_body_m);
+            if let Some(BoxContact {
+                normal,
+                point_m,
+                depth_m,
+                ..
+            }) = sphere_box(&p_box, radius_m, &b.half_m)
+            {
+                let back = b.c_body_to_box.transpose();
+                out(BodyContact {
+                    normal_body: back * normal,
+                    point_body_m: b.center_body_m + back * point_m,
+                    depth_m,
+                    box_index: k,
+                });
+            }
+        }
+    }
+}

@@ -1,0 +1,309 @@
+//! The contact stage of the right-hand side, and what the integrators and
+//! the ledger need from it.
+//!
+//! For every shape body b (pose r_b, rotation C ECI -> body, rate w body
+//! axes) and candidate point p (free node or bullet knot): the narrow phase
+//! in body axes gives depth x, normal n and surface point a (from the
+//! centre of mass); with the surface velocity v_a = v_b + C^T (w x a) and
+//! v_rel = v_p - v_a,
+//!   x_dot = -n . v_rel,  F = F_n(x, x_dot) n + F_t(slip),  slip = v_rel - (v_rel . n) n,
+//! F on the point, -F on the body at a (torque a x C(-F)). The work of the
+//! pair is F . v_rel, so the dissipated power is the normal law's plus the
+//! friction's, both >= 0 ([`super::hunt_crossley`], [`super::friction`]).
+//! The body-rotation term of x_dot vanishes because p - a is along n.
+//! Node-node self contact (scene `self_contact`): spheres of radius r among
+//! free nodes, normal law only (no friction), brute force O(N^2) until the
+//! sphere tree is in.
+
+use super::compound::BodyContact;
+use super::{friction, hunt_crossley};
+use crate::math::{Mat3, Vec3};
+use crate::model::{ContactModel, Model};
+use crate::step::{Workspace, rotation_from};
+
+/// One active point-body contact of the last evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Record {
+    /// Point index (free node or attachment).
+    pub point: u32,
+    /// Shape body index.
+    pub body: u32,
+    /// Outward normal, ECI axes.
+    pub normal_eci: Vec3,
+    /// Surface point from the body's centre of mass, body axes [m].
+    pub arm_body_m: Vec3,
+    /// Penetration depth [m].
+    pub depth_m: f64,
+    /// Normal force magnitude [N].
+    pub f_n: f64,
+    /// Explicit friction force on the point, ECI axes [N].
+    pub f_t_eci: Vec3,
+    /// Velocity of the body's surface point, ECI axes [m/s].
+    pub v_surface_eci: Vec3,
+    /// Friction power of `f_t_eci` [W].
+    pub p_friction_w: f64,
+}
+
+/// Contact results of one evaluation (part of the step's workspace).
+#[derive(Debug, Clone, Default)]
+pub struct Scratch {
+    pub records: Vec<Record>,
+    /// Net-on-target force, ECI axes [N].
+    pub target_force_eci_n: Vec3,
+    /// Net-on-target torque about its centre of mass, body axes [N m].
+    pub target_torque_body_n_m: Vec3,
+    /// Active contacts on the target.
+    pub target_count: usize,
+    /// Set when any evaluation saw a target contact; the host clears it.
+    pub target_seen: bool,
+    candidates: Vec<u32>,
+}
+
+#[inline]
+fn get3(y: &[f64], o: usize) -> Vec3 {
+    Vec3::new(y[o], y[o + 1], y[o + 2])
+}
+
+/// Points of `points` within `radius_m` of `centre` [m].
+// broad phase: SphereTree replaces this
+fn candidates(points: &[u32], r: &[Vec3], centre: &Vec3, radius_m: f64, out: &mut Vec<u32>) {
+    out.clear();
+    let r2 = radius_m * radius_m;
+    out.extend(
+        points
+            .iter()
+            .copied()
+            .filter(|&p| (r[p as usize] - centre).norm_squared() <= r2),
+    );
+}
+
+/// Body pose from `y`: offset position, velocity [m, m/s], rate, body axes [rad/s].
+fn pose(model: &Model, y: &[f64], b: usize) -> (Vec3, Vec3, Vec3) {
+    let lay = &model.layout;
+    (
+        get3(y, lay.body_r(b)),
+        get3(y, lay.body_v(b)),
+        get3(y, lay.body_w(b)),
+    )
+}
+
+/// Every point-shape contact at positions `r` (points), calling `out(point, body, contact)`.
+fn each_contact(
+    model: &Model,
+    cm: &ContactModel,
+    y: &[f64],
+    r: &[Vec3],
+    body_c: &[Mat3],
+    cand: &mut Vec<u32>,
+    mut out: impl FnMut(usize, usize, &BodyContact),
+) {
+    for (b, shape) in &cm.shapes {
+        let b = *b;
+        let (r_b, _, _) = pose(model, y, b);
+        candidates(
+            &cm.points,
+            r,
+            &r_b,
+            shape.bound_radius_m + cm.node_radius_m,
+            cand,
+        );
+        let c = &body_c[b];
+        for &p in cand.iter() {
+            let p = p as usize;
+            let p_body = c * (r[p] - r_b);
+            shape.contacts(&p_body, cm.node_radius_m, |k| out(p, b, &k));
+        }
+    }
+}
+
+/// The stage: contact forces on points (attachments pass them to their
+/// bodies in the next stage), reactions on the shape bodies, dissipated
+/// power into `ws.p_dissipated`, records for the verlet friction kick.
+pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
+    let target = model.roles.target;
+    let mut sc = std::mem::take(&mut ws.contact);
+    sc.records.clear();
+    sc.target_force_eci_n = Vec3::zeros();
+    sc.target_torque_body_n_m = Vec3::zeros();
+    sc.target_count = 0;
+    let mut cand = std::mem::take(&mut sc.candidates);
+    let mut records = std::mem::take(&mut sc.records);
+    each_contact(model, cm, y, &ws.r, &ws.body_c, &mut cand, |p, b, k| {
+        let (_, v_b, w_b) = pose(model, y, b);
+        let ct = ws.body_c[b].transpose();
+        let n = ct * k.normal_body;
+        let v_a = v_b + ct * w_b.cross(&k.point_body_m);
+        let v_rel = ws.v[p] - v_a;
+        let x_dot = -n.dot(&v_rel);
+        let (f_n, p_n) = hunt_crossley::normal_force(k.depth_m, x_dot, cm.k_c, cm.lambda);
+        let (f_t, p_t) = if cm.mu > 0.0 {
+            let slip = v_rel - n * n.dot(&v_rel);
+            friction::force(&slip, cm.mu, f_n, cm.v_s_m_s)
+        } else {
+            (Vec3::zeros(), 0.0)
+        };
+        let f = n * f_n + f_t;
+        ws.f[p] += f;
+        ws.body_f[b] -= f;
+        let tau = k.point_body_m.cross(&(ws.body_c[b] * (-f)));
+        ws.body_tau[b] += tau;
+        ws.p_dissipated += p_n + p_t;
+        if Some(b) == target {
+            sc.target_force_eci_n -= f;
+            sc.target_torque_body_n_m += tau;
+            sc.target_count += 1;
+        }
+        records.push(Record {
+            point: p as u32,
+            body: b as u32,
+            normal_eci: n,
+            arm_body_m: k.point_body_m,
+            depth_m: k.depth_m,
+            f_n,
+            f_t_eci: f_t,
+            v_surface_eci: v_a,
+            p_friction_w: p_t,
+        });
+    });
+    if cm.self_contact {
+        let n_nodes = model.n_nodes();
+        let d = 2.0 * cm.node_radius_m;
+        // broad phase: SphereTree replaces this O(N^2) pair search
+        for i in 0..n_nodes {
+            for j in i + 1..n_nodes {
+                let r_ij = ws.r[j] - ws.r[i];
+                let l2 = r_ij.norm_squared();
+                if l2 >= d * d || l2 == 0.0 {
+                    continue;
+                }
+                let l = l2.sqrt();
+                let u = r_ij / l;
+                let x_dot = -u.dot(&(ws.v[j] - ws.v[i]));
+                let (f_n, p_n) = hunt_crossley::normal_force(d - l, x_dot, cm.k_c, cm.lambda);
+                ws.f[j] += u * f_n;
+                ws.f[i] -= u * f_n;
+                ws.p_dissipated += p_n;
+            }
+        }
+    }
+    sc.target_seen |= sc.target_count > 0;
+    sc.records = records;
+    sc.candidates = cand;
+    ws.contact = sc;
+}
+
+/// Locally implicit friction after a verlet velocity kick of length `c` [s]
+/// (see [`super::friction`]): for each contact of the last evaluation,
+/// replace the explicit friction impulse `c f_t` by the backward-Euler one,
+/// give the difference back to the body at the contact point, and correct
+/// the dissipated-energy entry of `y`.
+pub fn kick_friction(model: &Model, cm: &ContactModel, ws: &Workspace, y: &mut [f64], c: f64) {
+    if cm.mu <= 0.0 {
+        return;
+    }
+    let lay = &model.layout;
+    let n_nodes = model.n_nodes();
+    for rec in &ws.contact.records {
+        if rec.f_n <= 0.0 {
+            continue;
+        }
+        let p = rec.point as usize;
+        let (o, m) = if p < n_nodes {
+            (lay.node_v(p), model.nodes.mass_kg[p])
+        } else {
+            // bullet knot at the bullet's centre of mass: translation only
+            let ab = model.attachments[p - n_nodes].body;
+            (lay.body_v(ab), model.bodies[ab].mass_kg)
+        };
+        let n = rec.normal_eci;
+        let v_pre = get3(y, o) - rec.f_t_eci * (c / m);
+        let rel = v_pre - rec.v_surface_eci;
+        let s0 = rel - n * n.dot(&rel);
+        let sigma0 = s0.norm();
+        let beta = c * cm.mu * rec.f_n / m;
+        let sigma1 = friction::implicit_slip(sigma0, beta, cm.v_s_m_s);
+        let impulse = if sigma0 > 0.0 {
+            s0 * (m * (sigma1 - sigma0) / sigma0)
+        } else {
+            Vec3::zeros()
+        };
+        let v1 = v_pre + impulse / m;
+        y[o..o + 3].copy_from_slice(v1.as_slice());
+        // the body's explicit reaction was -c f_t: move it to -impulse
+        let b = rec.body as usize;
+        let body = &model.bodies[b];
+        let dj = impulse - rec.f_t_eci * c;
+        let ob = lay.body_v(b);
+        let vb = get3(y, ob) - dj / body.mass_kg;
+        y[ob..ob + 3].copy_from_slice(vb.as_slice());
+        let ow = lay.body_w(b);
+        let dw = body.inv_inertia_body * rec.arm_body_m.cross(&(ws.body_c[b] * (-dj)));
+        let wb = get3(y, ow) + dw;
+        y[ow..ow + 3].copy_from_slice(wb.as_slice());
+        y[lay.dissipated()] += impulse.norm() * 0.5 * (sigma0 + sigma1) - c * rec.p_friction_w;
+    }
+}
+
+/// Elastic energy stored in contacts at state `y` with points at `r` [J].
+pub fn elastic_energy(model: &Model, cm: &ContactModel, y: &[f64], r: &[Vec3]) -> f64 {
+    let body_c: Vec<Mat3> = (0..model.bodies.len())
+        .map(|b| rotation_from(y, model.layout.body_q(b)))
+        .collect();
+    let mut e = 0.0;
+    let mut cand = vec![];
+    each_contact(model, cm, y, r, &body_c, &mut cand, |_, _, k| {
+        e += hunt_crossley::elastic_energy(k.depth_m, cm.k_c);
+    });
+    if cm.self_contact {
+        let d = 2.0 * cm.node_radius_m;
+        let n = model.n_nodes();
+        for i in 0..n {
+            for j in i + 1..n {
+                let x = d - (r[j] - r[i]).norm();
+                e += hunt_crossley::elastic_energy(x, cm.k_c);
+            }
+        }
+    }
+    e
+}
+
+/// Stiffness [N/m] and damping [N s/m] a contact may reach at each point
+/// within the next macro step, added to `ksum`/`csum` of the verlet bound.
+/// The depth is not known ahead, so it is estimated as 2 x the largest of:
+/// the current depth, the depth that stops the point's approach speed
+/// (k_c x^2.5 / 2.5 = m v^2 / 2, v = |v_p - v_b| + |w| |r_p - r_b|), and the
+/// depth that balances the thread tension on it ((T/k_c)^(2/3)). dF_n/dx =
+/// 1.5 x^0.5 (k_c + lambda v) grows only as the square root of that
+/// estimate, so the factor 2 costs 30% of the step. Half of each value is
+/// added: the bound's sums count a two-sided spring, a contact has one side.
+#[allow(clippy::too_many_arguments)]
+pub fn stiffness_estimate(
+    model: &Model,
+    cm: &ContactModel,
+    y: &[f64],
+    ws: &Workspace,
+    tension_sum: &[f64],
+    mass: &dyn Fn(usize) -> f64,
+    ksum: &mut [f64],
+    csum: &mut [f64],
+) {
+    let mut depth = vec![0.0; ws.r.len()];
+    let mut cand = vec![];
+    each_contact(model, cm, y, &ws.r, &ws.body_c, &mut cand, |p, _, k| {
+        depth[p] = f64::max(depth[p], k.depth_m);
+    });
+    for (b, _) in &cm.shapes {
+        let (r_b, v_b, w_b) = pose(model, y, *b);
+        for &p in &cm.points {
+            let p = p as usize;
+            let m = mass(p);
+            let v = (ws.v[p] - v_b).norm() + w_b.norm() * (ws.r[p] - r_b).norm();
+            let x_kin = (1.25 * m * v * v / cm.k_c).powf(0.4);
+            let x_static = (tension_sum[p] / cm.k_c).powf(2.0 / 3.0);
+            let x = 2.0 * depth[p].max(x_kin).max(x_static);
+            let (k, c) = hunt_crossley::tangent(x, v, cm.k_c, cm.lambda);
+            ksum[p] += 0.5 * k;
+            csum[p] += 0.5 * c;
+        }
+    }
+}
