@@ -126,7 +126,10 @@ fn sliding_node_decelerates_at_mu_fn_over_m() {
     r.sim.advance_to(0.1).unwrap();
     let v = r.sim.state().y[lay.node_v(0)];
     let v_true = 0.2 - MU * r.f_n / M * 0.1;
-    assert!((v - v_true).abs() < 2e-3 * 0.2, "v = {v}, expected {v_true}");
+    assert!(
+        (v - v_true).abs() < 2e-3 * 0.2,
+        "v = {v}, expected {v_true}"
+    );
 }
 
 #[test]
@@ -141,12 +144,18 @@ fn below_mu_fn_it_creeps_at_the_regularised_speed_with_steps_not_bound_by_v_s() 
     for k in 1..=10 {
         r.sim.advance_to(5.0 + k as f64).unwrap();
         let d = r.sim.outputs().energy.dissipated_j;
-        assert!(d >= diss - 1e-15, "dissipated energy went down: {diss} -> {d}");
+        assert!(
+            d >= diss - 1e-15,
+            "dissipated energy went down: {diss} -> {d}"
+        );
         diss = d;
     }
     let v = (x_of(&r.sim) - x0) / 10.0;
     let v_true = v_s * (1.0 - (1.0 - ratio).sqrt());
-    assert!((v - v_true).abs() < 0.02 * v_true, "creep {v} m/s, law gives {v_true} m/s");
+    assert!(
+        (v - v_true).abs() < 0.02 * v_true,
+        "creep {v} m/s, law gives {v_true} m/s"
+    );
     assert!(v <= ratio * v_s, "creep {v} faster than W v_s / (mu F_n)");
     let steps_per_s = (r.sim.state().work.steps - s0) as f64 / 10.0;
     let explicit_bound = 2.0 * M * v_s / (MU * r.f_n);
@@ -163,7 +172,9 @@ fn friction_law_kernel_matches_eq_12_and_never_feeds_energy() {
     assert_eq!(fade(v_s, v_s), 1.0);
     assert!((fade(0.5 * v_s, v_s) - 0.75).abs() < 1e-15);
     for i in 0..200 {
-        let s = Vec3::new((i as f64 * 0.37).sin(), (i as f64 * 0.11).cos(), 0.0) * 3e-4 * (i as f64 / 200.0);
+        let s = Vec3::new((i as f64 * 0.37).sin(), (i as f64 * 0.11).cos(), 0.0)
+            * 3e-4
+            * (i as f64 / 200.0);
         let (f, p) = force(&s, 0.3, 2.0, v_s);
         assert!(p >= 0.0 && f.dot(&s) <= 0.0);
         assert!(f.norm() <= 0.3 * 2.0 * (1.0 + 1e-15));
@@ -175,7 +186,10 @@ fn friction_law_kernel_matches_eq_12_and_never_feeds_energy() {
             let s1 = implicit_slip(s0, beta, v_s);
             assert!((0.0..=s0).contains(&s1));
             let res = s1 + beta * fade(s1, v_s) - s0;
-            assert!(res.abs() < 1e-12 * (1.0 + s0 / v_s) * v_s.max(beta), "beta {beta}, s0 {s0}: residual {res}");
+            assert!(
+                res.abs() < 1e-12 * (1.0 + s0 / v_s) * v_s.max(beta),
+                "beta {beta}, s0 {s0}: residual {res}"
+            );
         }
     }
 }

@@ -145,6 +145,12 @@ damping_n_s_m = 0.0
     let got_f = Vec3::from(o.contact_force_n);
     let got_tau = Vec3::from(o.contact_torque_n_m);
     assert_eq!(o.contact_count, 1);
-    assert!((got_f - f_target).norm() < 1e-9 * f_n, "force {got_f:?} vs {f_target:?}");
-    assert!((got_tau - tau).norm() < 1e-9 * f_n, "torque {got_tau:?} vs {tau:?}");
+    assert!(
+        (got_f - f_target).norm() < 1e-9 * f_n,
+        "force {got_f:?} vs {f_target:?}"
+    );
+    assert!(
+        (got_tau - tau).norm() < 1e-9 * f_n,
+        "torque {got_tau:?} vs {tau:?}"
+    );
 }

@@ -90,7 +90,10 @@ fn bounce(alpha: f64, v: f64) -> f64 {
     let top = 0.5 + R_NODE;
     place(&mut s, top + 1e-4, -v);
     s.advance_to(1e-4 / v + 0.2).unwrap();
-    assert!(s.state().y[s.model().layout.node_r(0) + 2] > top, "bead left the face");
+    assert!(
+        s.state().y[s.model().layout.node_r(0) + 2] > top,
+        "bead left the face"
+    );
     vz(&s) / v
 }
 
@@ -134,7 +137,10 @@ fn force_is_zero_at_zero_depth_and_never_pulls() {
         for j in -50..=50 {
             let xd = 0.1 * j as f64;
             let (f, p) = normal_force(x, xd, K_C, 1.5 * 0.3 * K_C);
-            assert!(f >= 0.0 && p >= 0.0, "x = {x}, x_dot = {xd}: F = {f}, P = {p}");
+            assert!(
+                f >= 0.0 && p >= 0.0,
+                "x = {x}, x_dot = {xd}: F = {f}, P = {p}"
+            );
         }
     }
     // elastic part is the energy's derivative: k x^1.5 = d/dx (k x^2.5 / 2.5)
@@ -155,14 +161,30 @@ fn impact_force_rises_from_zero_and_is_not_impulsive() {
         s.advance_to(t).unwrap();
         let o = s.outputs();
         // force of the node on the target points into the box (-z): never pulls
-        assert!(o.contact_force_n[2] <= 0.0, "t = {t}: F_z = {}", o.contact_force_n[2]);
+        assert!(
+            o.contact_force_n[2] <= 0.0,
+            "t = {t}: F_z = {}",
+            o.contact_force_n[2]
+        );
         forces.push((-o.contact_force_n[2], o.contact_count));
     }
     let peak = forces.iter().map(|f| f.0).fold(0.0, f64::max);
     let first = forces.iter().find(|f| f.1 > 0).expect("contact happened").0;
-    assert!(first < 0.05 * peak, "first contact force {first} N vs peak {peak} N");
-    let jump = forces.windows(2).map(|w| (w[1].0 - w[0].0).abs()).fold(0.0, f64::max);
-    assert!(jump < 0.1 * peak, "largest change between samples {jump} N, peak {peak} N");
-    assert!(s.outputs().contact_impact, "impact latched after separation");
+    assert!(
+        first < 0.05 * peak,
+        "first contact force {first} N vs peak {peak} N"
+    );
+    let jump = forces
+        .windows(2)
+        .map(|w| (w[1].0 - w[0].0).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        jump < 0.1 * peak,
+        "largest change between samples {jump} N, peak {peak} N"
+    );
+    assert!(
+        s.outputs().contact_impact,
+        "impact latched after separation"
+    );
     assert_eq!(s.outputs().contact_count, 0);
 }

@@ -3,14 +3,18 @@
 //!
 //! For every shape body b (pose r_b, rotation C ECI -> body, rate w body
 //! axes) and candidate point p (free node or bullet knot): the narrow phase
-//! in body axes gives depth x, normal n and surface point a (from the
-//! centre of mass); with the surface velocity v_a = v_b + C^T (w x a) and
-//! v_rel = v_p - v_a,
+//! in body axes gives depth x, normal n and surface point s; the body point
+//! under the node is a = C (r_p - r_b) = s + (r - x) n, moving at
+//! v_a = v_b + C^T (w x a); with v_rel = v_p - v_a,
 //!   x_dot = -n . v_rel,  F = F_n(x, x_dot) n + F_t(slip),  slip = v_rel - (v_rel . n) n,
-//! F on the point, -F on the body at a (torque a x C(-F)). The work of the
-//! pair is F . v_rel, so the dissipated power is the normal law's plus the
-//! friction's, both >= 0 ([`super::hunt_crossley`], [`super::friction`]).
-//! The body-rotation term of x_dot vanishes because p - a is along n.
+//! F on the point, -F on the body at a (torque a x C(-F)). Why a and not s:
+//! the node is a point mass, so only a reaction on the node's line of
+//! action conserves angular momentum; a and s differ by less than the node
+//! radius along n, which changes neither x_dot nor the normal torque, and
+//! the slip at a differs from that at s by w x (r - x) n (w r << v_s..v).
+//! The work of the pair is F . v_rel, so the dissipated power is the
+//! normal law's plus the friction's, both >= 0 ([`super::hunt_crossley`],
+//! [`super::friction`]).
 //! Node-node self contact (scene `self_contact`): spheres of radius r among
 //! free nodes, normal law only (no friction), brute force O(N^2) until the
 //! sphere tree is in.
@@ -95,7 +99,7 @@ fn each_contact(
     r: &[Vec3],
     body_c: &[Mat3],
     cand: &mut Vec<u32>,
-    mut out: impl FnMut(usize, usize, &BodyContact),
+    mut out: impl FnMut(usize, usize, &BodyContact, &Vec3),
 ) {
     for (b, shape) in &cm.shapes {
         let b = *b;
@@ -111,7 +115,7 @@ fn each_contact(
         for &p in cand.iter() {
             let p = p as usize;
             let p_body = c * (r[p] - r_b);
-            shape.contacts(&p_body, cm.node_radius_m, |k| out(p, b, &k));
+            shape.contacts(&p_body, cm.node_radius_m, |k| out(p, b, &k, &p_body));
         }
     }
 }
@@ -128,43 +132,51 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
     sc.target_count = 0;
     let mut cand = std::mem::take(&mut sc.candidates);
     let mut records = std::mem::take(&mut sc.records);
-    each_contact(model, cm, y, &ws.r, &ws.body_c, &mut cand, |p, b, k| {
-        let (_, v_b, w_b) = pose(model, y, b);
-        let ct = ws.body_c[b].transpose();
-        let n = ct * k.normal_body;
-        let v_a = v_b + ct * w_b.cross(&k.point_body_m);
-        let v_rel = ws.v[p] - v_a;
-        let x_dot = -n.dot(&v_rel);
-        let (f_n, p_n) = hunt_crossley::normal_force(k.depth_m, x_dot, cm.k_c, cm.lambda);
-        let (f_t, p_t) = if cm.mu > 0.0 {
-            let slip = v_rel - n * n.dot(&v_rel);
-            friction::force(&slip, cm.mu, f_n, cm.v_s_m_s)
-        } else {
-            (Vec3::zeros(), 0.0)
-        };
-        let f = n * f_n + f_t;
-        ws.f[p] += f;
-        ws.body_f[b] -= f;
-        let tau = k.point_body_m.cross(&(ws.body_c[b] * (-f)));
-        ws.body_tau[b] += tau;
-        ws.p_dissipated += p_n + p_t;
-        if Some(b) == target {
-            sc.target_force_eci_n -= f;
-            sc.target_torque_body_n_m += tau;
-            sc.target_count += 1;
-        }
-        records.push(Record {
-            point: p as u32,
-            body: b as u32,
-            normal_eci: n,
-            arm_body_m: k.point_body_m,
-            depth_m: k.depth_m,
-            f_n,
-            f_t_eci: f_t,
-            v_surface_eci: v_a,
-            p_friction_w: p_t,
-        });
-    });
+    each_contact(
+        model,
+        cm,
+        y,
+        &ws.r,
+        &ws.body_c,
+        &mut cand,
+        |p, b, k, p_body| {
+            let (_, v_b, w_b) = pose(model, y, b);
+            let ct = ws.body_c[b].transpose();
+            let n = ct * k.normal_body;
+            let v_a = v_b + ct * w_b.cross(p_body);
+            let v_rel = ws.v[p] - v_a;
+            let x_dot = -n.dot(&v_rel);
+            let (f_n, p_n) = hunt_crossley::normal_force(k.depth_m, x_dot, cm.k_c, cm.lambda);
+            let (f_t, p_t) = if cm.mu > 0.0 {
+                let slip = v_rel - n * n.dot(&v_rel);
+                friction::force(&slip, cm.mu, f_n, cm.v_s_m_s)
+            } else {
+                (Vec3::zeros(), 0.0)
+            };
+            let f = n * f_n + f_t;
+            ws.f[p] += f;
+            ws.body_f[b] -= f;
+            let tau = p_body.cross(&(ws.body_c[b] * (-f)));
+            ws.body_tau[b] += tau;
+            ws.p_dissipated += p_n + p_t;
+            if Some(b) == target {
+                sc.target_force_eci_n -= f;
+                sc.target_torque_body_n_m += tau;
+                sc.target_count += 1;
+            }
+            records.push(Record {
+                point: p as u32,
+                body: b as u32,
+                normal_eci: n,
+                arm_body_m: *p_body,
+                depth_m: k.depth_m,
+                f_n,
+                f_t_eci: f_t,
+                v_surface_eci: v_a,
+                p_friction_w: p_t,
+            });
+        },
+    );
     if cm.self_contact {
         let n_nodes = model.n_nodes();
         let d = 2.0 * cm.node_radius_m;
@@ -251,7 +263,7 @@ pub fn elastic_energy(model: &Model, cm: &ContactModel, y: &[f64], r: &[Vec3]) -
         .collect();
     let mut e = 0.0;
     let mut cand = vec![];
-    each_contact(model, cm, y, r, &body_c, &mut cand, |_, _, k| {
+    each_contact(model, cm, y, r, &body_c, &mut cand, |_, _, k, _| {
         e += hunt_crossley::elastic_energy(k.depth_m, cm.k_c);
     });
     if cm.self_contact {
@@ -289,7 +301,7 @@ pub fn stiffness_estimate(
 ) {
     let mut depth = vec![0.0; ws.r.len()];
     let mut cand = vec![];
-    each_contact(model, cm, y, &ws.r, &ws.body_c, &mut cand, |p, _, k| {
+    each_contact(model, cm, y, &ws.r, &ws.body_c, &mut cand, |p, _, k, _| {
         depth[p] = f64::max(depth[p], k.depth_m);
     });
     for (b, _) in &cm.shapes {
