@@ -11,6 +11,7 @@
 //!   and work counters;
 //! - [`step`]: one right-hand-side evaluation as ordered stages;
 //! - [`forces`]: one file per force law; [`orbit`]: Kepler, frames;
+//! - [`contact`]: narrow phase (sphere vs boxes), Hunt-Crossley, friction;
 //! - [`integrators`]: verlet, rk4, dopri5, implicit behind one trait;
 //! - [`diagnostics`]: energies, momenta, the non-finite check;
 //! - [`sim`]: the safe API a host (CLI, FMU adapter) drives;

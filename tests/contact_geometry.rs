@@ -137,11 +137,13 @@ damping_n_s_m = 0.0
     st.y[lay.node_v(0)..lay.node_v(0) + 3].fill(0.0);
     s.set_state(st).unwrap();
     let o = s.outputs();
-    // surface point (rho, 0, 0.5) moves at w x a = w rho y; the node is at rest,
+    // body point under the node (rho, 0, z) moves at w x a = w rho y; the node is at rest,
     // so it slips along -y (w rho >> v_s) and friction on it is +mu F_n y
     let f_n = k_c * depth.powf(1.5);
     let f_target = Vec3::new(0.0, -mu * f_n, -f_n);
-    let tau = Vec3::new(rho, 0.0, 0.5).cross(&f_target);
+    // the reaction acts on the node's line of action (through its centre),
+    // which keeps angular momentum exact (src/contact/stage.rs)
+    let tau = Vec3::new(rho, 0.0, z).cross(&f_target);
     let got_f = Vec3::from(o.contact_force_n);
     let got_tau = Vec3::from(o.contact_torque_n_m);
     assert_eq!(o.contact_count, 1);
