@@ -13,6 +13,7 @@
 //! - [`forces`]: one file per force law; [`orbit`]: Kepler, frames;
 //! - [`closing`]: the closing ring and its winches (run-time segments and
 //!   masses, rewritten between steps from the reeled lengths in the state);
+//! - [`contact`]: narrow phase (sphere vs boxes), Hunt-Crossley, friction;
 //! - [`integrators`]: verlet, rk4, dopri5, implicit behind one trait;
 //! - [`diagnostics`]: energies, momenta, the non-finite check;
 //! - [`sim`]: the safe API a host (CLI, FMU adapter) drives;
