@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{5eba048d-1cdd-e3c8-dfa1-d69353e6ac90}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{e0682f77-53d2-bb10-f444-40058274daf0}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -101,28 +101,28 @@
     <ScalarVariable name="control.torque[3]" valueReference="106" description="attitude control torque, chaser body z" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[1].reeled" valueReference="107" description="length reeled in by closing winch 1 (no closing threads modelled yet)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[1].reeled" valueReference="107" description="length reeled in by closing winch 1 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[2].reeled" valueReference="108" description="length reeled in by closing winch 2 (no closing threads modelled yet)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[2].reeled" valueReference="108" description="length reeled in by closing winch 2 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[3].reeled" valueReference="109" description="length reeled in by closing winch 3 (no closing threads modelled yet)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[3].reeled" valueReference="109" description="length reeled in by closing winch 3 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[4].reeled" valueReference="110" description="length reeled in by closing winch 4 (no closing threads modelled yet)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[4].reeled" valueReference="110" description="length reeled in by closing winch 4 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[5].reeled" valueReference="111" description="length reeled in by closing winch 5 (no closing threads modelled yet)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[5].reeled" valueReference="111" description="length reeled in by closing winch 5 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[6].reeled" valueReference="112" description="length reeled in by closing winch 6 (no closing threads modelled yet)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[6].reeled" valueReference="112" description="length reeled in by closing winch 6 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[7].reeled" valueReference="113" description="length reeled in by closing winch 7 (no closing threads modelled yet)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[7].reeled" valueReference="113" description="length reeled in by closing winch 7 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[8].reeled" valueReference="114" description="length reeled in by closing winch 8 (no closing threads modelled yet)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[8].reeled" valueReference="114" description="length reeled in by closing winch 8 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="tether.tension" valueReference="200" description="tension of the tether segment at its first end (the chaser)" causality="output" variability="continuous" initial="calculated">
@@ -296,40 +296,40 @@
     <ScalarVariable name="bullet[8].r_lvlh[3]" valueReference="256" description="bullet 8 relative to the chaser, chaser LVLH z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.force[1]" valueReference="257" description="net-on-target contact force, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.force[1]" valueReference="257" description="net-on-target contact force, chaser LVLH x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.force[2]" valueReference="258" description="net-on-target contact force, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.force[2]" valueReference="258" description="net-on-target contact force, chaser LVLH y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.force[3]" valueReference="259" description="net-on-target contact force, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.force[3]" valueReference="259" description="net-on-target contact force, chaser LVLH z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.torque[1]" valueReference="260" description="net-on-target contact torque about the target centre of mass, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.torque[1]" valueReference="260" description="net-on-target contact torque about the target centre of mass, target body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.torque[2]" valueReference="261" description="net-on-target contact torque about the target centre of mass, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.torque[2]" valueReference="261" description="net-on-target contact torque about the target centre of mass, target body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.torque[3]" valueReference="262" description="net-on-target contact torque about the target centre of mass, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact.torque[3]" valueReference="262" description="net-on-target contact torque about the target centre of mass, target body z" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="contact.count" valueReference="263" description="number of active net-target contacts" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="contact.impact" valueReference="264" description="true while a contact is active" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="contact.impact" valueReference="264" description="latched true at the first net-target contact (the host&apos;s trigger for closing)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="energy.kinetic" valueReference="265" description="kinetic energy, absolute velocities" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.elastic" valueReference="266" description="elastic energy of tether and net threads" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.elastic" valueReference="266" description="elastic energy of tether and net threads and of contact" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="energy.potential" valueReference="267" description="gravitational potential energy (0 without gravity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.dissipated" valueReference="268" description="energy dissipated by thread damping since t = 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.dissipated" valueReference="268" description="energy dissipated since t = 0 (thread damping, contact hysteresis, friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="energy.external_work" valueReference="269" description="work done by the host inputs since t = 0" causality="output" variability="continuous" initial="calculated">

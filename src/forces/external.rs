@@ -12,7 +12,7 @@ pub struct Inputs {
     pub rcs_force_body_n: Vec3,
     /// Attitude-control torque, chaser body axes [N m].
     pub control_torque_body_n_m: Vec3,
-    /// Length reeled in by each closing winch [m] (no physics until closing threads exist).
+    /// Length reeled in by each closing winch [m] (span k of the closing ring, see `crate::closing`).
     pub winch_reeled_m: [f64; 8],
 }
 
