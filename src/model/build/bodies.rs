@@ -1,0 +1,96 @@
+//! Chaser and target: mass, inertia, box, initial state.
+
+use super::R;
+use super::checks::*;
+use super::frames::Frames;
+use super::points::{BodyInit, Builder};
+use crate::math::{Vec3, quat_from_xyzw, v3};
+use crate::model::*;
+use crate::scene::*;
+
+pub(super) fn body(
+    path: &str,
+    spec: &BodySpec,
+    role: BodyRole,
+    frames: &Frames,
+) -> R<(Body, BodyInit)> {
+    let mass = positive(&format!("{path}.mass_kg"), spec.mass_kg, "kg")?;
+    let (inertia_body, inv_inertia_body) =
+        inertia(&format!("{path}.inertia_kg_m2"), &spec.inertia_kg_m2)?;
+    for (k, s) in spec.size_m.iter().enumerate() {
+        positive(&format!("{path}.size_m[{k}]"), *s, "m")?;
+    }
+    finite3(
+        &format!("{path}.tether_point_body_m"),
+        spec.tether_point_body_m,
+    )?;
+    let thrust_axis_body = match spec.thrust_axis_body {
+        Some(a) => unit3(&format!("{path}.thrust_axis_body"), a)?,
+        None => Vec3::z(),
+    };
+    let ini = &spec.initial;
+    let r = finite3(&format!("{path}.initial.r_m"), ini.r_m)?;
+    let v = finite3(&format!("{path}.initial.v_m_s"), ini.v_m_s)?;
+    let qa = ini.q_frame_to_body;
+    for (k, x) in qa.iter().enumerate() {
+        finite(&format!("{path}.initial.q_frame_to_body[{k}]"), *x)?;
+    }
+    let qn = qa.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if (qn - 1.0).abs() > 1e-6 {
+        return Err(SceneError::value(
+            format!("{path}.initial.q_frame_to_body"),
+            format!("{qa:?}"),
+            format!("must be a unit quaternion [x, y, z, w] (norm is {qn})"),
+        ));
+    }
+    let w = finite3(
+        &format!("{path}.initial.omega_body_deg_s"),
+        ini.omega_body_deg_s,
+    )? * std::f64::consts::PI
+        / 180.0;
+    let (r, v) = frames.to_eci(ini.frame, r, v);
+    let q = quat_from_xyzw(qa) * frames.q_eci_to(ini.frame);
+    let b = Body {
+        role,
+        mass_kg: mass,
+        inv_inertia_body,
+        inertia_body,
+        size_m: v3(spec.size_m),
+        thrust_axis_body,
+    };
+    Ok((b, BodyInit { r, v, q, w }))
+}
+
+/// Chaser and target as bodies; returns each one's tether point (body index, body axes [m]).
+pub(super) fn add_chaser_and_target(
+    scene: &Scene,
+    frames: &Frames,
+    bld: &mut Builder,
+    roles: &mut Roles,
+) -> R<Vec<(usize, Vec3)>> {
+    let mut tether_points = vec![];
+    for (path, spec, role) in [
+        ("chaser", &scene.chaser, BodyRole::Chaser),
+        ("target", &scene.target, BodyRole::Target),
+    ] {
+        if let Some(spec) = spec {
+            let (b, init) = body(path, spec, role, frames)?;
+            match role {
+                BodyRole::Chaser => roles.chaser = Some(bld.bodies.len()),
+                _ => roles.target = Some(bld.bodies.len()),
+            }
+            tether_points.push((bld.bodies.len(), v3(spec.tether_point_body_m)));
+            bld.bodies.push(b);
+            bld.inits.push(init);
+        }
+    }
+    if let Some(t) = &scene.target
+        && t.thrust_axis_body.is_some()
+    {
+        return Err(SceneError::new(
+            "target.thrust_axis_body",
+            "only the chaser has a thrust axis",
+        ));
+    }
+    Ok(tether_points)
+}
