@@ -150,14 +150,19 @@ impl Integrator for Dopri5 {
         } else {
             initial_step(sys, *t, y, &st.k[0], self.rtol, self.atol, ctrl_len, work)
         };
-        let h_min = 1e-14 * t_end.abs().max(1.0);
+        // A thread snapping taut makes the right-hand side jump: no step
+        // straddling the jump meets a tight tolerance. At this floor a step
+        // is accepted anyway (its error, ~ jump x 1e-12 s, is far below any
+        // physical scale); only a non-finite error stops the integration.
+        let h_floor = 1e-12 * t_end.abs().max(1.0);
         while *t < t_end {
             let remaining = t_end - *t;
             let last = h >= remaining * (1.0 - 1e-12);
             let h_try = if last { remaining } else { h };
             let err = self.step(sys, *t, y, h_try, &mut st, &mut out, ctrl_len);
             work.rhs_evals += 6;
-            if err.is_finite() && err <= 1.0 {
+            let at_floor = h_try <= h_floor * (1.0 + 1e-9);
+            if err.is_finite() && (err <= 1.0 || at_floor) {
                 // PI controller (Hairer II.4, beta = 0.04)
                 let prev = if solver.err_prev > 0.0 {
                     solver.err_prev
@@ -177,7 +182,7 @@ impl Integrator for Dopri5 {
                     work.rhs_evals += 1;
                 }
                 work.steps += 1;
-                let proposal = h_try * fac;
+                let proposal = (h_try * fac).max(h_floor);
                 h = if last { proposal.max(h) } else { proposal };
             } else {
                 work.rejected += 1;
@@ -186,15 +191,15 @@ impl Integrator for Dopri5 {
                 } else {
                     0.1
                 };
-                h = h_try * fac;
-                if h < h_min {
+                if at_floor {
                     return Err(IntegrationError {
                         t_s: *t,
                         message: format!(
-                            "dopri5: step size {h:e} s underflow (error norm {err:e}); the state may be non-finite or the tolerances too tight"
+                            "dopri5: error norm {err:e} at the smallest step {h_try:e} s: the state is not finite"
                         ),
                     });
                 }
+                h = (h_try * fac).max(h_floor);
             }
         }
         solver.h_next_s = h;
