@@ -152,9 +152,9 @@ impl Integrator for Dopri5 {
         };
         // A thread snapping taut makes the right-hand side jump: no step
         // straddling the jump meets a tight tolerance. At this floor a step
-        // is accepted anyway (its error, ~ jump x 1e-12 s, is far below any
+        // is accepted anyway (its error, ~ jump x 1e-14 s, is far below any
         // physical scale); only a non-finite error stops the integration.
-        let h_floor = 1e-12 * t_end.abs().max(1.0);
+        let h_floor = 1e-14 * t_end.abs().max(1.0);
         while *t < t_end {
             let remaining = t_end - *t;
             let last = h >= remaining * (1.0 - 1e-12);
