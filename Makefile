@@ -8,7 +8,7 @@ REQS := tests/python/requirements.txt
 STAMP := $(VENV)/.installed
 FMU := target/fmu/tethernet.fmu
 
-.PHONY: venv fmu demo test rust-test python-test examples clean-out
+.PHONY: venv fmu demo test rust-test python-test examples clean-out bench
 
 venv: $(STAMP)
 
@@ -44,3 +44,8 @@ test:
 
 clean-out:
 	rm -rf out
+
+# work-precision figure of the deploy preset (prints the table, writes out/work_precision.{csv,png})
+bench: venv
+	cargo run --release --example bench_deploy -- --csv out/work_precision.csv
+	$(VPY) examples/plot_work_precision.py out/work_precision.csv
