@@ -403,3 +403,178 @@ fn bullet_hitting_a_box_edge_at_2_m_s_stays_finite() {
         r.ledger_contact_rel
     );
 }
+
+#[test]
+fn communication_step_of_1_s_gives_the_physics_of_small_steps() {
+    // verlet's bound is taken once per communication step: with 1 s steps
+    // it is computed 20 times in 20 s, with 0.1 s steps 200 times
+    let c = Case::default();
+    let mut coarse = build(&c);
+    let mut fine = build(&c);
+    let t = coarse.model().roles.target.unwrap();
+    let mut worst_early = 0.0f64;
+    for k in 1..=20 {
+        let tk = k as f64;
+        coarse.advance_to(tk).unwrap();
+        for j in 1..=10 {
+            fine.advance_to(tk - 1.0 + 0.1 * j as f64).unwrap();
+        }
+        let (vc, vf) = (body_v(&coarse, t), body_v(&fine, t));
+        let rel = (vc - vf).norm() / vf.norm().max(1e-12);
+        eprintln!("t {tk}: target v {vc:?} vs {vf:?} ({rel:e})");
+        if tk <= 4.0 {
+            worst_early = worst_early.max(rel);
+        }
+    }
+    let (oc, of) = (coarse.outputs(), fine.outputs());
+    let ek = {
+        let mut s = build(&c);
+        e_k0(&mut s)
+    };
+    let b0 = build(&c).outputs().energy.balance_j();
+    let (lc, lf) = (
+        (oc.energy.balance_j() - b0).abs() / ek,
+        (of.energy.balance_j() - b0).abs() / ek,
+    );
+    eprintln!("ledger 1 s {lc}, 0.1 s {lf}; early target-v mismatch {worst_early:e}");
+    assert!(oc.contact_impact && of.contact_impact);
+    assert!(
+        worst_early < 0.02,
+        "target velocity differs by {worst_early}"
+    );
+    assert!(lc < LEDGER_RUN && lf < LEDGER_RUN, "ledger {lc} {lf}");
+    assert!((lc - lf).abs() < 0.05, "ledger {lc} vs {lf}");
+    // later the wrapped net's contacts are chaotic: the two runs drift apart
+    // (target velocity 5-27 % apart from 5 s on, measured), which is no
+    // statement about the step; both stay finite and keep the ledger
+}
+
+/// Substeps per second of simulated time over a run.
+fn rate(r: &Run, span_s: f64) -> f64 {
+    r.steps as f64 / span_s
+}
+
+/// Reel all four winches from 0 to 80 % of their 2 m spans over 3-4 s (the
+/// net in contact since 2 s), hold to 5 s; returns the runs before, during
+/// and after the reeling.
+fn reel_in_contact() -> (Simulation, [Run; 3], f64, tethernet::math::Vec3) {
+    let mut sim = build(&Case::default());
+    let m0 = sim.model().total_mass_kg();
+    let (p0, _) = momentum(sim.model(), &sim.state().y);
+    let before = run(&mut sim, 3.0, 60, |_, _| {});
+    let s_end = 0.8 * 2.0;
+    let during = run(&mut sim, 4.0, 100, |s, t| {
+        let mut i: Inputs = *s.inputs();
+        i.winch_reeled_m[..4].fill(s_end * (t + 0.01 - 3.0).clamp(0.0, 1.0));
+        s.set_inputs(i).unwrap();
+    });
+    let after = run(&mut sim, 5.0, 50, |_, _| {});
+    let (p1, _) = momentum(sim.model(), &sim.state().y);
+    assert!(
+        sim.take_warnings().is_empty(),
+        "1.6 m is within the 1.9 m a span can reel"
+    );
+    (sim, [before, during, after], m0, p1 - p0)
+}
+
+#[test]
+fn reeling_the_ring_to_20_percent_during_contact_stays_finite_and_conserves_mass_and_momentum() {
+    let (sim, [before, during, after], m0, dp) = reel_in_contact();
+    eprintln!("before {before:?}\nduring {during:?}\nafter {after:?}\ndp {dp:?}");
+    let ring = sim.model().closing.as_ref().unwrap();
+    for k in 0..4 {
+        assert_eq!(sim.state().closing_reeled_m[k], 1.6);
+        // 0.4 m left of each 2 m span: 4 segments of l_min = 0.1 m
+        assert_eq!(ring.active_segments(k, 1.6), 4);
+    }
+    let m1 = sim.model().total_mass_kg();
+    assert!(
+        (m1 - m0).abs() <= 4.0 * f64::EPSILON * m0,
+        "mass {m0} -> {m1}"
+    );
+    // p0 = 0.497 kg m/s (the shot): free space, every force internal
+    assert!(dp.norm() < 1e-10, "momentum changed by {dp:?}");
+    assert!(before.max_count > 0 && during.max_count > 0);
+    let o = &sim.state();
+    let e = tethernet::diagnostics::energy(sim.model(), o);
+    // the winches do tens of kJ of work on the ring at fixed knots; the
+    // balance closes to a small fraction of the energy that flowed
+    let flow = e.external_work_j + e.dissipated_j;
+    let drift = before.ledger_rel + during.ledger_rel + after.ledger_rel;
+    let ek = 4.0 * 0.5 * 0.07 * 4.0;
+    eprintln!("flow {flow} J, drift {} J", drift * ek);
+    assert!(
+        drift * ek < 1e-3 * flow + 0.2 * ek,
+        "ledger drift {} J of {flow} J",
+        drift * ek
+    );
+}
+
+#[test]
+#[ignore = "bug: the contact stiffness estimate (contact/stage.rs stiffness_estimate) takes the depth from the tension sum without the box's bound; reeling collapses the verlet substep ~100x"]
+fn reeling_during_contact_does_not_collapse_the_substep() {
+    let (_, [before, during, after], _, _) = reel_in_contact();
+    let (r0, r1, r2) = (rate(&before, 3.0), rate(&during, 1.0), rate(&after, 1.0));
+    eprintln!("substeps per second: before {r0}, during {r1}, after {r2}");
+    // the ring's segments stay >= l_min = mesh / 2: k at most doubles, h / sqrt(2)
+    assert!(r1 < 3.0 * r0 && r2 < 3.0 * r0, "{r0} -> {r1} -> {r2}");
+}
+
+#[test]
+fn rk4_and_dopri5_agree_with_verlet_in_contact() {
+    let c = Case {
+        v_s_m_s: 1e-3,
+        ..Default::default()
+    };
+    let mut sim = build(&c);
+    let r = run(&mut sim, 2.3, 23, |_, _| {});
+    assert!(sim.outputs().contact_count > 0, "in contact at 2.3 s");
+    let h = 2.3 / r.steps as f64;
+    let s0 = sim.state().clone();
+    let t = sim.model().roles.target.unwrap();
+    let v0 = body_v(&sim, t);
+    let mut res = vec![];
+    for integ in [
+        "method = \"verlet\"".to_string(),
+        // verlet's mean substep: inside rk4's stability region (2.8 / omega)
+        format!("method = \"rk4\"\nstep_s = {h}"),
+        "method = \"dopri5\"\nrtol = 1e-8\natol_m = 1e-10".to_string(),
+    ] {
+        let mut s = build(&Case {
+            integrator: integ.clone(),
+            ..c.clone()
+        });
+        s.set_state(s0.clone()).unwrap();
+        let rr = run(&mut s, 2.4, 10, |_, _| {});
+        eprintln!("{integ}: {rr:?}");
+        assert!(rr.max_count > 0);
+        res.push((s, rr));
+    }
+    // ledger over the 0.1 s window: measured verlet 2.3e-4, rk4 5.8e-6, dopri5 9e-9
+    for ((_, rr), tol) in res.iter().zip([2e-3, 1e-4, 1e-6]) {
+        assert!(rr.ledger_rel < tol, "{} >= {tol}", rr.ledger_rel);
+    }
+    let lay = res[0].0.model().layout;
+    let pos_diff = |a: &Simulation, b: &Simulation| {
+        lay.pos()
+            .map(|i| (a.state().y[i] - b.state().y[i]).abs())
+            .fold(0.0, f64::max)
+    };
+    let dv = |a: &Simulation| body_v(a, t) - v0;
+    let (v, rk, dp) = (&res[0].0, &res[1].0, &res[2].0);
+    eprintln!(
+        "max knot distance: rk4-dopri5 {:e}, verlet-dopri5 {:e} m; target dv {:e} {:e} {:e}",
+        pos_diff(rk, dp),
+        pos_diff(v, dp),
+        dv(v).norm(),
+        dv(rk).norm(),
+        dv(dp).norm()
+    );
+    // contact onset (x^1.5) and the friction kink cost rk4 its order:
+    // measured 1.0 mm (rk4) and 1.7 mm (verlet) for the farthest knot
+    assert!(pos_diff(rk, dp) < 3e-3, "rk4 and dopri5 nets differ");
+    assert!(pos_diff(v, dp) < 5e-3, "verlet and dopri5 nets differ");
+    // the momentum the target took in the window (2.4e-4 m/s) agrees
+    assert!((dv(rk) - dv(dp)).norm() < 0.03 * dv(dp).norm());
+    assert!((dv(v) - dv(dp)).norm() < 0.03 * dv(dp).norm());
+}
