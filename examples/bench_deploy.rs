@@ -1,7 +1,9 @@
 //! Work-precision benchmark on the `deploy` preset (121 knots, 220
 //! threads, 4 bullets, 1.5 s simulated): for each integrator and setting,
 //! CPU time per simulated second, force evaluations, and the error of the
-//! four corner (bullet) positions at t = 0.5 s against dopri5 at rtol 1e-10.
+//! four corner (bullet) positions at t = 0.5 s against the independent
+//! reference (scipy DOP853 with the slack/taut switches located, committed
+//! in tests/python/reference/deploy_reference.csv).
 //!
 //! `cargo run --release --example bench_deploy [-- --csv out/work_precision.csv]`
 //! Times are this thread's CPU time (robust to a loaded machine); ratios
@@ -41,41 +43,63 @@ struct Row {
     steps: u64,
     rejected: u64,
     factorizations: u64,
-    err_m: f64,
+    /// Max corner error at each checkpoint [m].
+    err_m: Vec<f64>,
 }
 
-fn run(
-    label: &str,
-    ov: Overrides,
-    reference: Option<&[Vec3]>,
-    until: f64,
-) -> Result<(Row, Vec<Vec3>), String> {
+/// Checkpoints where corners are compared: before the first chaotic
+/// amplification (0.3 s) and the 0.5 s.
+const CHECKPOINTS_S: [f64; 2] = [0.3, 0.5];
+
+fn run(label: &str, ov: Overrides, reference: &[Vec<Vec3>], until: f64) -> Result<Row, String> {
     let mut sim = Simulation::from_source("deploy", None, &ov).map_err(|e| e.to_string())?;
     let t0 = cpu_seconds();
-    sim.advance_to(0.5).map_err(|e| e.to_string())?;
-    let at_half = corners(&sim);
-    if until > 0.5 {
-        sim.advance_to(until).map_err(|e| e.to_string())?;
+    let mut err_m = vec![];
+    for (t, r) in CHECKPOINTS_S.iter().zip(reference) {
+        sim.advance_to(*t).map_err(|e| e.to_string())?;
+        let c = corners(&sim);
+        err_m.push(
+            c.iter()
+                .zip(r)
+                .map(|(a, b)| (a - b).norm())
+                .fold(0.0, f64::max),
+        );
     }
+    sim.advance_to(until).map_err(|e| e.to_string())?;
     let cpu = cpu_seconds() - t0;
-    let err = reference.map_or(0.0, |r| {
-        at_half
-            .iter()
-            .zip(r)
-            .map(|(a, b)| (a - b).norm())
-            .fold(0.0, f64::max)
-    });
     let w = sim.state().work;
-    let row = Row {
+    Ok(Row {
         label: label.to_string(),
         cpu_s: cpu,
         evals: w.rhs_evals,
         steps: w.steps,
         rejected: w.rejected,
         factorizations: w.factorizations,
-        err_m: err,
-    };
-    Ok((row, at_half))
+        err_m,
+    })
+}
+
+/// Bullet positions at `t_s` from the committed reference CSV (comment lines start with '#').
+fn reference_corners(t_s: f64) -> Option<Vec<Vec3>> {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/python/reference/deploy_reference.csv"
+    );
+    let text = std::fs::read_to_string(path).ok()?;
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("t_s"))
+        .map(|l| {
+            l.split(',')
+                .map(|x| x.trim().parse::<f64>())
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .filter_map(Result::ok)
+        .find(|row| row.len() == 13 && (row[0] - t_s).abs() < 1e-9)
+        .map(|row| {
+            (0..4)
+                .map(|k| Vec3::new(row[1 + 3 * k], row[2 + 3 * k], row[3 + 3 * k]))
+                .collect()
+        })
 }
 
 fn main() {
@@ -86,21 +110,12 @@ fn main() {
         .and_then(|i| args.get(i + 1).cloned());
     let until = 1.5;
 
-    let (ref_row, reference) = run(
-        "dopri5 rtol 1e-10 (reference)",
-        Overrides {
-            method: Some(Method::Dopri5),
-            rtol: Some(1e-10),
-            atol_m: Some(1e-12),
-            ..Default::default()
-        },
-        None,
-        0.5,
-    )
-    .expect("reference run");
+    let reference: Vec<Vec<Vec3>> = CHECKPOINTS_S
+        .iter()
+        .map(|&t| reference_corners(t).expect("tests/python/reference/deploy_reference.csv row"))
+        .collect();
     println!(
-        "reference: {} ({:.3} s CPU to t = 0.5 s, {} evaluations)\n",
-        ref_row.label, ref_row.cpu_s, ref_row.evals
+        "reference: scipy DOP853 rtol 1e-10 with located slack/taut switches (tests/python/reference/deploy_reference.csv)\n"
     );
 
     let mut cases: Vec<(String, Overrides)> = vec![];
@@ -114,7 +129,7 @@ fn main() {
             },
         ));
     }
-    for h in [5e-5, 2.5e-5, 1e-5] {
+    for h in [5e-5, 2.5e-5, 1e-5, 5e-6] {
         cases.push((
             format!("rk4 step {h:e} s"),
             Overrides {
@@ -124,7 +139,7 @@ fn main() {
             },
         ));
     }
-    for rtol in [1e-4, 1e-6, 1e-8] {
+    for rtol in [1e-4, 1e-6, 1e-8, 1e-10] {
         cases.push((
             format!("dopri5 rtol {rtol:e}"),
             Overrides {
@@ -147,7 +162,7 @@ fn main() {
     }
 
     println!(
-        "{:<30} {:>12} {:>12} {:>10} {:>10} {:>9} {:>8} {:>14}",
+        "{:<30} {:>12} {:>12} {:>10} {:>10} {:>9} {:>8} {:>13} {:>13}",
         "case",
         "CPU s/sim s",
         "x real time",
@@ -155,14 +170,15 @@ fn main() {
         "steps",
         "rejected",
         "factor.",
-        "corner err m"
+        "err@0.3s m",
+        "err@0.5s m"
     );
     let mut rows = vec![];
     for (label, ov) in cases {
-        match run(&label, ov, Some(&reference), until) {
-            Ok((row, _)) => {
+        match run(&label, ov, &reference, until) {
+            Ok(row) => {
                 println!(
-                    "{:<30} {:>12.4} {:>12.1} {:>10} {:>10} {:>9} {:>8} {:>14.3e}",
+                    "{:<30} {:>12.4} {:>12.1} {:>10} {:>10} {:>9} {:>8} {:>13.3e} {:>13.3e}",
                     row.label,
                     row.cpu_s / until,
                     until / row.cpu_s,
@@ -170,7 +186,8 @@ fn main() {
                     row.steps,
                     row.rejected,
                     row.factorizations,
-                    row.err_m
+                    row.err_m[0],
+                    row.err_m[1]
                 );
                 rows.push(row);
             }
@@ -178,18 +195,20 @@ fn main() {
         }
     }
     if let Some(path) = csv {
-        let mut s =
-            String::from("case,cpu_s_per_sim_s,evals,steps,rejected,factorizations,corner_err_m\n");
+        let mut s = String::from(
+            "case,cpu_s_per_sim_s,evals,steps,rejected,factorizations,corner_err_0p3_m,corner_err_m\n",
+        );
         for r in &rows {
             s += &format!(
-                "{},{},{},{},{},{},{}\n",
+                "{},{},{},{},{},{},{},{}\n",
                 r.label,
                 r.cpu_s / until,
                 r.evals,
                 r.steps,
                 r.rejected,
                 r.factorizations,
-                r.err_m
+                r.err_m[0],
+                r.err_m[1]
             );
         }
         if let Some(dir) = std::path::Path::new(&path).parent() {
