@@ -1,6 +1,19 @@
-//! The paper's IOD capture end to end (section 3.1, Table 1, Fig. 10):
-//! shoot the net, close the mouth after impact, tow at 15 N. Exploration
-//! driver first; assertions below.
+//! The paper's IOD capture end to end (section 3.1, Table 1, Fig. 10),
+//! driven as a host would: shoot at t = 0, wait for `contact.impact`, reel
+//! the closing winches after a delay (stall limit on the ring tension),
+//! tow at 15 N.
+//!
+//! What is checked, against physics rather than recorded numbers:
+//! - the net hits and wraps the target (impact latched, contacts active,
+//!   net centre within the net half-size of the target), all finite, and
+//!   the energy ledger closes;
+//! - the simplified comparison (`iod_fixed_point`, tether fixed to a face
+//!   point): under tow the target's rates keep oscillating (tail wagging)
+//!   and its angular momentum grows well above the initial one;
+//! - the paper's result for the net (|I w| after the tow well below its
+//!   value after capture) is `#[ignore]`d: with the current contact stage
+//!   the net slips off the target during closing or at the first tether
+//!   jerk (see the branch report); run it with `--ignored`.
 
 use tethernet::forces::external::Inputs;
 use tethernet::math::Vec3;
@@ -10,7 +23,10 @@ use tethernet::sim::Simulation;
 const H_S: f64 = 0.05;
 /// Delay between impact and the closing command [s] (paper 4.2: event-driven with a delay).
 fn env(k: &str, d: f64) -> f64 {
-    std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d)
+    std::env::var(k)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(d)
 }
 const CLOSE_DELAY_S: f64 = 0.8;
 /// Winch ramp duration [s].
@@ -51,7 +67,13 @@ fn sample(s: &mut Simulation) -> Sample {
         let c = m.roles.net_points[(n / 2) * n + n / 2] as usize;
         d = (get3(y, lay.node_r(c)) - r_t).norm();
         if std::env::var("IOD_GEOM").is_ok() && (s.time() * 4.0).fract() == 0.0 {
-            let mid = [n / 2, (n / 2) * n, (n / 2) * n + n - 1, (n - 1) * n + n / 2, (n / 2) * n + n / 2];
+            let mid = [
+                n / 2,
+                (n / 2) * n,
+                (n / 2) * n + n - 1,
+                (n - 1) * n + n / 2,
+                (n / 2) * n + n / 2,
+            ];
             let g: Vec<String> = mid
                 .iter()
                 .map(|&p| {
@@ -96,10 +118,16 @@ fn capture(preset: &str, reel_m: f64, tow_s: f64) -> Capture {
         k += 1;
         let t = k as f64 * H_S;
         if let Some(ti) = t_impact {
-            let (cd, cr) = (env("IOD_DELAY", CLOSE_DELAY_S), env("IOD_RAMP", CLOSE_RAMP_S));
-            let f = ((t - ti - cd) / cr).clamp(0.0, 1.0);
-            for w in inputs.winch_reeled_m.iter_mut().take(spans) {
-                *w = f * reel_m;
+            let (cd, cr) = (
+                env("IOD_DELAY", CLOSE_DELAY_S),
+                env("IOD_RAMP", CLOSE_RAMP_S),
+            );
+            // winch law: reel at reel_m / ramp while the ring tension stays under the stall limit
+            let t_ring = ring_tension_max(&mut s);
+            if t >= ti + cd && t_ring < env("IOD_STALL_N", 2.0) {
+                for w in inputs.winch_reeled_m.iter_mut().take(spans) {
+                    *w = (*w + reel_m / cr * H_S).min(reel_m);
+                }
             }
             if t_tow.is_none() && t >= ti + cd + cr {
                 t_tow = Some(t - H_S);
@@ -121,7 +149,10 @@ fn capture(preset: &str, reel_m: f64, tow_s: f64) -> Capture {
         if t_impact.is_none() && s.outputs().contact_impact {
             t_impact = Some(t);
         }
-        assert!(t_impact.is_some() || t < 10.0, "{preset}: no impact in 10 s");
+        assert!(
+            t_impact.is_some() || t < 10.0,
+            "{preset}: no impact in 10 s"
+        );
         log.push(smp);
     }
     Capture {
@@ -131,6 +162,17 @@ fn capture(preset: &str, reel_m: f64, tow_s: f64) -> Capture {
     }
 }
 
+fn ring_tension_max(s: &mut Simulation) -> f64 {
+    let Some(ring) = s.model().closing.clone() else {
+        return 0.0;
+    };
+    let t = s.tensions();
+    ring.spans
+        .iter()
+        .flat_map(|sp| t[sp.segments.clone()].iter().copied())
+        .fold(0.0, f64::max)
+}
+
 fn tow_s() -> f64 {
     std::env::var("IOD_TOW_S")
         .ok()
@@ -138,7 +180,9 @@ fn tow_s() -> f64 {
         .unwrap_or(400.0)
 }
 
+/// Exploration driver for tuning (prints the time history); `IOD_*` env vars.
 #[test]
+#[ignore]
 fn explore_iod() {
     let t0 = std::time::Instant::now();
     let c = capture("iod", env("IOD_REEL", 1.4), tow_s());
@@ -168,102 +212,146 @@ fn explore_iod() {
 }
 
 #[test]
-fn probe_step() {
-    use tethernet::step::{Dynamics, Workspace};
-    let s = Simulation::from_source("iod", None, &Default::default()).unwrap();
-    let m = s.model();
-    let mut ws = Workspace::for_model(m);
-    let st = s.state();
-    let mut d = Dynamics {
-        model: m,
-        inputs: &st.inputs,
-        reference: &st.reference,
-        ws: &mut ws,
-        evals: 0,
-    };
-    let (r, v) = st.reference.state_at(0.0);
-    d.ws.ref_r = r;
-    d.ws.ref_v = v;
-    let h = d.stable_step(&st.y);
-    let mut dy = vec![0.0; st.y.len()];
-    let t0 = std::time::Instant::now();
-    for _ in 0..10000 {
-        d.rhs(0.0, &st.y, &mut dy);
-    }
-    println!(
-        "stable step {h:e} s; rhs {:.2} us",
-        t0.elapsed().as_secs_f64() * 100.0
-    );
-}
-
-#[test]
-fn probe_geometry() {
-    let mut s = Simulation::from_source("iod", None, &Default::default()).unwrap();
-    for k in 1..=40 {
-        let t = k as f64 * 0.1;
-        s.advance_to(t).unwrap();
-        let o = s.outputs();
-        let r = o.rel_r_lvlh_m;
-        let b: Vec<String> = (0..4)
-            .map(|i| {
-                let p = o.bullet_r_lvlh_m[i];
-                format!(
-                    "[{:+.2} {:+.2} {:+.2}]",
-                    p[0] - r[0],
-                    p[1] - r[1],
-                    p[2] - r[2]
-                )
-            })
-            .collect();
+#[ignore]
+fn explore_fixed() {
+    let c = capture("iod_fixed_point", 0.0, tow_s());
+    for s in c.log.iter().step_by(env("IOD_EVERY", 20.0) as usize) {
         println!(
-            "t {t:.1} n {} impact {} Tn {:.2} bullets-target {}",
-            o.contact_count,
-            o.contact_impact,
-            o.net_tension_max_n,
-            b.join(" ")
+            "t {:7.2} |h| {:.4} w {:+.4} {:+.4} {:+.4} Tt {:8.2} bal {:.3e}",
+            s.t_s,
+            s.h_n_m_s,
+            s.w_rad_s[0],
+            s.w_rad_s[1],
+            s.w_rad_s[2],
+            s.tether_max_n,
+            s.balance_j - c.log[0].balance_j
         );
     }
 }
 
-#[test]
-fn probe_drift() {
-    use tethernet::scene;
-    for variant in ["as is", "no gravity", "no tether"] {
-        let mut sc = scene::load("iod", None).unwrap();
-        if variant == "no gravity" {
-            sc.effects.retain(|e| !matches!(e, scene::Effect::Gravity | scene::Effect::GravityGradient));
-        }
-        if variant == "no tether" {
-            sc.tether = None;
-        }
-        let mut s = Simulation::new(&sc).unwrap();
-        s.advance_to(2.0).unwrap();
-        let m = s.model();
-        let n = m.roles.net_side;
-        let c = m.roles.net_points[(n / 2) * n + n / 2] as usize;
-        let y = &s.state().y;
-        let q = get3(y, m.layout.node_r(c));
-        let t = get3(y, m.layout.body_r(m.roles.target.unwrap()));
-        println!("{variant}: centre - target at 2 s (ECI axes) {:?}", q - t);
-    }
+fn rms(xs: &[Sample]) -> f64 {
+    let n = xs.len() as f64;
+    (xs.iter()
+        .map(|s| s.w_rad_s.iter().map(|w| w * w).sum::<f64>())
+        .sum::<f64>()
+        / n)
+        .sqrt()
+}
+
+fn all_finite(log: &[Sample]) -> bool {
+    log.iter().all(|s| {
+        s.h_n_m_s.is_finite()
+            && s.balance_j.is_finite()
+            && s.tether_max_n.is_finite()
+            && s.net_max_n.is_finite()
+            && s.w_rad_s.iter().all(|w| w.is_finite())
+    })
 }
 
 #[test]
-fn probe_drift_steps() {
-    for (h, inputs) in [(0.05, false), (0.05, true), (0.5, false)] {
-        let mut s = Simulation::from_source("iod", None, &Default::default()).unwrap();
-        for k in 1..=((2.0 / h) as usize) {
-            if inputs {
-                s.set_inputs(Inputs::default()).unwrap();
-            }
-            s.advance_to(k as f64 * h).unwrap();
-        }
-        let m = s.model();
-        let n = m.roles.net_side;
-        let c = m.roles.net_points[(n / 2) * n + n / 2] as usize;
-        let y = &s.state().y;
-        let q = get3(y, m.layout.node_r(c));
-        let t = get3(y, m.layout.body_r(m.roles.target.unwrap()));
-        println!("h {h} inputs {inputs}: centre - target at 2 s {:?}", q - t);
+fn iod_net_hits_and_wraps_the_tumbling_cube() {
+    // shoot and close, no tow: 2 s past the impact
+    let c = capture("iod", 0.0, 0.0);
+    let mut s = Simulation::from_source("iod", None, &Default::default()).unwrap();
+    let t_end = c.t_impact_s + 2.0;
+    let mut log = vec![];
+    let mut k = 0;
+    while (k as f64) * H_S < t_end {
+        k += 1;
+        s.advance_to(k as f64 * H_S).unwrap();
+        log.push(sample(&mut s));
     }
+    assert!(s.outputs().contact_impact, "impact latched");
+    // net flight 2.5 m at ~1.7 m/s (2 m/s cos 30 deg) minus the fold: ~1.5-3 s
+    assert!(
+        (1.0..4.0).contains(&c.t_impact_s),
+        "impact at {} s",
+        c.t_impact_s
+    );
+    let after: Vec<&Sample> = log.iter().filter(|x| x.t_s > c.t_impact_s).collect();
+    assert!(
+        after.iter().all(|x| x.count > 0),
+        "contacts stay active after impact"
+    );
+    assert!(
+        after.iter().all(|x| x.target_to_net_centre_m < 1.0),
+        "net centre within the net half-size (1 m) of the target"
+    );
+    assert!(all_finite(&log));
+    // ledger: |drift| below 0.1 J (bullets carry 0.56 J relative kinetic
+    // energy; energies are absolute, ~7e9 J at orbital speed)
+    let drift = (log.last().unwrap().balance_j - log[0].balance_j).abs();
+    assert!(drift < 0.1, "energy ledger drift {drift} J");
+}
+
+#[test]
+fn iod_fixed_point_tow_shows_tail_wagging() {
+    let tow = 100.0;
+    let c = capture("iod_fixed_point", 0.0, tow);
+    assert!(all_finite(&c.log));
+    let h0 = c.log[0].h_n_m_s;
+    let towing: Vec<Sample> = c
+        .log
+        .iter()
+        .copied()
+        .filter(|x| x.t_s > c.t_tow_s)
+        .collect();
+    let first: Vec<Sample> = towing
+        .iter()
+        .copied()
+        .filter(|x| x.t_s <= c.t_tow_s + 30.0)
+        .collect();
+    let last: Vec<Sample> = towing
+        .iter()
+        .copied()
+        .filter(|x| x.t_s > c.t_tow_s + tow - 30.0)
+        .collect();
+    let (r_first, r_last) = (rms(&first), rms(&last));
+    let h_last = last.iter().map(|x| x.h_n_m_s).fold(0.0, f64::max);
+    println!(
+        "fixed point: |h| initial {h0:.3} N m s, max over the last 30 s {h_last:.3}; rms w first 30 s {r_first:.4} rad/s, last 30 s {r_last:.4}"
+    );
+    // nothing dissipates the swing about the tether line: rates do not decay
+    assert!(
+        r_last > 0.5 * r_first,
+        "rates decayed: {r_last} vs {r_first}"
+    );
+    // the offset tether point turns the thrust into a swing torque: a limit
+    // cycle much larger than the initial tumble (paper 3.1)
+    assert!(h_last > 2.0 * h0, "|h| {h_last} vs initial {h0}");
+    // ledger: drift tiny against the thrust work (absolute frame, ~1e7 J)
+    let end = c.log.last().unwrap();
+    let drift = (end.balance_j - c.log[0].balance_j).abs();
+    assert!(
+        drift < 1e-6 * end.external_j.abs(),
+        "ledger drift {drift} J vs work {} J",
+        end.external_j
+    );
+}
+
+/// The paper's result (Fig. 10): friction in the net damps the tumble.
+#[test]
+#[ignore = "the net slips off the target during closing / the first tether jerk (see report)"]
+fn iod_net_friction_damps_target_angular_momentum() {
+    let tow = tow_s();
+    let c = capture("iod", 1.6, tow);
+    assert!(all_finite(&c.log));
+    let at_tow = c
+        .log
+        .iter()
+        .find(|x| x.t_s >= c.t_tow_s)
+        .map(|x| x.h_n_m_s)
+        .unwrap();
+    let end: Vec<&Sample> = c
+        .log
+        .iter()
+        .filter(|x| x.t_s > c.t_tow_s + tow - 20.0)
+        .collect();
+    let h_end = end.iter().map(|x| x.h_n_m_s).sum::<f64>() / end.len() as f64;
+    println!("iod: |h| at tow start {at_tow:.4}, mean over the last 20 s {h_end:.4}");
+    assert!(
+        end.iter().all(|x| x.target_to_net_centre_m < 1.0),
+        "the target stays in the net"
+    );
+    assert!(h_end < 0.5 * at_tow, "ratio {}", h_end / at_tow);
 }

@@ -26,7 +26,10 @@ fn count(model: &Model, kind: SegmentKind) -> usize {
 
 #[test]
 fn every_preset_loads_and_builds() {
-    assert_eq!(scene::preset_names(), ["deploy", "tug", "iod", "iod_fixed_point", "deorbit"]);
+    assert_eq!(
+        scene::preset_names(),
+        ["deploy", "tug", "iod", "iod_fixed_point", "deorbit"]
+    );
     for name in scene::preset_names() {
         let (scene, model) = load(name);
         assert_eq!(scene.name, name, "preset file name and scene name agree");

@@ -18,7 +18,10 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("deploy", include_str!("presets/deploy.toml")),
     ("tug", include_str!("presets/tug.toml")),
     ("iod", include_str!("presets/iod.toml")),
-    ("iod_fixed_point", include_str!("presets/iod_fixed_point.toml")),
+    (
+        "iod_fixed_point",
+        include_str!("presets/iod_fixed_point.toml"),
+    ),
     ("deorbit", include_str!("presets/deorbit.toml")),
 ];
 
