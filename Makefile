@@ -7,6 +7,7 @@ VPY := $(VENV)/bin/python
 REQS := tests/python/requirements.txt
 STAMP := $(VENV)/.installed
 FMU := target/fmu/tethernet.fmu
+DEMO_TOW_S ?= 400
 
 .PHONY: venv fmu demo test rust-test python-test examples clean-out
 
@@ -22,8 +23,9 @@ fmu:
 	cargo build --release
 	$(PYTHON) fmu/package.py
 
+# the paper's IOD capture + 400 s tow and the fixed-point comparison (plots in out/)
 demo: fmu venv
-	$(VPY) examples/demo.py
+	$(VPY) examples/iod_capture.py $(DEMO_TOW_S)
 
 rust-test:
 	cargo fmt --check

@@ -1,0 +1,164 @@
+#!/usr/bin/env python3
+"""The paper's IOD capture (section 3.1, Table 1) through the FMU, step by
+step with fmpy's FMU2Slave, then the simplified comparison `iod_fixed_point`.
+
+Host sequence (the scene has no timeline): the net is shot at t = 0; when
+`contact.impact` latches, wait CLOSE_DELAY_S, ramp `winch[1..4].reeled` to
+REEL_M over CLOSE_RAMP_S (event-driven closing, paper 4.2), then `thrust` =
+15 N for TOW_S (Table 1: 400 s). Plots like the paper's Figs. 8-10 go to
+out/: max tensions, contact force and torque, target angular momentum and
+body rates, and |h| of both scenes. Usage: python examples/iod_capture.py
+[TOW_S] (default 400). Ends with assertions: all finite, impact latched,
+and tail wagging in the fixed-point case (rates do not decay). The net's
+damping ratio |h|_end / |h|_capture is printed; it is not asserted because
+the net currently slips off the target (see tests/iod_capture.rs).
+"""
+
+import os
+import pathlib
+import shutil
+import sys
+import tempfile
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from fmpy import extract, read_model_description  # noqa: E402
+from fmpy.fmi2 import FMU2Slave  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+FMU = os.environ.get("TETHERNET_FMU", str(ROOT / "target" / "fmu" / "tethernet.fmu"))
+OUT = ROOT / "out"
+H_S = 0.05
+CLOSE_DELAY_S = 1.5  # after impact (paper 4.2: a delay set by the net-target geometry)
+CLOSE_RAMP_S = 3.0
+REEL_M = 1.6  # per span of 2 m: ring 1.6 m, shorter than the cube's 2 m girth
+THRUST_N = 15.0  # Table 1
+SERIES = ["tether.tension_max", "net.tension_max"]
+SERIES += [f"contact.force[{i}]" for i in (1, 2, 3)] + [f"contact.torque[{i}]" for i in (1, 2, 3)]
+SERIES += [f"target.h_body[{i}]" for i in (1, 2, 3)] + [f"target.omega_body[{i}]" for i in (1, 2, 3)]
+
+
+def run(scene, tow_s, unzip, md):
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=scene)
+    fmu.instantiate()
+    fmu.setString([vr["scene"]], [scene])
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    winches = [vr[f"winch[{k}].reeled"] for k in (1, 2, 3, 4)] if scene == "iod" else []
+    reals = [vr[n] for n in SERIES]
+    t_impact = 0.0 if not winches else None
+    t_tow = None
+    log = []
+    k = 0
+    while True:
+        t = k * H_S
+        if t_impact is None and fmu.getBoolean([vr["contact.impact"]])[0]:
+            t_impact = t
+        if t_impact is not None:
+            f = min(max((t - t_impact - CLOSE_DELAY_S) / CLOSE_RAMP_S, 0.0), 1.0)
+            if winches:
+                fmu.setReal(winches, [f * REEL_M] * 4)
+            if t_tow is None and f >= 1.0:
+                t_tow = t
+            if t_tow is not None:
+                if t - t_tow >= tow_s:
+                    break
+                fmu.setReal([vr["thrust"]], [THRUST_N])
+        assert t_impact is not None or t < 10.0, f"{scene}: no impact in 10 s"
+        fmu.doStep(currentCommunicationPoint=t, communicationStepSize=H_S)
+        k += 1
+        log.append([k * H_S] + list(fmu.getReal(reals)))
+    fmu.terminate()
+    fmu.freeInstance()
+    a = np.array(log)
+    return {"time": a[:, 0], **{n: a[:, i + 1] for i, n in enumerate(SERIES)}}, t_impact, t_tow
+
+
+def hnorm(r):
+    return np.sqrt(sum(r[f"target.h_body[{i}]"] ** 2 for i in (1, 2, 3)))
+
+
+def main():
+    tow_s = float(sys.argv[1]) if len(sys.argv) > 1 else 400.0
+    md = read_model_description(FMU)
+    unzip = tempfile.mkdtemp()
+    extract(FMU, unzip)
+    OUT.mkdir(exist_ok=True)
+    try:
+        t0 = time.time()
+        iod, t_imp, t_tow = run("iod", tow_s, unzip, md)
+        wall_iod = time.time() - t0
+        t0 = time.time()
+        fix, _, f_tow = run("iod_fixed_point", tow_s, unzip, md)
+        wall_fix = time.time() - t0
+    finally:
+        shutil.rmtree(unzip, ignore_errors=True)
+
+    for r in (iod, fix):
+        for n, v in r.items():
+            assert np.all(np.isfinite(v)), f"{n} is not finite"
+    t = iod["time"]
+
+    def fig(name, panels):
+        f, axs = plt.subplots(len(panels), 1, figsize=(9, 3 * len(panels)), sharex=True)
+        for ax, (ylabel, series, tt) in zip(np.atleast_1d(axs), panels):
+            for label, y in series:
+                ax.plot(tt, y, label=label)
+            ax.set_ylabel(ylabel)
+            ax.grid(True, alpha=0.3)
+            ax.legend()
+        np.atleast_1d(axs)[-1].set_xlabel("time [s]")
+        f.tight_layout()
+        f.savefig(OUT / name, dpi=100)
+        plt.close(f)
+
+    fig("iod_tensions.png", [("max tension [N]", [("tether", iod["tether.tension_max"]), ("net", iod["net.tension_max"])], t)])
+    fig(
+        "iod_contact.png",
+        [
+            ("contact force [N] (chaser LVLH)", [(f"F_{a}", iod[f"contact.force[{i}]"]) for i, a in zip((1, 2, 3), "xyz")], t),
+            ("contact torque [N m] (target body)", [(f"M_{a}", iod[f"contact.torque[{i}]"]) for i, a in zip((1, 2, 3), "xyz")], t),
+        ],
+    )
+    deg = 180.0 / np.pi
+    fig(
+        "iod_target_motion.png",
+        [
+            ("|I w| [N m s]", [("iod (net)", hnorm(iod))], t),
+            ("body rate [deg/s]", [(f"w_{a}", iod[f"target.omega_body[{i}]"] * deg) for i, a in zip((1, 2, 3), "xyz")], t),
+        ],
+    )
+    fig(
+        "iod_vs_fixed_point.png",
+        [
+            ("|I w| net capture [N m s]", [("net capture", hnorm(iod))], t),
+            ("|I w| fixed point [N m s]", [("fixed point", hnorm(fix))], fix["time"]),
+            ("fixed point body rate [deg/s]", [(f"w_{a}", fix[f"target.omega_body[{i}]"] * deg) for i, a in zip((1, 2, 3), "xyz")], fix["time"]),
+        ],
+    )
+
+    h_iod, h_fix = hnorm(iod), hnorm(fix)
+    cap = np.searchsorted(t, t_tow)
+    tail = t > t[-1] - 20.0
+    ratio_iod = h_iod[tail].mean() / h_iod[cap]
+    ratio_fix = h_fix[fix["time"] > fix["time"][-1] - 20.0].mean() / h_fix[0]
+    print(f"iod: impact {t_imp:.2f} s, tow {t_tow:.2f}..{t[-1]:.2f} s, wall {wall_iod:.0f} s; |h| end / at capture = {ratio_iod:.3f}")
+    print(f"iod_fixed_point: tow from {f_tow:.2f} s, wall {wall_fix:.0f} s; |h| end / initial = {ratio_fix:.3f}")
+    print(f"plots in {OUT}: iod_tensions.png iod_contact.png iod_target_motion.png iod_vs_fixed_point.png")
+
+    assert t_imp is not None, "the net hit the target"
+    w = np.sqrt(sum(fix[f"target.omega_body[{i}]"] ** 2 for i in (1, 2, 3)))
+    ft = fix["time"] - f_tow
+    span = min(30.0, tow_s / 3)
+    first, last = w[(ft > 0) & (ft <= span)], w[ft > tow_s - span]
+    assert np.sqrt(np.mean(last**2)) > 0.5 * np.sqrt(np.mean(first**2)), "fixed point: rates decayed, no tail wagging"
+
+
+if __name__ == "__main__":
+    main()
