@@ -10,7 +10,7 @@ use crate::orbit::Reference;
 use crate::outputs::{self, Outputs};
 use crate::scene::{self, Overrides, Scene, SceneError};
 use crate::state::State;
-use crate::step::{Dynamics, Workspace};
+use crate::step::{Dynamics, Lap, StageProfile, Workspace};
 use std::fmt;
 use std::path::Path;
 
@@ -46,12 +46,17 @@ impl System for Dynamics<'_> {
     }
     fn kick_implicit(&mut self, y: &mut [f64], c: f64) {
         if let Some(cm) = &self.model.contact {
+            let mut lap = Lap::start(self.ws.profile.is_some());
             crate::contact::stage::kick_friction(self.model, cm, self.ws, y, c);
+            if let Some(p) = &mut self.ws.profile {
+                p.kicks_s += lap.lap();
+            }
         }
     }
     /// w1 = w0 + h/2 I^-1 (tau - w1 x I w1) by fixed point (h |w| << 1),
     /// tau from the last `rhs`: trapezoidal in the gyroscopic term.
     fn kick_rates(&mut self, y: &mut [f64], dy: &mut [f64], half_h: f64) {
+        let mut lap = Lap::start(self.ws.profile.is_some());
         let lay = self.model.layout;
         for (b, body) in self.model.bodies.iter().enumerate() {
             let o = lay.body_w(b);
@@ -71,6 +76,9 @@ impl System for Dynamics<'_> {
             // the next opening kick needs the rate derivative at w1, not at w0
             let wd = body.inv_inertia_body * (tau - w1.cross(&(body.inertia_body * w1)));
             dy[o..o + 3].copy_from_slice(wd.as_slice());
+        }
+        if let Some(p) = &mut self.ws.profile {
+            p.kicks_s += lap.lap();
         }
     }
 }
@@ -173,6 +181,29 @@ impl Simulation {
         Ok(())
     }
 
+    /// Benchmarks: time the run by stage from now on ([`StageProfile`]),
+    /// or stop and drop the figures (`false`). Off by default.
+    pub fn set_stage_profile(&mut self, on: bool) {
+        self.ws.profile = on.then(StageProfile::default);
+    }
+
+    /// The stage split since [`Simulation::set_stage_profile`] (`None` when off).
+    pub fn stage_profile(&self) -> Option<&StageProfile> {
+        self.ws.profile.as_ref()
+    }
+
+    /// Tests: find contact candidates by brute force (every point against
+    /// every shape body, every node pair for self contact) instead of the
+    /// bounding-sphere tree. Results are bit-identical either way.
+    pub fn set_contact_brute_force(&mut self, on: bool) {
+        self.ws.contact.brute_force = on;
+    }
+
+    /// Contact results of the last force evaluation.
+    pub fn contact_scratch(&self) -> &crate::contact::stage::Scratch {
+        &self.ws.contact
+    }
+
     /// Back to the initial state (time 0, inputs zero).
     pub fn reset(&mut self) {
         self.state = self.initial.clone();
@@ -237,8 +268,12 @@ impl Simulation {
             });
         }
         let saved = self.state.clone();
+        let mut lap = Lap::start(self.ws.profile.is_some());
         self.recenter();
         let result = self.integrate(t_end);
+        if let Some(p) = &mut self.ws.profile {
+            p.advance_s += lap.lap();
+        }
         if let Err(e) = result {
             self.state = saved;
             return Err(e);

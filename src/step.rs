@@ -14,6 +14,78 @@ use crate::forces::{gravity, gravity_gradient, tension};
 use crate::math::{Mat3, Vec3, quat_dot_xyzw};
 use crate::model::{Model, Stage};
 use crate::orbit::Reference;
+use std::time::Instant;
+
+/// Opt-in split of the run time by stage, for benchmarks
+/// (`Simulation::set_stage_profile`). Seconds of the monotonic clock
+/// (cheap, vDSO), accumulated since enabled. Off (`Workspace::profile` is
+/// `None`) it costs one branch per stage per evaluation, never per node.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StageProfile {
+    /// Right-hand-side evaluations timed.
+    pub rhs_calls: u64,
+    /// Stage 1, point kinematics [s].
+    pub kinematics_s: f64,
+    /// Stage 2, thread tensions [s].
+    pub tension_s: f64,
+    /// Stage 3 without contact: gravity, J2, gradient, chaser inputs [s].
+    pub other_stages_s: f64,
+    /// Contact broad phase: drift bound, tree queries, refits [s].
+    pub broad_s: f64,
+    /// Contact narrow phase, normal law and friction, self contact [s].
+    pub narrow_s: f64,
+    /// Stages 4-5: attachments onto bodies, derivatives [s].
+    pub derivatives_s: f64,
+    /// Stability bound of verlet, once per macro step [s].
+    pub stable_step_s: f64,
+    /// Locally implicit friction kicks and body-rate kicks [s].
+    pub kicks_s: f64,
+    /// Everything inside `Simulation::advance_to` [s].
+    pub advance_s: f64,
+    /// Broad-phase queries (one per shape body per evaluation).
+    pub broad_queries: u64,
+    /// Queries answered by the fat root alone (O(1)).
+    pub broad_root_misses: u64,
+    /// Tree refits (O(N) each).
+    pub broad_refits: u64,
+}
+
+impl StageProfile {
+    /// Sum of the timed stages, without `advance_s` [s].
+    pub fn total_s(&self) -> f64 {
+        self.kinematics_s
+            + self.tension_s
+            + self.other_stages_s
+            + self.broad_s
+            + self.narrow_s
+            + self.derivatives_s
+            + self.stable_step_s
+            + self.kicks_s
+    }
+}
+
+/// A stopwatch that reads the clock only when profiling.
+pub struct Lap(Option<Instant>);
+
+impl Lap {
+    #[inline]
+    pub fn start(on: bool) -> Self {
+        Lap(on.then(Instant::now))
+    }
+    /// Seconds since the start or the previous lap (0 when off).
+    #[inline]
+    pub fn lap(&mut self) -> f64 {
+        match &mut self.0 {
+            Some(t) => {
+                let now = Instant::now();
+                let d = now.duration_since(*t).as_secs_f64();
+                *t = now;
+                d
+            }
+            None => 0.0,
+        }
+    }
+}
 
 /// Scratch buffers of one evaluation; fully overwritten every call.
 #[derive(Debug, Clone, Default)]
@@ -40,6 +112,14 @@ pub struct Workspace {
     pub p_external: f64,
     /// Contact records and net-on-target sums of the last evaluation.
     pub contact: crate::contact::stage::Scratch,
+    /// Upper bound on how far any point moved [m] since the contact stage
+    /// last read it: the largest point displacement of each
+    /// [`Dynamics::kinematics`] call, summed (only with contact). It feeds
+    /// the lazy broad phase ([`crate::contact::broad::SphereTree::inflate`]);
+    /// exact per call, so valid for every integrator's stage pattern.
+    pub drift_m: f64,
+    /// Stage timing, `None` unless a benchmark asked for it.
+    pub profile: Option<StageProfile>,
 }
 
 impl Workspace {
@@ -101,12 +181,17 @@ impl Dynamics<'_> {
             &y[lay.node_r(0)..lay.node_r(n)],
             &y[lay.node_v(0)..lay.node_v(n)],
         );
+        // largest squared displacement since the previous call, folded
+        // into the copy (the old position is in the same cache line)
+        let mut d2 = 0.0f64;
         for ((dst, src), (dv, sv)) in ws.r[..n]
             .iter_mut()
             .zip(r.chunks_exact(3))
             .zip(ws.v[..n].iter_mut().zip(v.chunks_exact(3)))
         {
-            *dst = Vec3::new(src[0], src[1], src[2]);
+            let new = Vec3::new(src[0], src[1], src[2]);
+            d2 = d2.max((new - *dst).norm_squared());
+            *dst = new;
             *dv = Vec3::new(sv[0], sv[1], sv[2]);
         }
         for b in 0..m.bodies.len() {
@@ -116,8 +201,14 @@ impl Dynamics<'_> {
             let b = att.body;
             let ct = ws.body_c[b].transpose();
             let w = get3(y, lay.body_w(b));
-            ws.r[n + a] = get3(y, lay.body_r(b)) + ct * att.p_body_m;
+            let new = get3(y, lay.body_r(b)) + ct * att.p_body_m;
+            d2 = d2.max((new - ws.r[n + a]).norm_squared());
+            ws.r[n + a] = new;
             ws.v[n + a] = get3(y, lay.body_v(b)) + ct * w.cross(&att.p_body_m);
+        }
+        if m.contact.is_some() {
+            // relative margin: the rounding of the difference and the sqrt
+            ws.drift_m += d2.sqrt() * (1.0 + 1e-9);
         }
     }
 
@@ -128,8 +219,10 @@ impl Dynamics<'_> {
         let lay = m.layout;
         let n = m.n_nodes();
         let nb = m.bodies.len();
+        let mut lap = Lap::start(self.ws.profile.is_some());
         (self.ws.ref_r, self.ws.ref_v) = self.reference.state_at(t);
         self.kinematics(y);
+        let t_kin = lap.lap();
 
         let ws = &mut *self.ws;
         ws.f.iter_mut().for_each(|f| *f = Vec3::zeros());
@@ -139,6 +232,8 @@ impl Dynamics<'_> {
 
         // stage 2: threads
         ws.p_dissipated = tension::apply(&m.segments, &ws.r, &ws.v, &mut ws.f, &mut ws.tension);
+        let t_ten = lap.lap();
+        let mut t_other = 0.0;
 
         // stage 3: the scene's effects
         let mu = self.reference.mu_m3_s2;
@@ -190,12 +285,16 @@ impl Dynamics<'_> {
                 }
                 Stage::Contact => {
                     if let Some(cm) = &m.contact {
+                        t_other += lap.lap();
+                        // the stage splits its own time into broad and narrow
                         crate::contact::stage::apply(m, cm, y, ws);
+                        lap.lap();
                     }
                 }
             }
         }
 
+        t_other += lap.lap();
         // stage 4: attachments push their bodies
         for (a, att) in m.attachments.iter().enumerate() {
             let f = ws.f[n + a];
@@ -233,6 +332,13 @@ impl Dynamics<'_> {
         }
         dy[lay.dissipated()] = ws.p_dissipated;
         dy[lay.external_work()] = ws.p_external;
+        if let Some(p) = &mut ws.profile {
+            p.rhs_calls += 1;
+            p.kinematics_s += t_kin;
+            p.tension_s += t_ten;
+            p.other_stages_s += t_other;
+            p.derivatives_s += lap.lap();
+        }
     }
 
     /// Largest stable leapfrog step [s] for the current configuration:
@@ -240,6 +346,15 @@ impl Dynamics<'_> {
     /// with the damping correction h < 2 (sqrt(1 + z^2) - z) / omega_max.
     /// An attached point uses the body's effective mass along the segment.
     pub fn stable_step(&mut self, y: &[f64]) -> f64 {
+        let mut lap = Lap::start(self.ws.profile.is_some());
+        let h = self.stable_step_untimed(y);
+        if let Some(p) = &mut self.ws.profile {
+            p.stable_step_s += lap.lap();
+        }
+        h
+    }
+
+    fn stable_step_untimed(&mut self, y: &[f64]) -> f64 {
         let m = self.model;
         self.kinematics(y);
         let np = m.n_points();

@@ -299,6 +299,17 @@ impl SphereTree {
         self.refit_margin_m = margin_m.max(0.0);
     }
 
+    /// Lazy mode: refit to the current positions `r` when the slack
+    /// exceeds the refit margin or the point radius changed, so that
+    /// [`SphereTree::self_pairs`] works on bounds at most a margin fat.
+    pub fn refresh(&mut self, r: &[Vec3], radius_m: f64) {
+        if !self.is_empty()
+            && (self.slack_m > self.refit_margin_m || radius_m != self.leaf_radius_m)
+        {
+            self.refit(r, radius_m);
+        }
+    }
+
     /// Accumulated drift slack since the last refit [m].
     pub fn slack(&self) -> f64 {
         self.slack_m

@@ -16,14 +16,31 @@
 //! normal law's plus the friction's, both >= 0 ([`super::hunt_crossley`],
 //! [`super::friction`]).
 //! Node-node self contact (scene `self_contact`): spheres of radius r among
-//! free nodes, normal law only (no friction), brute force O(N^2) until the
-//! sphere tree is in.
+//! free nodes, normal law only (no friction).
+//!
+//! Broad phase ([`super::broad`]): one [`SphereTree`] over the contact
+//! points, built at the first evaluation and kept in the workspace, in its
+//! lazy mode. The drift bound is the workspace's `drift_m`, the sum over
+//! kinematics calls of the largest point displacement of each call (exact,
+//! folded into the copy from `y`, so valid whatever order an integrator
+//! evaluates states in). Each shape body is queried with its bounding sphere
+//! (`Compound::bound_radius_m`) at its current position, so the body's own
+//! motion needs no bound. Far from every body a query is the fat-root test,
+//! O(1): no per-point work in this stage. Candidates are sorted, so forces
+//! are summed in the brute-force order and trajectories are bit-identical to
+//! [`Scratch::brute_force`] (tests/contact_broad_equivalence.rs). Self
+//! contact uses [`SphereTree::self_pairs`] on the same tree.
 
+use super::broad::SphereTree;
 use super::compound::BodyContact;
 use super::{friction, hunt_crossley};
 use crate::math::{Mat3, Vec3};
 use crate::model::{ContactModel, Model};
-use crate::step::{Workspace, rotation_from};
+use crate::step::{Lap, Workspace, rotation_from};
+
+/// Lazy refit margin in node radii: near a body a hit refits the tree only
+/// once the accumulated drift exceeds it (tuned on bench_iod).
+const REFIT_MARGIN_RADII: f64 = 1.0;
 
 /// One active point-body contact of the last evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,7 +77,13 @@ pub struct Scratch {
     pub target_count: usize,
     /// Set when any evaluation saw a target contact; the host clears it.
     pub target_seen: bool,
+    /// Test switch: find candidates by checking every point (O(N)) and
+    /// self pairs over all node pairs (O(N^2)) instead of the tree.
+    pub brute_force: bool,
+    /// Broad phase over the contact points; built at the first evaluation.
+    tree: Option<SphereTree>,
     candidates: Vec<u32>,
+    pairs: Vec<(u32, u32)>,
 }
 
 #[inline]
@@ -68,16 +91,15 @@ fn get3(y: &[f64], o: usize) -> Vec3 {
     Vec3::new(y[o], y[o + 1], y[o + 2])
 }
 
-/// Points of `points` within `radius_m` of `centre` [m].
-// broad phase: SphereTree replaces this
+/// Points of `points` within `radius_m` of `centre` [m], by brute force;
+/// the same test as the tree's exact leaf test, so the same sets.
 fn candidates(points: &[u32], r: &[Vec3], centre: &Vec3, radius_m: f64, out: &mut Vec<u32>) {
     out.clear();
-    let r2 = radius_m * radius_m;
     out.extend(
         points
             .iter()
             .copied()
-            .filter(|&p| (r[p as usize] - centre).norm_squared() <= r2),
+            .filter(|&p| (r[p as usize] - centre).norm() <= radius_m),
     );
 }
 
@@ -124,79 +146,138 @@ fn each_contact(
 /// bodies in the next stage), reactions on the shape bodies, dissipated
 /// power into `ws.p_dissipated`, records for the verlet friction kick.
 pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
+    let mut lap = Lap::start(ws.profile.is_some());
+    let (mut t_broad, mut t_narrow) = (0.0, 0.0);
+    let (mut queries, mut misses) = (0u64, 0u64);
     let target = model.roles.target;
     let mut sc = std::mem::take(&mut ws.contact);
-    sc.records.clear();
     sc.target_force_eci_n = Vec3::zeros();
     sc.target_torque_body_n_m = Vec3::zeros();
     sc.target_count = 0;
     let mut cand = std::mem::take(&mut sc.candidates);
     let mut records = std::mem::take(&mut sc.records);
-    each_contact(
-        model,
-        cm,
-        y,
-        &ws.r,
-        &ws.body_c,
-        &mut cand,
-        |p, b, k, p_body| {
-            let (_, v_b, w_b) = pose(model, y, b);
-            let ct = ws.body_c[b].transpose();
-            let n = ct * k.normal_body;
-            let v_a = v_b + ct * w_b.cross(p_body);
-            let v_rel = ws.v[p] - v_a;
-            let x_dot = -n.dot(&v_rel);
-            let (f_n, p_n) = hunt_crossley::normal_force(k.depth_m, x_dot, cm.k_c, cm.lambda);
-            let (f_t, p_t) = if cm.mu > 0.0 {
-                let slip = v_rel - n * n.dot(&v_rel);
-                friction::force(&slip, cm.mu, f_n, cm.v_s_m_s)
-            } else {
-                (Vec3::zeros(), 0.0)
-            };
-            let f = n * f_n + f_t;
-            ws.f[p] += f;
-            ws.body_f[b] -= f;
-            let tau = p_body.cross(&(ws.body_c[b] * (-f)));
-            ws.body_tau[b] += tau;
-            ws.p_dissipated += p_n + p_t;
-            if Some(b) == target {
-                sc.target_force_eci_n -= f;
-                sc.target_torque_body_n_m += tau;
-                sc.target_count += 1;
-            }
-            records.push(Record {
-                point: p as u32,
-                body: b as u32,
-                normal_eci: n,
-                arm_body_m: *p_body,
-                depth_m: k.depth_m,
-                f_n,
-                f_t_eci: f_t,
-                v_surface_eci: v_a,
-                p_friction_w: p_t,
+    records.clear();
+    let drift_m = std::mem::take(&mut ws.drift_m);
+    if sc.brute_force {
+        // a tree left behind would miss the drift of these evaluations
+        sc.tree = None;
+    } else if let Some(tree) = &mut sc.tree {
+        tree.inflate(drift_m);
+    } else {
+        let mut tree = SphereTree::build(&cm.points, &ws.r);
+        tree.set_refit_margin(REFIT_MARGIN_RADII * cm.node_radius_m);
+        sc.tree = Some(tree);
+    }
+    let refits0 = sc.tree.as_ref().map_or(0, SphereTree::refit_count);
+    for (b, shape) in &cm.shapes {
+        let b = *b;
+        let (r_b, v_b, w_b) = pose(model, y, b);
+        cand.clear();
+        if let Some(tree) = &mut sc.tree {
+            let tested = tree.query_sphere_lazy(
+                &ws.r,
+                cm.node_radius_m,
+                &r_b,
+                shape.bound_radius_m,
+                &mut cand,
+            );
+            // ascending point index: the brute-force summation order
+            cand.sort_unstable();
+            queries += 1;
+            misses += u64::from(tested == 1 && cand.is_empty());
+        } else {
+            let reach = cm.node_radius_m + shape.bound_radius_m;
+            candidates(&cm.points, &ws.r, &r_b, reach, &mut cand);
+        }
+        t_broad += lap.lap();
+        if cand.is_empty() {
+            continue;
+        }
+        let c = ws.body_c[b];
+        let ct = c.transpose();
+        for &p in cand.iter() {
+            let p = p as usize;
+            let p_body = c * (ws.r[p] - r_b);
+            shape.contacts(&p_body, cm.node_radius_m, |k| {
+                let n = ct * k.normal_body;
+                let v_a = v_b + ct * w_b.cross(&p_body);
+                let v_rel = ws.v[p] - v_a;
+                let x_dot = -n.dot(&v_rel);
+                let (f_n, p_n) = hunt_crossley::normal_force(k.depth_m, x_dot, cm.k_c, cm.lambda);
+                let (f_t, p_t) = if cm.mu > 0.0 {
+                    let slip = v_rel - n * n.dot(&v_rel);
+                    friction::force(&slip, cm.mu, f_n, cm.v_s_m_s)
+                } else {
+                    (Vec3::zeros(), 0.0)
+                };
+                let f = n * f_n + f_t;
+                ws.f[p] += f;
+                ws.body_f[b] -= f;
+                let tau = p_body.cross(&(c * (-f)));
+                ws.body_tau[b] += tau;
+                ws.p_dissipated += p_n + p_t;
+                if Some(b) == target {
+                    sc.target_force_eci_n -= f;
+                    sc.target_torque_body_n_m += tau;
+                    sc.target_count += 1;
+                }
+                records.push(Record {
+                    point: p as u32,
+                    body: b as u32,
+                    normal_eci: n,
+                    arm_body_m: p_body,
+                    depth_m: k.depth_m,
+                    f_n,
+                    f_t_eci: f_t,
+                    v_surface_eci: v_a,
+                    p_friction_w: p_t,
+                });
             });
-        },
-    );
+        }
+        t_narrow += lap.lap();
+    }
     if cm.self_contact {
         let n_nodes = model.n_nodes();
         let d = 2.0 * cm.node_radius_m;
-        // broad phase: SphereTree replaces this O(N^2) pair search
-        for i in 0..n_nodes {
-            for j in i + 1..n_nodes {
-                let r_ij = ws.r[j] - ws.r[i];
-                let l2 = r_ij.norm_squared();
-                if l2 >= d * d || l2 == 0.0 {
-                    continue;
+        let mut pair = |i: usize, j: usize| {
+            let r_ij = ws.r[j] - ws.r[i];
+            let l2 = r_ij.norm_squared();
+            if l2 >= d * d || l2 == 0.0 {
+                return;
+            }
+            let l = l2.sqrt();
+            let u = r_ij / l;
+            let x_dot = -u.dot(&(ws.v[j] - ws.v[i]));
+            let (f_n, p_n) = hunt_crossley::normal_force(d - l, x_dot, cm.k_c, cm.lambda);
+            ws.f[j] += u * f_n;
+            ws.f[i] -= u * f_n;
+            ws.p_dissipated += p_n;
+        };
+        if let Some(tree) = &mut sc.tree {
+            tree.refresh(&ws.r, cm.node_radius_m);
+            sc.pairs.clear();
+            // free nodes only: bullets are bodies, not net
+            tree.self_pairs(&|_, hi| hi as usize >= n_nodes, &mut sc.pairs);
+            sc.pairs.sort_unstable();
+            t_broad += lap.lap();
+            for &(i, j) in &sc.pairs {
+                pair(i as usize, j as usize);
+            }
+        } else {
+            for i in 0..n_nodes {
+                for j in i + 1..n_nodes {
+                    pair(i, j);
                 }
-                let l = l2.sqrt();
-                let u = r_ij / l;
-                let x_dot = -u.dot(&(ws.v[j] - ws.v[i]));
-                let (f_n, p_n) = hunt_crossley::normal_force(d - l, x_dot, cm.k_c, cm.lambda);
-                ws.f[j] += u * f_n;
-                ws.f[i] -= u * f_n;
-                ws.p_dissipated += p_n;
             }
         }
+        t_narrow += lap.lap();
+    }
+    if let Some(p) = &mut ws.profile {
+        p.broad_s += t_broad;
+        p.narrow_s += t_narrow;
+        p.broad_queries += queries;
+        p.broad_root_misses += misses;
+        p.broad_refits += sc.tree.as_ref().map_or(0, SphereTree::refit_count) - refits0;
     }
     sc.target_seen |= sc.target_count > 0;
     sc.records = records;
