@@ -1,0 +1,115 @@
+//! The bounding-sphere broad phase in the contact stage never misses a
+//! contact: a capture-like scene (IOD net shot at a tumbling cube close by,
+//! chaser box also touchable, node-node self contact) run with the lazy
+//! tree and with brute force gives bit-identical states and identical
+//! contact records at every communication step, for verlet and for dopri5
+//! (whose rejected steps evaluate states out of time order: the drift bound
+//! must hold for any evaluation pattern). Far from every body the stage is
+//! the fat-root test alone.
+
+use tethernet::scene;
+use tethernet::sim::Simulation;
+
+const BENCH: &str = include_str!("../examples/scenes/iod_capture_bench.toml");
+
+/// The bench scene with the target 1.2 m ahead of the chaser (impact after
+/// ~0.3 s), optional self contact and integrator settings.
+fn scene_text(target_y_m: f64, self_contact: bool, integrator: &str, v_s: f64) -> String {
+    let mut s = BENCH.replace(
+        "r_m = [0.0, 3.3, 0.0]",
+        &format!("r_m = [0.0, {target_y_m}, 0.0]"),
+    );
+    s = s.replace(
+        "friction_v_s_m_s = 1e-4",
+        &format!("friction_v_s_m_s = {v_s}\nself_contact = {self_contact}"),
+    );
+    s.replace("method = \"verlet\"", integrator)
+}
+
+fn sim(text: &str, brute: bool) -> Simulation {
+    let mut s = Simulation::new(&scene::parse(text, "equivalence").unwrap()).unwrap();
+    s.set_contact_brute_force(brute);
+    s
+}
+
+/// Advance both runs in steps of `dt` to `t_end`; assert bit-identical
+/// states and equal contact records; return (target contacts seen, body
+/// contact records summed over the steps).
+fn compare(text: &str, dt: f64, t_end: f64) -> (bool, usize) {
+    let (mut tree, mut brute) = (sim(text, false), sim(text, true));
+    let steps = (t_end / dt).round() as usize;
+    let mut records = 0;
+    for k in 1..=steps {
+        let t = k as f64 * dt;
+        tree.advance_to(t).unwrap();
+        brute.advance_to(t).unwrap();
+        let (a, b) = (tree.state(), brute.state());
+        assert!(
+            a.y.iter()
+                .zip(&b.y)
+                .all(|(x, y)| x.to_bits() == y.to_bits()),
+            "states differ at t = {t} s"
+        );
+        assert_eq!(a.work, b.work, "work differs at t = {t} s");
+        let (ra, rb) = (
+            &tree.contact_scratch().records,
+            &brute.contact_scratch().records,
+        );
+        assert_eq!(ra, rb, "contact records differ at t = {t} s");
+        records += ra.len();
+    }
+    (tree.state().contact_impact, records)
+}
+
+#[test]
+fn tree_equals_brute_force_through_a_capture_with_verlet() {
+    let text = scene_text(1.2, false, "method = \"verlet\"", 1e-4);
+    let (impact, records) = compare(&text, 0.02, 1.2);
+    assert!(impact, "the net reached the target in the window");
+    assert!(records > 20, "contacts were exercised ({records} records)");
+}
+
+#[test]
+fn tree_equals_brute_force_with_self_contact() {
+    let text = scene_text(1.2, true, "method = \"verlet\"", 1e-4);
+    let (impact, _) = compare(&text, 0.05, 0.5);
+    assert!(impact);
+    // self contact is active: the same scene without it moves differently
+    let mut with = sim(&text, false);
+    let mut without = sim(&scene_text(1.2, false, "method = \"verlet\"", 1e-4), false);
+    with.advance_to(0.05).unwrap();
+    without.advance_to(0.05).unwrap();
+    assert_ne!(with.state().y, without.state().y, "self pairs acted");
+}
+
+#[test]
+fn tree_equals_brute_force_with_dopri5_rejections() {
+    let text = scene_text(
+        1.2,
+        false,
+        "method = \"dopri5\"\nrtol = 1e-5\natol_m = 1e-7",
+        1e-2,
+    );
+    let (impact, records) = compare(&text, 0.02, 0.45);
+    assert!(impact && records > 0, "contacts in the window");
+    let mut d = sim(&text, false);
+    d.advance_to(0.45).unwrap();
+    assert!(d.state().work.rejected > 0, "dopri5 rejected steps");
+}
+
+#[test]
+fn far_net_costs_one_root_test_per_query() {
+    let text = scene_text(60.0, false, "method = \"verlet\"", 1e-4)
+        .replace("bodies = [\"target\", \"chaser\"]", "bodies = [\"target\"]");
+    let mut s = sim(&text, false);
+    s.set_stage_profile(true);
+    s.advance_to(0.5).unwrap();
+    let p = *s.stage_profile().unwrap();
+    assert!(p.broad_queries > 1000, "one query per evaluation");
+    assert_eq!(
+        p.broad_root_misses, p.broad_queries,
+        "every query answered by the fat root"
+    );
+    // refits only when the drift eats the ~55 m gap: the first one, at most
+    assert!(p.broad_refits <= 2, "{} refits", p.broad_refits);
+}
