@@ -164,8 +164,12 @@ fn main() {
             );
         }
         println!(
-            "  broad-phase queries {}, of which root misses {}, refits {}",
-            p.broad_queries, p.broad_root_misses, p.broad_refits
+            "  broad-phase tree queries {} (root misses {}), tree refits {}, narrow-phase points {} ({:.1} per evaluation)",
+            p.broad_queries,
+            p.broad_root_misses,
+            p.broad_refits,
+            p.narrow_points,
+            p.narrow_points as f64 / p.rhs_calls.max(1) as f64
         );
     }
     far_net_broad_phase();

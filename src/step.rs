@@ -42,12 +42,14 @@ pub struct StageProfile {
     pub kicks_s: f64,
     /// Everything inside `Simulation::advance_to` [s].
     pub advance_s: f64,
-    /// Broad-phase queries (one per shape body per evaluation).
+    /// Broad-phase tree queries (a shape body re-queries when its candidate cache expires).
     pub broad_queries: u64,
     /// Queries answered by the fat root alone (O(1)).
     pub broad_root_misses: u64,
     /// Tree refits (O(N) each).
     pub broad_refits: u64,
+    /// Candidate points handed to the narrow phase.
+    pub narrow_points: u64,
 }
 
 impl StageProfile {

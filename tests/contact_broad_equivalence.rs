@@ -105,11 +105,12 @@ fn far_net_costs_one_root_test_per_query() {
     s.set_stage_profile(true);
     s.advance_to(0.5).unwrap();
     let p = *s.stage_profile().unwrap();
-    assert!(p.broad_queries > 1000, "one query per evaluation");
+    assert!(p.broad_queries >= 1 && p.rhs_calls > 1000);
     assert_eq!(
         p.broad_root_misses, p.broad_queries,
         "every query answered by the fat root"
     );
+    assert_eq!(p.narrow_points, 0, "no point reached the narrow phase");
     // refits only when the drift eats the ~55 m gap: the first one, at most
     assert!(p.broad_refits <= 2, "{} refits", p.broad_refits);
 }

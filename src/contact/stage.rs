@@ -26,7 +26,10 @@
 //! evaluates states in). Each shape body is queried with its bounding sphere
 //! (`Compound::bound_radius_m`) at its current position, so the body's own
 //! motion needs no bound. Far from every body a query is the fat-root test,
-//! O(1): no per-point work in this stage. Candidates are sorted, so forces
+//! O(1): no per-point work in this stage. Each body keeps its candidates
+//! (a Verlet list, queried with a margin) until the points' drift plus the
+//! body's displacement since the query exceeds the margin; each evaluation
+//! then filters the cached points with the brute-force test. Candidates are sorted, so forces
 //! are summed in the brute-force order and trajectories are bit-identical to
 //! [`Scratch::brute_force`] (tests/contact_broad_equivalence.rs). Self
 //! contact uses [`SphereTree::self_pairs`] on the same tree.
@@ -39,8 +42,27 @@ use crate::model::{ContactModel, Model};
 use crate::step::{Lap, Workspace, rotation_from};
 
 /// Lazy refit margin in node radii: near a body a hit refits the tree only
-/// once the accumulated drift exceeds it (tuned on bench_iod).
+/// once the accumulated drift exceeds it.
 const REFIT_MARGIN_RADII: f64 = 1.0;
+
+/// Candidate-cache margin in node radii: a body's candidates are queried
+/// with its bounding sphere grown by this and reused until drift eats it
+/// (at 2 m/s and a 3e-5 s substep, one query per ~300 evaluations).
+const CACHE_MARGIN_RADII: f64 = 2.0;
+
+/// Candidate cache of one shape body: the points within its bounding
+/// sphere + node radius + margin at the last tree query, reused until the
+/// points' drift plus the body's displacement since then eats the margin.
+#[derive(Debug, Clone, Default)]
+struct BodyCache {
+    /// Point indices, ascending.
+    points: Vec<u32>,
+    /// Body position at the query [m].
+    centre_m: Vec3,
+    /// Point drift bound accumulated since the query [m].
+    drift_m: f64,
+    valid: bool,
+}
 
 /// One active point-body contact of the last evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -82,6 +104,8 @@ pub struct Scratch {
     pub brute_force: bool,
     /// Broad phase over the contact points; built at the first evaluation.
     tree: Option<SphereTree>,
+    /// Per shape body: points near it at the last query (Verlet list).
+    cache: Vec<BodyCache>,
     candidates: Vec<u32>,
     pairs: Vec<(u32, u32)>,
 }
@@ -148,7 +172,7 @@ fn each_contact(
 pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
     let mut lap = Lap::start(ws.profile.is_some());
     let (mut t_broad, mut t_narrow) = (0.0, 0.0);
-    let (mut queries, mut misses) = (0u64, 0u64);
+    let (mut queries, mut misses, mut narrow_points) = (0u64, 0u64, 0u64);
     let target = model.roles.target;
     let mut sc = std::mem::take(&mut ws.contact);
     sc.target_force_eci_n = Vec3::zeros();
@@ -159,8 +183,9 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
     records.clear();
     let drift_m = std::mem::take(&mut ws.drift_m);
     if sc.brute_force {
-        // a tree left behind would miss the drift of these evaluations
+        // a tree or cache left behind would miss the drift of these evaluations
         sc.tree = None;
+        sc.cache.clear();
     } else if let Some(tree) = &mut sc.tree {
         tree.inflate(drift_m);
     } else {
@@ -169,26 +194,49 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
         sc.tree = Some(tree);
     }
     let refits0 = sc.tree.as_ref().map_or(0, SphereTree::refit_count);
-    for (b, shape) in &cm.shapes {
+    if sc.cache.len() != cm.shapes.len() {
+        sc.cache = vec![BodyCache::default(); cm.shapes.len()];
+    }
+    let margin_m = CACHE_MARGIN_RADII * cm.node_radius_m;
+    for (si, (b, shape)) in cm.shapes.iter().enumerate() {
         let b = *b;
         let (r_b, v_b, w_b) = pose(model, y, b);
+        let reach = cm.node_radius_m + shape.bound_radius_m;
         cand.clear();
         if let Some(tree) = &mut sc.tree {
-            let tested = tree.query_sphere_lazy(
-                &ws.r,
-                cm.node_radius_m,
-                &r_b,
-                shape.bound_radius_m,
-                &mut cand,
+            let cache = &mut sc.cache[si];
+            cache.drift_m += drift_m;
+            // a point outside the cache was farther than reach + margin at
+            // the query; it has come closer by at most the point drift plus
+            // the body's displacement since
+            let moved = cache.drift_m + (r_b - cache.centre_m).norm();
+            if !(cache.valid && moved < margin_m * (1.0 - 1e-9)) {
+                cache.points.clear();
+                let tested = tree.query_sphere_lazy(
+                    &ws.r,
+                    cm.node_radius_m,
+                    &r_b,
+                    shape.bound_radius_m + margin_m,
+                    &mut cache.points,
+                );
+                // ascending point index: the brute-force summation order
+                cache.points.sort_unstable();
+                (cache.centre_m, cache.drift_m, cache.valid) = (r_b, 0.0, true);
+                queries += 1;
+                misses += u64::from(tested == 1 && cache.points.is_empty());
+            }
+            // the brute-force test on the few cached points: the same set
+            cand.extend(
+                cache
+                    .points
+                    .iter()
+                    .copied()
+                    .filter(|&p| (ws.r[p as usize] - r_b).norm() <= reach),
             );
-            // ascending point index: the brute-force summation order
-            cand.sort_unstable();
-            queries += 1;
-            misses += u64::from(tested == 1 && cand.is_empty());
         } else {
-            let reach = cm.node_radius_m + shape.bound_radius_m;
             candidates(&cm.points, &ws.r, &r_b, reach, &mut cand);
         }
+        narrow_points += cand.len() as u64;
         t_broad += lap.lap();
         if cand.is_empty() {
             continue;
@@ -277,6 +325,7 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
         p.narrow_s += t_narrow;
         p.broad_queries += queries;
         p.broad_root_misses += misses;
+        p.narrow_points += narrow_points;
         p.broad_refits += sc.tree.as_ref().map_or(0, SphereTree::refit_count) - refits0;
     }
     sc.target_seen |= sc.target_count > 0;

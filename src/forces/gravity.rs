@@ -14,7 +14,9 @@ use crate::orbit::{J2_EARTH, R_EARTH};
 pub fn point_mass_difference(r_ref: &Vec3, d: &Vec3, mu: f64) -> Vec3 {
     let rr2 = r_ref.norm_squared();
     let q = d.dot(&(2.0 * r_ref + d)) / rr2;
-    let s = (1.0 + q).powf(1.5);
+    let opq = 1.0 + q;
+    let s = opq * opq.sqrt(); // (1+q)^(3/2) without powf: 4x cheaper, hot per node
+
     let fq = q * (3.0 + 3.0 * q + q * q) / (1.0 + s);
     let r3 = s * rr2 * rr2.sqrt(); // |r|^3 = (1+q)^(3/2) |R|^3
     -(mu / r3) * (d - fq * r_ref)
