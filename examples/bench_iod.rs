@@ -1,6 +1,8 @@
 //! IOD capture benchmark (paper section 3.1, Table 1): the net shot at the
 //! tumbling 0.5 m cube 2.5 m away with contact and friction on, the closing
-//! ring reeled in after the impact, then 400 s of towing at 15 N, verlet.
+//! ring reeled in after the impact (30% of each span over 4 s, commands fed
+//! every 5 ms: coarser reel steps are strain jumps of the stiff ring that
+//! collapse the verlet step), then 400 s of towing at 15 N, verlet.
 //! Scene: `examples/scenes/iod_capture_bench.toml` (a fixed copy, so the
 //! figures stay comparable while the `iod` preset evolves).
 //!
@@ -12,7 +14,7 @@
 //! broad-phase cost per step for a 3,025-knot net far from the target,
 //! tree against brute force.
 //!
-//! `cargo run --release --example bench_iod [-- --tow 400 --no-profile]`
+//! `cargo run --release --example bench_iod [-- --tow 400 --capture 10 --reel 0.3 --reel-time 4 --comm 0.1 --every 20 --no-profile]`
 
 use std::time::Instant;
 use tethernet::contact::broad::SphereTree;
@@ -39,9 +41,11 @@ const CAPTURE_S: f64 = 10.0;
 /// Winches reel from the impact + this delay [s] ...
 const REEL_DELAY_S: f64 = 0.5;
 /// ... over this time [s] ...
-const REEL_TIME_S: f64 = 2.0;
+const REEL_TIME_S: f64 = 4.0;
 /// ... to this fraction of each span's reelable length.
-const REEL_FRACTION: f64 = 0.6;
+const REEL_FRACTION: f64 = 0.3;
+/// Communication step while the winches reel [s].
+const REEL_COMM_S: f64 = 0.005;
 /// Towing thrust [N] (Table 1).
 const THRUST_N: f64 = 15.0;
 
@@ -66,6 +70,8 @@ fn main() {
     let capture_s = arg(&args, "--capture").unwrap_or(CAPTURE_S);
     let reel_fraction = arg(&args, "--reel").unwrap_or(REEL_FRACTION);
     let every = arg(&args, "--every").unwrap_or(0.0);
+    let comm_s = arg(&args, "--comm").unwrap_or(COMM_S);
+    let reel_time_s = arg(&args, "--reel-time").unwrap_or(REEL_TIME_S);
     let profile = !args.iter().any(|a| a == "--no-profile");
     let sc = scene::parse(SCENE, "iod_capture_bench").expect("bench scene");
     let mut sim = Simulation::new(&sc).expect("bench scene compiles");
@@ -86,36 +92,46 @@ fn main() {
         .collect();
 
     let t_end = capture_s + tow_s;
-    let steps = (t_end / COMM_S).round() as usize;
+    let every = if every > 0.0 { every } else { t_end / 10.0 };
+    let mut next_print = every;
     let mut impact_s: Option<f64> = None;
     let (wall0, cpu0) = (Instant::now(), cpu_seconds());
     let mut inputs = Inputs::default();
-    for k in 1..=steps {
+    let mut k = 0u64;
+    while sim.time() < t_end - 1e-9 {
         let t = sim.time();
         if impact_s.is_none() && sim.state().contact_impact {
             impact_s = Some(t);
         }
+        // the winches move in small steps: a reel command is a strain jump
+        // of the stiff ring, so it is fed at REEL_COMM_S while reeling
+        let mut dt = comm_s;
         if let Some(ti) = impact_s {
-            let f = ((t - ti - REEL_DELAY_S) / REEL_TIME_S).clamp(0.0, 1.0) * reel_fraction;
+            let x = (t - ti - REEL_DELAY_S) / reel_time_s;
+            if (0.0..1.0).contains(&x) {
+                dt = dt.min(REEL_COMM_S);
+            }
+            let f = x.clamp(0.0, 1.0) * reel_fraction;
             for (w, max) in max_reel.iter().enumerate() {
                 inputs.winch_reeled_m[w] = f * max;
             }
+        } else {
+            // land on the reel start
+            dt = dt.min(REEL_COMM_S.max(0.01));
         }
         inputs.thrust_n = if t >= capture_s - 1e-9 { THRUST_N } else { 0.0 };
         sim.set_inputs(inputs).expect("inputs");
         for w in sim.take_warnings() {
             eprintln!("warning: {w}");
         }
-        if let Err(e) = sim.advance_to(k as f64 * COMM_S) {
+        k += 1;
+        let t_next = (t + dt).min(t_end);
+        if let Err(e) = sim.advance_to(t_next) {
             eprintln!("failed: {e}");
             std::process::exit(1);
         }
-        let every_k = if every > 0.0 {
-            (every / COMM_S).round() as usize
-        } else {
-            steps / 10
-        };
-        if k % every_k.max(1) == 0 {
+        if sim.time() >= next_print - 1e-9 {
+            next_print += every;
             let o = sim.outputs();
             println!(
                 "  t = {:6.1} s  contacts {:3}  chaser-target {:6.2} m  evals {}",
@@ -126,11 +142,12 @@ fn main() {
             );
         }
     }
+    let _ = k;
     let wall = wall0.elapsed().as_secs_f64();
     let cpu = cpu_seconds() - cpu0;
     let w = sim.state().work;
     println!(
-        "\ncapture {capture_s} s + towing {tow_s} s at {THRUST_N} N (verlet, comm step {COMM_S} s); impact at {}",
+        "\ncapture {capture_s} s + towing {tow_s} s at {THRUST_N} N (verlet, comm step {comm_s} s, {REEL_COMM_S} s while reeling); impact at {}",
         impact_s.map_or("never".into(), |t| format!("{t:.2} s"))
     );
     println!(

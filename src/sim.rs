@@ -283,6 +283,7 @@ impl Simulation {
 
     fn integrate(&mut self, t_end: f64) -> Result<(), SimError> {
         self.ws.contact.target_seen = false;
+        self.ws.horizon_s = t_end - self.state.t_s;
         let st = &mut self.state;
         let mut dynamics = Dynamics {
             model: &self.model,

@@ -120,6 +120,9 @@ pub struct Workspace {
     /// the lazy broad phase ([`crate::contact::broad::SphereTree::inflate`]);
     /// exact per call, so valid for every integrator's stage pattern.
     pub drift_m: f64,
+    /// Length of the macro step being integrated [s], set by the host before
+    /// the integrator's stability bound (0: unknown, every contact pair counts).
+    pub horizon_s: f64,
     /// Stage timing, `None` unless a benchmark asked for it.
     pub profile: Option<StageProfile>,
 }

@@ -418,6 +418,9 @@ pub fn elastic_energy(model: &Model, cm: &ContactModel, y: &[f64], r: &[Vec3]) -
 /// 1.5 x^0.5 (k_c + lambda v) grows only as the square root of that
 /// estimate, so the factor 2 costs 30% of the step. Half of each value is
 /// added: the bound's sums count a two-sided spring, a contact has one side.
+/// Pairs that cannot meet within the macro step (`Workspace::horizon_s`)
+/// are skipped, and the body's rotation counts at its bounding radius, not
+/// at the point's distance: otherwise a far tumbling target shrinks the step.
 #[allow(clippy::too_many_arguments)]
 pub fn stiffness_estimate(
     model: &Model,
@@ -434,12 +437,28 @@ pub fn stiffness_estimate(
     each_contact(model, cm, y, &ws.r, &ws.body_c, &mut cand, |p, _, k, _| {
         depth[p] = f64::max(depth[p], k.depth_m);
     });
-    for (b, _) in &cm.shapes {
+    // the coming macro step [s]; unknown (0): every pair counts
+    let h = if ws.horizon_s > 0.0 {
+        ws.horizon_s
+    } else {
+        f64::INFINITY
+    };
+    for (b, shape) in &cm.shapes {
         let (r_b, v_b, w_b) = pose(model, y, *b);
+        let reach = shape.bound_radius_m + cm.node_radius_m;
         for &p in &cm.points {
             let p = p as usize;
             let m = mass(p);
-            let v = (ws.v[p] - v_b).norm() + w_b.norm() * (ws.r[p] - r_b).norm();
+            let dist = (ws.r[p] - r_b).norm();
+            // the body's surface moves at most |w| x its bounding radius
+            let v = (ws.v[p] - v_b).norm() + w_b.norm() * dist.min(reach);
+            // a point that cannot reach the body's bounding sphere within
+            // the macro step (twice its reach at its speed and tension
+            // acceleration) adds nothing: a far net must not shrink the step
+            let gap = dist - reach;
+            if gap > 2.0 * (v * h + 0.5 * (tension_sum[p] / m) * h * h) {
+                continue;
+            }
             let x_kin = (1.25 * m * v * v / cm.k_c).powf(0.4);
             let x_static = (tension_sum[p] / cm.k_c).powf(2.0 / 3.0);
             let x = 2.0 * depth[p].max(x_kin).max(x_static);
