@@ -7,7 +7,8 @@ VPY := $(VENV)/bin/python
 REQS := tests/python/requirements.txt
 STAMP := $(VENV)/.installed
 FMU := target/fmu/tethernet.fmu
-DEMO_TOW_S ?= 400
+# towing time of the demo [s]; the paper tows 400 s (make demo DEMO_TOW_S=400: about 10 min)
+DEMO_TOW_S ?= 30
 
 .PHONY: venv fmu demo test rust-test python-test examples clean-out bench
 

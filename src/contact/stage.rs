@@ -16,14 +16,53 @@
 //! normal law's plus the friction's, both >= 0 ([`super::hunt_crossley`],
 //! [`super::friction`]).
 //! Node-node self contact (scene `self_contact`): spheres of radius r among
-//! free nodes, normal law only (no friction), brute force O(N^2) until the
-//! sphere tree is in.
+//! free nodes, normal law only (no friction).
+//!
+//! Broad phase ([`super::broad`]): one [`SphereTree`] over the contact
+//! points, built at the first evaluation and kept in the workspace, in its
+//! lazy mode. The drift bound is the workspace's `drift_m`, the sum over
+//! kinematics calls of the largest point displacement of each call (exact,
+//! folded into the copy from `y`, so valid whatever order an integrator
+//! evaluates states in). Each shape body is queried with its bounding sphere
+//! (`Compound::bound_radius_m`) at its current position, so the body's own
+//! motion needs no bound. Far from every body a query is the fat-root test,
+//! O(1): no per-point work in this stage. Each body keeps its candidates
+//! (a Verlet list, queried with a margin) until the points' drift plus the
+//! body's displacement since the query exceeds the margin; each evaluation
+//! then filters the cached points with the brute-force test. Candidates are sorted, so forces
+//! are summed in the brute-force order and trajectories are bit-identical to
+//! [`Scratch::brute_force`] (tests/contact_broad_equivalence.rs). Self
+//! contact uses [`SphereTree::self_pairs`] on the same tree.
 
+use super::broad::SphereTree;
 use super::compound::BodyContact;
 use super::{friction, hunt_crossley};
 use crate::math::{Mat3, Vec3};
 use crate::model::{ContactModel, Model};
-use crate::step::{Workspace, rotation_from};
+use crate::step::{Lap, Workspace, rotation_from};
+
+/// Lazy refit margin in node radii: near a body a hit refits the tree only
+/// once the accumulated drift exceeds it.
+const REFIT_MARGIN_RADII: f64 = 1.0;
+
+/// Candidate-cache margin in node radii: a body's candidates are queried
+/// with its bounding sphere grown by this and reused until drift eats it
+/// (at 2 m/s and a 3e-5 s substep, one query per ~300 evaluations).
+const CACHE_MARGIN_RADII: f64 = 2.0;
+
+/// Candidate cache of one shape body: the points within its bounding
+/// sphere + node radius + margin at the last tree query, reused until the
+/// points' drift plus the body's displacement since then eats the margin.
+#[derive(Debug, Clone, Default)]
+struct BodyCache {
+    /// Point indices, ascending.
+    points: Vec<u32>,
+    /// Body position at the query [m].
+    centre_m: Vec3,
+    /// Point drift bound accumulated since the query [m].
+    drift_m: f64,
+    valid: bool,
+}
 
 /// One active point-body contact of the last evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,7 +99,15 @@ pub struct Scratch {
     pub target_count: usize,
     /// Set when any evaluation saw a target contact; the host clears it.
     pub target_seen: bool,
+    /// Test switch: find candidates by checking every point (O(N)) and
+    /// self pairs over all node pairs (O(N^2)) instead of the tree.
+    pub brute_force: bool,
+    /// Broad phase over the contact points; built at the first evaluation.
+    tree: Option<SphereTree>,
+    /// Per shape body: points near it at the last query (Verlet list).
+    cache: Vec<BodyCache>,
     candidates: Vec<u32>,
+    pairs: Vec<(u32, u32)>,
 }
 
 #[inline]
@@ -68,16 +115,15 @@ fn get3(y: &[f64], o: usize) -> Vec3 {
     Vec3::new(y[o], y[o + 1], y[o + 2])
 }
 
-/// Points of `points` within `radius_m` of `centre` [m].
-// broad phase: SphereTree replaces this
+/// Points of `points` within `radius_m` of `centre` [m], by brute force;
+/// the same test as the tree's exact leaf test, so the same sets.
 fn candidates(points: &[u32], r: &[Vec3], centre: &Vec3, radius_m: f64, out: &mut Vec<u32>) {
     out.clear();
-    let r2 = radius_m * radius_m;
     out.extend(
         points
             .iter()
             .copied()
-            .filter(|&p| (r[p as usize] - centre).norm_squared() <= r2),
+            .filter(|&p| (r[p as usize] - centre).norm() <= radius_m),
     );
 }
 
@@ -124,79 +170,163 @@ fn each_contact(
 /// bodies in the next stage), reactions on the shape bodies, dissipated
 /// power into `ws.p_dissipated`, records for the verlet friction kick.
 pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
+    let mut lap = Lap::start(ws.profile.is_some());
+    let (mut t_broad, mut t_narrow) = (0.0, 0.0);
+    let (mut queries, mut misses, mut narrow_points) = (0u64, 0u64, 0u64);
     let target = model.roles.target;
     let mut sc = std::mem::take(&mut ws.contact);
-    sc.records.clear();
     sc.target_force_eci_n = Vec3::zeros();
     sc.target_torque_body_n_m = Vec3::zeros();
     sc.target_count = 0;
     let mut cand = std::mem::take(&mut sc.candidates);
     let mut records = std::mem::take(&mut sc.records);
-    each_contact(
-        model,
-        cm,
-        y,
-        &ws.r,
-        &ws.body_c,
-        &mut cand,
-        |p, b, k, p_body| {
-            let (_, v_b, w_b) = pose(model, y, b);
-            let ct = ws.body_c[b].transpose();
-            let n = ct * k.normal_body;
-            let v_a = v_b + ct * w_b.cross(p_body);
-            let v_rel = ws.v[p] - v_a;
-            let x_dot = -n.dot(&v_rel);
-            let (f_n, p_n) = hunt_crossley::normal_force(k.depth_m, x_dot, cm.k_c, cm.lambda);
-            let (f_t, p_t) = if cm.mu > 0.0 {
-                let slip = v_rel - n * n.dot(&v_rel);
-                friction::force(&slip, cm.mu, f_n, cm.v_s_m_s)
-            } else {
-                (Vec3::zeros(), 0.0)
-            };
-            let f = n * f_n + f_t;
-            ws.f[p] += f;
-            ws.body_f[b] -= f;
-            let tau = p_body.cross(&(ws.body_c[b] * (-f)));
-            ws.body_tau[b] += tau;
-            ws.p_dissipated += p_n + p_t;
-            if Some(b) == target {
-                sc.target_force_eci_n -= f;
-                sc.target_torque_body_n_m += tau;
-                sc.target_count += 1;
+    records.clear();
+    let drift_m = std::mem::take(&mut ws.drift_m);
+    if sc.brute_force {
+        // a tree or cache left behind would miss the drift of these evaluations
+        sc.tree = None;
+        sc.cache.clear();
+    } else if let Some(tree) = &mut sc.tree {
+        tree.inflate(drift_m);
+    } else {
+        let mut tree = SphereTree::build(&cm.points, &ws.r);
+        tree.set_refit_margin(REFIT_MARGIN_RADII * cm.node_radius_m);
+        sc.tree = Some(tree);
+    }
+    let refits0 = sc.tree.as_ref().map_or(0, SphereTree::refit_count);
+    if sc.cache.len() != cm.shapes.len() {
+        sc.cache = vec![BodyCache::default(); cm.shapes.len()];
+    }
+    let margin_m = CACHE_MARGIN_RADII * cm.node_radius_m;
+    for (si, (b, shape)) in cm.shapes.iter().enumerate() {
+        let b = *b;
+        let (r_b, v_b, w_b) = pose(model, y, b);
+        let reach = cm.node_radius_m + shape.bound_radius_m;
+        cand.clear();
+        if let Some(tree) = &mut sc.tree {
+            let cache = &mut sc.cache[si];
+            cache.drift_m += drift_m;
+            // a point outside the cache was farther than reach + margin at
+            // the query; it has come closer by at most the point drift plus
+            // the body's displacement since
+            let moved = cache.drift_m + (r_b - cache.centre_m).norm();
+            if !(cache.valid && moved < margin_m * (1.0 - 1e-9)) {
+                cache.points.clear();
+                let tested = tree.query_sphere_lazy(
+                    &ws.r,
+                    cm.node_radius_m,
+                    &r_b,
+                    shape.bound_radius_m + margin_m,
+                    &mut cache.points,
+                );
+                // ascending point index: the brute-force summation order
+                cache.points.sort_unstable();
+                (cache.centre_m, cache.drift_m, cache.valid) = (r_b, 0.0, true);
+                queries += 1;
+                misses += u64::from(tested == 1 && cache.points.is_empty());
             }
-            records.push(Record {
-                point: p as u32,
-                body: b as u32,
-                normal_eci: n,
-                arm_body_m: *p_body,
-                depth_m: k.depth_m,
-                f_n,
-                f_t_eci: f_t,
-                v_surface_eci: v_a,
-                p_friction_w: p_t,
+            // the brute-force test on the few cached points: the same set
+            cand.extend(
+                cache
+                    .points
+                    .iter()
+                    .copied()
+                    .filter(|&p| (ws.r[p as usize] - r_b).norm() <= reach),
+            );
+        } else {
+            candidates(&cm.points, &ws.r, &r_b, reach, &mut cand);
+        }
+        narrow_points += cand.len() as u64;
+        t_broad += lap.lap();
+        if cand.is_empty() {
+            continue;
+        }
+        let c = ws.body_c[b];
+        let ct = c.transpose();
+        for &p in cand.iter() {
+            let p = p as usize;
+            let p_body = c * (ws.r[p] - r_b);
+            shape.contacts(&p_body, cm.node_radius_m, |k| {
+                let n = ct * k.normal_body;
+                let v_a = v_b + ct * w_b.cross(&p_body);
+                let v_rel = ws.v[p] - v_a;
+                let x_dot = -n.dot(&v_rel);
+                let (f_n, p_n) = hunt_crossley::normal_force(k.depth_m, x_dot, cm.k_c, cm.lambda);
+                let (f_t, p_t) = if cm.mu > 0.0 {
+                    let slip = v_rel - n * n.dot(&v_rel);
+                    friction::force(&slip, cm.mu, f_n, cm.v_s_m_s)
+                } else {
+                    (Vec3::zeros(), 0.0)
+                };
+                let f = n * f_n + f_t;
+                ws.f[p] += f;
+                ws.body_f[b] -= f;
+                let tau = p_body.cross(&(c * (-f)));
+                ws.body_tau[b] += tau;
+                ws.p_dissipated += p_n + p_t;
+                if Some(b) == target {
+                    sc.target_force_eci_n -= f;
+                    sc.target_torque_body_n_m += tau;
+                    sc.target_count += 1;
+                }
+                records.push(Record {
+                    point: p as u32,
+                    body: b as u32,
+                    normal_eci: n,
+                    arm_body_m: p_body,
+                    depth_m: k.depth_m,
+                    f_n,
+                    f_t_eci: f_t,
+                    v_surface_eci: v_a,
+                    p_friction_w: p_t,
+                });
             });
-        },
-    );
+        }
+        t_narrow += lap.lap();
+    }
     if cm.self_contact {
         let n_nodes = model.n_nodes();
         let d = 2.0 * cm.node_radius_m;
-        // broad phase: SphereTree replaces this O(N^2) pair search
-        for i in 0..n_nodes {
-            for j in i + 1..n_nodes {
-                let r_ij = ws.r[j] - ws.r[i];
-                let l2 = r_ij.norm_squared();
-                if l2 >= d * d || l2 == 0.0 {
-                    continue;
+        let mut pair = |i: usize, j: usize| {
+            let r_ij = ws.r[j] - ws.r[i];
+            let l2 = r_ij.norm_squared();
+            if l2 >= d * d || l2 == 0.0 {
+                return;
+            }
+            let l = l2.sqrt();
+            let u = r_ij / l;
+            let x_dot = -u.dot(&(ws.v[j] - ws.v[i]));
+            let (f_n, p_n) = hunt_crossley::normal_force(d - l, x_dot, cm.k_c, cm.lambda);
+            ws.f[j] += u * f_n;
+            ws.f[i] -= u * f_n;
+            ws.p_dissipated += p_n;
+        };
+        if let Some(tree) = &mut sc.tree {
+            tree.refresh(&ws.r, cm.node_radius_m);
+            sc.pairs.clear();
+            // free nodes only: bullets are bodies, not net
+            tree.self_pairs(&|_, hi| hi as usize >= n_nodes, &mut sc.pairs);
+            sc.pairs.sort_unstable();
+            t_broad += lap.lap();
+            for &(i, j) in &sc.pairs {
+                pair(i as usize, j as usize);
+            }
+        } else {
+            for i in 0..n_nodes {
+                for j in i + 1..n_nodes {
+                    pair(i, j);
                 }
-                let l = l2.sqrt();
-                let u = r_ij / l;
-                let x_dot = -u.dot(&(ws.v[j] - ws.v[i]));
-                let (f_n, p_n) = hunt_crossley::normal_force(d - l, x_dot, cm.k_c, cm.lambda);
-                ws.f[j] += u * f_n;
-                ws.f[i] -= u * f_n;
-                ws.p_dissipated += p_n;
             }
         }
+        t_narrow += lap.lap();
+    }
+    if let Some(p) = &mut ws.profile {
+        p.broad_s += t_broad;
+        p.narrow_s += t_narrow;
+        p.broad_queries += queries;
+        p.broad_root_misses += misses;
+        p.narrow_points += narrow_points;
+        p.broad_refits += sc.tree.as_ref().map_or(0, SphereTree::refit_count) - refits0;
     }
     sc.target_seen |= sc.target_count > 0;
     sc.records = records;
@@ -288,6 +418,9 @@ pub fn elastic_energy(model: &Model, cm: &ContactModel, y: &[f64], r: &[Vec3]) -
 /// 1.5 x^0.5 (k_c + lambda v) grows only as the square root of that
 /// estimate, so the factor 2 costs 30% of the step. Half of each value is
 /// added: the bound's sums count a two-sided spring, a contact has one side.
+/// Pairs that cannot meet within the macro step (`Workspace::horizon_s`)
+/// are skipped, and the body's rotation counts at its bounding radius, not
+/// at the point's distance: otherwise a far tumbling target shrinks the step.
 #[allow(clippy::too_many_arguments)]
 pub fn stiffness_estimate(
     model: &Model,
@@ -304,12 +437,28 @@ pub fn stiffness_estimate(
     each_contact(model, cm, y, &ws.r, &ws.body_c, &mut cand, |p, _, k, _| {
         depth[p] = f64::max(depth[p], k.depth_m);
     });
-    for (b, _) in &cm.shapes {
+    // the coming macro step [s]; unknown (0): every pair counts
+    let h = if ws.horizon_s > 0.0 {
+        ws.horizon_s
+    } else {
+        f64::INFINITY
+    };
+    for (b, shape) in &cm.shapes {
         let (r_b, v_b, w_b) = pose(model, y, *b);
+        let reach = shape.bound_radius_m + cm.node_radius_m;
         for &p in &cm.points {
             let p = p as usize;
             let m = mass(p);
-            let v = (ws.v[p] - v_b).norm() + w_b.norm() * (ws.r[p] - r_b).norm();
+            let dist = (ws.r[p] - r_b).norm();
+            // the body's surface moves at most |w| x its bounding radius
+            let v = (ws.v[p] - v_b).norm() + w_b.norm() * dist.min(reach);
+            // a point that cannot reach the body's bounding sphere within
+            // the macro step (twice its reach at its speed and tension
+            // acceleration) adds nothing: a far net must not shrink the step
+            let gap = dist - reach;
+            if gap > 2.0 * (v * h + 0.5 * (tension_sum[p] / m) * h * h) {
+                continue;
+            }
             let x_kin = (1.25 * m * v * v / cm.k_c).powf(0.4);
             let x_static = (tension_sum[p] / cm.k_c).powf(2.0 / 3.0);
             let x = 2.0 * depth[p].max(x_kin).max(x_static);
