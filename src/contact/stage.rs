@@ -446,6 +446,15 @@ pub fn stiffness_estimate(
     for (b, shape) in &cm.shapes {
         let (r_b, v_b, w_b) = pose(model, y, *b);
         let reach = shape.bound_radius_m + cm.node_radius_m;
+        // no node centre gets deeper than its radius plus the thickest box's
+        // half extent: caps the estimate when a strong pull (a reeled ring)
+        // would give a static depth beyond the geometry
+        let x_max = cm.node_radius_m
+            + shape
+                .boxes
+                .iter()
+                .map(|bx| bx.half_m.min())
+                .fold(0.0, f64::max);
         for &p in &cm.points {
             let p = p as usize;
             let m = mass(p);
@@ -461,7 +470,7 @@ pub fn stiffness_estimate(
             }
             let x_kin = (1.25 * m * v * v / cm.k_c).powf(0.4);
             let x_static = (tension_sum[p] / cm.k_c).powf(2.0 / 3.0);
-            let x = 2.0 * depth[p].max(x_kin).max(x_static);
+            let x = (2.0 * depth[p].max(x_kin).max(x_static)).min(2.0 * x_max);
             let (k, c) = hunt_crossley::tangent(x, v, cm.k_c, cm.lambda);
             ksum[p] += 0.5 * k;
             csum[p] += 0.5 * c;
