@@ -186,18 +186,27 @@ impl Dynamics<'_> {
             &y[lay.node_r(0)..lay.node_r(n)],
             &y[lay.node_v(0)..lay.node_v(n)],
         );
-        // largest squared displacement since the previous call, folded
-        // into the copy (the old position is in the same cache line)
+        // contact only: largest squared displacement since the previous
+        // call, folded into the copy (the old position is in the same cache
+        // line); without contact the copy is all there is
+        let track = m.contact.is_some();
         let mut d2 = 0.0f64;
-        for ((dst, src), (dv, sv)) in ws.r[..n]
+        let pairs = ws.r[..n]
             .iter_mut()
             .zip(r.chunks_exact(3))
-            .zip(ws.v[..n].iter_mut().zip(v.chunks_exact(3)))
-        {
-            let new = Vec3::new(src[0], src[1], src[2]);
-            d2 = d2.max((new - *dst).norm_squared());
-            *dst = new;
-            *dv = Vec3::new(sv[0], sv[1], sv[2]);
+            .zip(ws.v[..n].iter_mut().zip(v.chunks_exact(3)));
+        if track {
+            for ((dst, src), (dv, sv)) in pairs {
+                let new = Vec3::new(src[0], src[1], src[2]);
+                d2 = d2.max((new - *dst).norm_squared());
+                *dst = new;
+                *dv = Vec3::new(sv[0], sv[1], sv[2]);
+            }
+        } else {
+            for ((dst, src), (dv, sv)) in pairs {
+                *dst = Vec3::new(src[0], src[1], src[2]);
+                *dv = Vec3::new(sv[0], sv[1], sv[2]);
+            }
         }
         for b in 0..m.bodies.len() {
             ws.body_c[b] = rotation_from(y, lay.body_q(b));
@@ -207,11 +216,13 @@ impl Dynamics<'_> {
             let ct = ws.body_c[b].transpose();
             let w = get3(y, lay.body_w(b));
             let new = get3(y, lay.body_r(b)) + ct * att.p_body_m;
-            d2 = d2.max((new - ws.r[n + a]).norm_squared());
+            if track {
+                d2 = d2.max((new - ws.r[n + a]).norm_squared());
+            }
             ws.r[n + a] = new;
             ws.v[n + a] = get3(y, lay.body_v(b)) + ct * w.cross(&att.p_body_m);
         }
-        if m.contact.is_some() {
+        if track {
             // relative margin: the rounding of the difference and the sqrt
             ws.drift_m += d2.sqrt() * (1.0 + 1e-9);
         }
