@@ -31,6 +31,10 @@ fn env(k: &str, d: f64) -> f64 {
 const CLOSE_DELAY_S: f64 = 0.8;
 /// Winch ramp duration [s].
 const CLOSE_RAMP_S: f64 = 4.0;
+/// Winch command step while closing [s].
+const CMD_S: f64 = 0.005;
+/// Winch stall limit on the ring tension [N].
+const STALL_N: f64 = 2.0;
 /// Thrust [N] (Table 1).
 const THRUST_N: f64 = 15.0;
 
@@ -122,15 +126,35 @@ fn capture(preset: &str, reel_m: f64, tow_s: f64) -> Capture {
                 env("IOD_DELAY", CLOSE_DELAY_S),
                 env("IOD_RAMP", CLOSE_RAMP_S),
             );
-            // winch law: reel at reel_m / ramp while the ring tension stays under the stall limit
-            let t_ring = ring_tension_max(&mut s);
-            if t >= ti + cd && t_ring < env("IOD_STALL_N", 2.0) {
-                for w in inputs.winch_reeled_m.iter_mut().take(spans) {
-                    *w = (*w + reel_m / cr * H_S).min(reel_m);
+            // winch law: reel at reel_m / ramp while the ring tension stays
+            // under the stall limit, commanded every CMD_S (a coarse command
+            // jumps the ring strain and yanks the net off)
+            if t >= ti + cd && t < ti + cd + cr + H_S {
+                let n_sub = (H_S / env("IOD_CMD_S", CMD_S)).round().max(1.0) as usize;
+                let dt = H_S / n_sub as f64;
+                for j in 1..=n_sub {
+                    let t_ring = ring_tension_max(&mut s);
+                    if t_ring < env("IOD_STALL_N", STALL_N) {
+                        for w in inputs.winch_reeled_m.iter_mut().take(spans) {
+                            *w = (*w + reel_m / cr * dt).min(reel_m);
+                        }
+                    }
+                    if j < n_sub {
+                        s.set_inputs(inputs).unwrap();
+                        s.advance_to(t - H_S + j as f64 * dt)
+                            .unwrap_or_else(|e| panic!("{preset}: {e}"));
+                    }
                 }
             }
             if t_tow.is_none() && t >= ti + cd + cr {
                 t_tow = Some(t - H_S);
+                if std::env::var("IOD_VERBOSE").is_ok() {
+                    println!(
+                        "tow starts at {:.2} s, reeled {:?}",
+                        t - H_S,
+                        &inputs.winch_reeled_m[..spans]
+                    );
+                }
             }
             if let Some(tt) = t_tow {
                 inputs.thrust_n = if t - tt <= tow_s + 1e-9 {
