@@ -11,9 +11,12 @@
 //!   point): under tow the target's rates keep oscillating (tail wagging)
 //!   and its angular momentum grows well above the initial one;
 //! - the paper's result for the net (|I w| after the tow well below its
-//!   value after capture) is `#[ignore]`d: with the current contact stage
-//!   the net slips off the target during closing or at the first tether
-//!   jerk (see the branch report); run it with `--ignored`.
+//!   value after capture) is `#[ignore]`d; run it with `--ignored`. With
+//!   winch commands every 5 ms the net now survives closing, but the
+//!   winches stall (2 N) at ~1.0 m of 1.6 m reeled: the ring stays ~4 m,
+//!   twice the cube's 2 m girth, so under tow the cube rides in a loose
+//!   bag: the net either slips off at the first tether jerk or holds with
+//!   |h| swinging 0.2-2.4 N m s (no damping) over a 30 s tow.
 
 use tethernet::forces::external::Inputs;
 use tethernet::math::Vec3;
@@ -126,18 +129,32 @@ fn capture(preset: &str, reel_m: f64, tow_s: f64) -> Capture {
                 env("IOD_DELAY", CLOSE_DELAY_S),
                 env("IOD_RAMP", CLOSE_RAMP_S),
             );
-            // winch law: reel at reel_m / ramp while the ring tension stays
-            // under the stall limit, commanded every CMD_S (a coarse command
-            // jumps the ring strain and yanks the net off)
-            if t >= ti + cd && t < ti + cd + cr + H_S {
+            // winch law: reel at up to reel_m / ramp, limited by the ring
+            // tension, commanded every CMD_S (a coarse 50 ms command jumps
+            // the ring strain by ~1% = ~200 N and yanks the net off)
+            // IOD_WINCH=linear: speed falls linearly to zero at the stall
+            // tension and the winch keeps reeling after the ramp window;
+            // default: full speed below the stall tension, stop above it,
+            // only inside the ramp window
+            let linear = std::env::var("IOD_WINCH").is_ok_and(|v| v == "linear");
+            let reeling = inputs.winch_reeled_m[..spans].iter().any(|&w| w < reel_m);
+            let window = linear || t < ti + cd + cr + H_S;
+            if t >= ti + cd && reeling && window {
                 let n_sub = (H_S / env("IOD_CMD_S", CMD_S)).round().max(1.0) as usize;
                 let dt = H_S / n_sub as f64;
+                let stall = env("IOD_STALL_N", STALL_N);
                 for j in 1..=n_sub {
                     let t_ring = ring_tension_max(&mut s);
-                    if t_ring < env("IOD_STALL_N", STALL_N) {
-                        for w in inputs.winch_reeled_m.iter_mut().take(spans) {
-                            *w = (*w + reel_m / cr * dt).min(reel_m);
-                        }
+                    let factor = if linear {
+                        (1.0 - t_ring / stall).clamp(0.0, 1.0)
+                    } else if t_ring < stall {
+                        1.0
+                    } else {
+                        0.0
+                    };
+                    let speed = reel_m / cr * factor;
+                    for w in inputs.winch_reeled_m.iter_mut().take(spans) {
+                        *w = (*w + speed * dt).min(reel_m);
                     }
                     if j < n_sub {
                         s.set_inputs(inputs).unwrap();
@@ -155,6 +172,13 @@ fn capture(preset: &str, reel_m: f64, tow_s: f64) -> Capture {
                         &inputs.winch_reeled_m[..spans]
                     );
                 }
+            }
+            if std::env::var("IOD_VERBOSE").is_ok() && (k % 10 == 0) {
+                println!(
+                    "t {t:.2} reeled {:.3} ring T {:.2} N",
+                    inputs.winch_reeled_m[0],
+                    ring_tension_max(&mut s)
+                );
             }
             if let Some(tt) = t_tow {
                 inputs.thrust_n = if t - tt <= tow_s + 1e-9 {
@@ -209,7 +233,8 @@ fn tow_s() -> f64 {
 #[ignore]
 fn explore_iod() {
     let t0 = std::time::Instant::now();
-    let c = capture("iod", env("IOD_REEL", 1.4), tow_s());
+    let scene = std::env::var("IOD_SCENE").unwrap_or_else(|_| "iod".into());
+    let c = capture(&scene, env("IOD_REEL", 1.4), tow_s());
     println!(
         "iod: impact {:.2} s, tow from {:.2} s, wall {:.1} s",
         c.t_impact_s,
@@ -355,7 +380,7 @@ fn iod_fixed_point_tow_shows_tail_wagging() {
 
 /// The paper's result (Fig. 10): friction in the net damps the tumble.
 #[test]
-#[ignore = "the net slips off the target during closing / the first tether jerk (see report)"]
+#[ignore = "ring stalls at ~4 m (2x the cube girth): the net slips off at the first tether jerk or the cube swings in a loose bag, |h| not damped"]
 fn iod_net_friction_damps_target_angular_momentum() {
     let tow = tow_s();
     let c = capture("iod", 1.6, tow);
