@@ -173,7 +173,7 @@ fn capture(preset: &str, reel_m: f64, tow_s: f64) -> Capture {
                     );
                 }
             }
-            if std::env::var("IOD_VERBOSE").is_ok() && (k % 10 == 0) {
+            if std::env::var("IOD_VERBOSE").is_ok() && k.is_multiple_of(10) {
                 println!(
                     "t {t:.2} reeled {:.3} ring T {:.2} N",
                     inputs.winch_reeled_m[0],
