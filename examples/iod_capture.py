@@ -3,9 +3,10 @@
 step with fmpy's FMU2Slave, then the simplified comparison `iod_fixed_point`.
 
 Host sequence (the scene has no timeline): the net is shot at t = 0; when
-`contact.impact` latches, wait CLOSE_DELAY_S, ramp `winch[1..4].reeled` to
-REEL_M over CLOSE_RAMP_S (event-driven closing, paper 4.2), then `thrust` =
-15 N for TOW_S (Table 1: 400 s). Plots like the paper's Figs. 8-10 go to
+`contact.impact` latches, wait CLOSE_DELAY_S, reel `winch[1..4].reeled` at
+REEL_M / CLOSE_RAMP_S in commands every CMD_S while `net.closing_tension_max`
+is below STALL_N (event-driven closing, paper 4.2; the same winch law as
+tests/iod_capture.rs), then `thrust` = 15 N for TOW_S (Table 1: 400 s). Plots like the paper's Figs. 8-10 go to
 out/: max tensions, contact force and torque, target angular momentum and
 body rates, and |h| of both scenes. Usage: python examples/iod_capture.py
 [TOW_S] (default 400). Ends with assertions: all finite, impact latched,
@@ -33,9 +34,11 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 FMU = os.environ.get("TETHERNET_FMU", str(ROOT / "target" / "fmu" / "tethernet.fmu"))
 OUT = ROOT / "out"
 H_S = 0.05
-CLOSE_DELAY_S = 1.5  # after impact (paper 4.2: a delay set by the net-target geometry)
-CLOSE_RAMP_S = 3.0
+CLOSE_DELAY_S = 0.8  # after impact (paper 4.2: a delay set by the net-target geometry)
+CLOSE_RAMP_S = 4.0
 REEL_M = 1.6  # per span of 2 m: ring 1.6 m, shorter than the cube's 2 m girth
+CMD_S = 0.005  # winch command period: a coarse command jumps the ring strain and yanks the net off
+STALL_N = 2.0  # the winches stop while the ring tension is above this
 THRUST_N = 15.0  # Table 1
 SERIES = ["tether.tension_max", "net.tension_max"]
 SERIES += [f"contact.force[{i}]" for i in (1, 2, 3)] + [f"contact.torque[{i}]" for i in (1, 2, 3)]
@@ -55,25 +58,29 @@ def run(scene, tow_s, unzip, md):
     t_impact = 0.0 if not winches else None
     t_tow = None
     log = []
-    k = 0
+    t = 0.0
+    reeled = 0.0
     while True:
-        t = k * H_S
         if t_impact is None and fmu.getBoolean([vr["contact.impact"]])[0]:
             t_impact = t
+        h = H_S
         if t_impact is not None:
-            f = min(max((t - t_impact - CLOSE_DELAY_S) / CLOSE_RAMP_S, 0.0), 1.0)
-            if winches:
-                fmu.setReal(winches, [f * REEL_M] * 4)
-            if t_tow is None and f >= 1.0:
+            t_close = t_impact + CLOSE_DELAY_S
+            if winches and t_close <= t < t_close + CLOSE_RAMP_S and reeled < REEL_M:
+                h = CMD_S
+                if fmu.getReal([vr["net.closing_tension_max"]])[0] < STALL_N:
+                    reeled = min(REEL_M, reeled + REEL_M / CLOSE_RAMP_S * h)
+                    fmu.setReal(winches, [reeled] * 4)
+            if t_tow is None and t >= t_close + CLOSE_RAMP_S:
                 t_tow = t
             if t_tow is not None:
                 if t - t_tow >= tow_s:
                     break
                 fmu.setReal([vr["thrust"]], [THRUST_N])
         assert t_impact is not None or t < 10.0, f"{scene}: no impact in 10 s"
-        fmu.doStep(currentCommunicationPoint=t, communicationStepSize=H_S)
-        k += 1
-        log.append([k * H_S] + list(fmu.getReal(reals)))
+        fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+        log.append([t] + list(fmu.getReal(reals)))
     fmu.terminate()
     fmu.freeInstance()
     a = np.array(log)

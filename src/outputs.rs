@@ -24,6 +24,8 @@ pub struct Outputs {
     pub tether_tension_max_n: f64,
     /// Largest net thread tension [N].
     pub net_tension_max_n: f64,
+    /// Largest closing-ring segment tension [N] (0 without a ring).
+    pub closing_tension_max_n: f64,
     /// Target relative to chaser, chaser LVLH [m].
     pub rel_r_lvlh_m: [f64; 3],
     /// [m/s]
@@ -82,10 +84,9 @@ pub fn compute(model: &Model, state: &State, tension: &[f64], contact: &Scratch)
             .copied()
             .fold(0.0, f64::max);
     }
-    o.net_tension_max_n = tension[roles.net.clone()]
-        .iter()
-        .copied()
-        .fold(0.0, f64::max);
+    let max_of = |r: std::ops::Range<usize>| tension[r].iter().copied().fold(0.0, f64::max);
+    o.net_tension_max_n = max_of(roles.net.clone());
+    o.closing_tension_max_n = max_of(roles.closing.clone());
 
     let (r_ref, v_ref) = state.reference.state_at(state.t_s);
     let (d_c, v_c) = match roles.chaser {

@@ -605,6 +605,7 @@ fn output_real(o: &Outputs, slot: Output) -> f64 {
         Output::TetherTension => o.tether_tension_n,
         Output::TetherTensionMax => o.tether_tension_max_n,
         Output::NetTensionMax => o.net_tension_max_n,
+        Output::ClosingTensionMax => o.closing_tension_max_n,
         Output::RelR(k) => o.rel_r_lvlh_m[k],
         Output::RelV(k) => o.rel_v_lvlh_m_s[k],
         Output::RelDistance => o.rel_distance_m,
