@@ -7,8 +7,8 @@ VPY := $(VENV)/bin/python
 REQS := tests/python/requirements.txt
 STAMP := $(VENV)/.installed
 FMU := target/fmu/tethernet.fmu
-# towing time of the demo [s]; the paper tows 400 s (make demo DEMO_TOW_S=400: about 10 min)
-DEMO_TOW_S ?= 30
+# towing time of the demo [s]: the paper's 400 s (about 70 s wall on one core)
+DEMO_TOW_S ?= 400
 
 .PHONY: venv fmu demo test rust-test python-test examples clean-out bench
 
