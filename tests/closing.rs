@@ -409,7 +409,7 @@ mod fmu {
     }
 
     /// Run one 0.05 s step with `winch[1].reeled = s`; bullet 1's y and the log.
-    fn run(scene_path: &str, s: f64) -> (f64, Vec<String>, fmi2Status) {
+    fn run(scene_path: &str, s: f64) -> (f64, Vec<String>, fmi2Status, fmi2Status) {
         let log = Box::new(Log::default());
         let plain: Plain = logger;
         // SAFETY: same ABI for the fixed arguments (see tests/fmi_abi.rs)
@@ -435,12 +435,11 @@ mod fmu {
             assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::OK, "{:?}", log);
             let set = fmi2SetReal(c, &vr("winch[1].reeled"), 1, &s);
             let st = fmi2DoStep(c, 0.0, 0.05, 1);
-            assert!(matches!(st, fmi2Status::OK | fmi2Status::Warning));
             let mut y = f64::NAN;
             fmi2GetReal(c, &vr("bullet[1].r_lvlh[2]"), 1, &mut y);
             fmi2FreeInstance(c);
             let msgs = log.lock().unwrap().clone();
-            (y, msgs, set)
+            (y, msgs, set, st)
         }
     }
 
@@ -451,11 +450,14 @@ mod fmu {
         let path = dir.join("ring.toml");
         std::fs::write(&path, super::ring_scene("")).unwrap();
         let p = path.to_str().unwrap();
-        let (y0, _, _) = run(p, 0.0);
-        let (y1, log1, set1) = run(p, 0.5);
-        let (_, log2, _) = run(p, 9.0);
+        let (y0, _, _, _) = run(p, 0.0);
+        let (y1, log1, set1, step1) = run(p, 0.5);
+        let (_, log2, _, step2) = run(p, 9.0);
         std::fs::remove_dir_all(&dir).unwrap();
         assert_eq!(set1, fmi2Status::OK, "present winch: {log1:?}");
+        // the step that applies a clamped command says so in its status
+        assert_eq!(step1, fmi2Status::OK, "{log1:?}");
+        assert_eq!(step2, fmi2Status::Warning, "{log2:?}");
         assert!(!log1.iter().any(|m| m.contains("no effect")), "{log1:?}");
         assert!(y1 != y0, "reeled mass slows bullet 1: {y0} vs {y1}");
         assert!(

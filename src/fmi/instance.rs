@@ -203,6 +203,9 @@ pub struct Instance {
     t_host_s: f64,
     sim: Option<Simulation>,
     cache: Option<Snapshot>,
+    /// A warning was logged while applying inputs (a clamped winch): the
+    /// step that applied them returns fmi2Warning.
+    warned: bool,
     winch_warned: u8,
 }
 
@@ -221,6 +224,7 @@ impl Instance {
             t_host_s: 0.0,
             sim: None,
             cache: None,
+            warned: false,
             winch_warned: 0,
         }
     }
@@ -325,6 +329,7 @@ impl Instance {
         for w in sim.take_warnings() {
             self.log
                 .log(fmi2Status::Warning, Category::StatusWarning, &w);
+            self.warned = true;
         }
         Ok(sim)
     }
@@ -525,6 +530,7 @@ impl Instance {
             )));
         }
         let t_start = self.t_start_s;
+        self.warned = false;
         let sim = self.ensure_sim()?;
         let evals0 = sim.state().work.rhs_evals;
         if let Err(e) = sim.advance_to(t_end - t_start) {
@@ -541,7 +547,11 @@ impl Instance {
             Category::Solver,
             &format!("fmi2DoStep: t = {t_end} s, {evals} force evaluations this step, {steps} steps in total"),
         );
-        Ok(fmi2Status::OK)
+        Ok(if self.warned {
+            fmi2Status::Warning
+        } else {
+            fmi2Status::OK
+        })
     }
 
     pub fn last_successful_time(&self) -> f64 {
