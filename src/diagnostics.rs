@@ -5,7 +5,7 @@
 //! E(t) + dissipated(t) - external_work(t) = E(0).
 
 use crate::forces::{gravity, tension};
-use crate::math::Vec3;
+use crate::math::{Vec3, body_point, vec3_at};
 use crate::model::Model;
 use crate::state::State;
 use crate::step::rotation_from;
@@ -35,26 +35,27 @@ impl Energy {
     }
 }
 
-#[inline]
-fn get3(y: &[f64], o: usize) -> Vec3 {
-    Vec3::new(y[o], y[o + 1], y[o + 2])
-}
-
-/// Absolute point positions and velocities (offsets plus nothing: attachments from bodies).
+/// Point positions and velocities (offsets from the reference): free nodes from `y`, attachments from their bodies.
 fn points(model: &Model, y: &[f64]) -> (Vec<Vec3>, Vec<Vec3>) {
     let lay = &model.layout;
     let n = model.n_nodes();
     let mut r = Vec::with_capacity(model.n_points());
     let mut v = Vec::with_capacity(model.n_points());
     for i in 0..n {
-        r.push(get3(y, lay.node_r(i)));
-        v.push(get3(y, lay.node_v(i)));
+        r.push(vec3_at(y, lay.node_r(i)));
+        v.push(vec3_at(y, lay.node_v(i)));
     }
     for att in &model.attachments {
-        let c = rotation_from(y, lay.body_q(att.body)).transpose();
-        let w = get3(y, lay.body_w(att.body));
-        r.push(get3(y, lay.body_r(att.body)) + c * att.p_body_m);
-        v.push(get3(y, lay.body_v(att.body)) + c * w.cross(&att.p_body_m));
+        let b = att.body;
+        let (rp, vp) = body_point(
+            vec3_at(y, lay.body_r(b)),
+            vec3_at(y, lay.body_v(b)),
+            &rotation_from(y, lay.body_q(b)).transpose(),
+            vec3_at(y, lay.body_w(b)),
+            &att.p_body_m,
+        );
+        r.push(rp);
+        v.push(vp);
     }
     (r, v)
 }
@@ -72,19 +73,19 @@ pub fn energy(model: &Model, state: &State) -> Energy {
     };
     for i in 0..model.n_nodes() {
         let m = model.nodes.mass_kg[i];
-        e.kinetic_j += 0.5 * m * (v_ref + get3(y, lay.node_v(i))).norm_squared();
+        e.kinetic_j += 0.5 * m * (v_ref + vec3_at(y, lay.node_v(i))).norm_squared();
         if model.effects.gravity {
             e.potential_j +=
-                m * gravity::potential(&(r_ref + get3(y, lay.node_r(i))), mu, model.effects.j2);
+                m * gravity::potential(&(r_ref + vec3_at(y, lay.node_r(i))), mu, model.effects.j2);
         }
     }
     for (b, body) in model.bodies.iter().enumerate() {
-        let w = get3(y, lay.body_w(b));
-        e.kinetic_j += 0.5 * body.mass_kg * (v_ref + get3(y, lay.body_v(b))).norm_squared();
+        let w = vec3_at(y, lay.body_w(b));
+        e.kinetic_j += 0.5 * body.mass_kg * (v_ref + vec3_at(y, lay.body_v(b))).norm_squared();
         e.kinetic_j += 0.5 * w.dot(&(body.inertia_body * w));
         if model.effects.gravity {
             e.potential_j += body.mass_kg
-                * gravity::potential(&(r_ref + get3(y, lay.body_r(b))), mu, model.effects.j2);
+                * gravity::potential(&(r_ref + vec3_at(y, lay.body_r(b))), mu, model.effects.j2);
         }
     }
     let (r, _) = points(model, y);
@@ -109,15 +110,15 @@ pub fn momentum(model: &Model, y: &[f64]) -> (Vec3, Vec3) {
     let (mut p, mut l) = (Vec3::zeros(), Vec3::zeros());
     for i in 0..model.n_nodes() {
         let m = model.nodes.mass_kg[i];
-        let (r, v) = (get3(y, lay.node_r(i)), get3(y, lay.node_v(i)));
+        let (r, v) = (vec3_at(y, lay.node_r(i)), vec3_at(y, lay.node_v(i)));
         p += m * v;
         l += m * r.cross(&v);
     }
     for (b, body) in model.bodies.iter().enumerate() {
         let (r, v, w) = (
-            get3(y, lay.body_r(b)),
-            get3(y, lay.body_v(b)),
-            get3(y, lay.body_w(b)),
+            vec3_at(y, lay.body_r(b)),
+            vec3_at(y, lay.body_v(b)),
+            vec3_at(y, lay.body_w(b)),
         );
         p += body.mass_kg * v;
         let c = rotation_from(y, lay.body_q(b)).transpose();
@@ -132,13 +133,13 @@ pub fn centre_of_mass(model: &Model, y: &[f64]) -> (Vec3, Vec3) {
     let (mut r, mut v, mut m_tot) = (Vec3::zeros(), Vec3::zeros(), 0.0);
     for i in 0..model.n_nodes() {
         let m = model.nodes.mass_kg[i];
-        r += m * get3(y, lay.node_r(i));
-        v += m * get3(y, lay.node_v(i));
+        r += m * vec3_at(y, lay.node_r(i));
+        v += m * vec3_at(y, lay.node_v(i));
         m_tot += m;
     }
     for (b, body) in model.bodies.iter().enumerate() {
-        r += body.mass_kg * get3(y, lay.body_r(b));
-        v += body.mass_kg * get3(y, lay.body_v(b));
+        r += body.mass_kg * vec3_at(y, lay.body_r(b));
+        v += body.mass_kg * vec3_at(y, lay.body_v(b));
         m_tot += body.mass_kg;
     }
     (r / m_tot, v / m_tot)

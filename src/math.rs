@@ -49,3 +49,25 @@ pub fn quat_advance(q: &Quat, omega_body: Vec3, dt: f64) -> Quat {
     let turn = Quat::from_scaled_axis(-omega_body * dt);
     turn * q
 }
+
+/// The 3-vector stored at `y[o..o + 3]`.
+#[inline]
+pub fn vec3_at(y: &[f64], o: usize) -> Vec3 {
+    Vec3::new(y[o], y[o + 1], y[o + 2])
+}
+
+/// Position and velocity of a point fixed at `p_body` on a body at
+/// (`r`, `v`) turning at `omega_body`, with `c_body_to_eci` its attitude.
+#[inline]
+pub fn body_point(
+    r: Vec3,
+    v: Vec3,
+    c_body_to_eci: &Mat3,
+    omega_body: Vec3,
+    p_body: &Vec3,
+) -> (Vec3, Vec3) {
+    (
+        r + c_body_to_eci * p_body,
+        v + c_body_to_eci * omega_body.cross(p_body),
+    )
+}

@@ -7,7 +7,7 @@
 
 use crate::contact::stage::Scratch;
 use crate::diagnostics::{self, Energy};
-use crate::math::{Vec3, quat_to_xyzw};
+use crate::math::{Vec3, quat_to_xyzw, vec3_at};
 use crate::model::Model;
 use crate::orbit::{lvlh_axes, lvlh_omega_lvlh};
 use crate::state::State;
@@ -58,11 +58,6 @@ pub struct Outputs {
     pub energy: Energy,
 }
 
-#[inline]
-fn get3(y: &[f64], o: usize) -> Vec3 {
-    Vec3::new(y[o], y[o + 1], y[o + 2])
-}
-
 fn arr(v: Vec3) -> [f64; 3] {
     [v.x, v.y, v.z]
 }
@@ -90,7 +85,7 @@ pub fn compute(model: &Model, state: &State, tension: &[f64], contact: &Scratch)
 
     let (r_ref, v_ref) = state.reference.state_at(state.t_s);
     let (d_c, v_c) = match roles.chaser {
-        Some(c) => (get3(y, lay.body_r(c)), get3(y, lay.body_v(c))),
+        Some(c) => (vec3_at(y, lay.body_r(c)), vec3_at(y, lay.body_v(c))),
         None => (Vec3::zeros(), Vec3::zeros()),
     };
     let (r_abs, v_abs) = (r_ref + d_c, v_ref + v_c);
@@ -107,15 +102,15 @@ pub fn compute(model: &Model, state: &State, tension: &[f64], contact: &Scratch)
         o.chaser_r_eci_m = arr(r_abs);
         o.chaser_v_eci_m_s = arr(v_abs);
         o.chaser_q_eci_to_body = quat_of(y, lay.body_q(c));
-        o.chaser_omega_body_rad_s = arr(get3(y, lay.body_w(c)));
+        o.chaser_omega_body_rad_s = arr(vec3_at(y, lay.body_w(c)));
     }
     if let Some(t) = roles.target {
-        let (r_l, v_l) = rel(get3(y, lay.body_r(t)), get3(y, lay.body_v(t)));
+        let (r_l, v_l) = rel(vec3_at(y, lay.body_r(t)), vec3_at(y, lay.body_v(t)));
         o.rel_r_lvlh_m = arr(r_l);
         o.rel_v_lvlh_m_s = arr(v_l);
         o.rel_distance_m = r_l.norm();
         o.target_q_eci_to_body = quat_of(y, lay.body_q(t));
-        let w = get3(y, lay.body_w(t));
+        let w = vec3_at(y, lay.body_w(t));
         o.target_omega_body_rad_s = arr(w);
         o.target_h_body_n_m_s = arr(model.bodies[t].inertia_body * w);
     }
@@ -124,7 +119,7 @@ pub fn compute(model: &Model, state: &State, tension: &[f64], contact: &Scratch)
     o.contact_count = contact.target_count.min(i32::MAX as usize) as i32;
     o.contact_impact = state.contact_impact || contact.target_count > 0;
     for (k, &b) in roles.bullets.iter().take(MAX_BULLETS).enumerate() {
-        o.bullet_r_lvlh_m[k] = arr(rel(get3(y, lay.body_r(b)), get3(y, lay.body_v(b))).0);
+        o.bullet_r_lvlh_m[k] = arr(rel(vec3_at(y, lay.body_r(b)), vec3_at(y, lay.body_v(b))).0);
     }
     o
 }

@@ -11,7 +11,7 @@
 
 use crate::forces::external::{Inputs, chaser_wrench};
 use crate::forces::{gravity, gravity_gradient, tension};
-use crate::math::{Mat3, Vec3, quat_dot_xyzw};
+use crate::math::{Mat3, Vec3, body_point, quat_dot_xyzw, vec3_at};
 use crate::model::{Model, Stage};
 use crate::orbit::Reference;
 use std::time::Instant;
@@ -155,10 +155,6 @@ pub struct Dynamics<'a> {
 }
 
 #[inline]
-fn get3(y: &[f64], o: usize) -> Vec3 {
-    Vec3::new(y[o], y[o + 1], y[o + 2])
-}
-#[inline]
 fn put3(y: &mut [f64], o: usize, v: Vec3) {
     y[o] = v.x;
     y[o + 1] = v.y;
@@ -213,14 +209,18 @@ impl Dynamics<'_> {
         }
         for (a, att) in m.attachments.iter().enumerate() {
             let b = att.body;
-            let ct = ws.body_c[b].transpose();
-            let w = get3(y, lay.body_w(b));
-            let new = get3(y, lay.body_r(b)) + ct * att.p_body_m;
+            let (new, v_att) = body_point(
+                vec3_at(y, lay.body_r(b)),
+                vec3_at(y, lay.body_v(b)),
+                &ws.body_c[b].transpose(),
+                vec3_at(y, lay.body_w(b)),
+                &att.p_body_m,
+            );
             if track {
                 d2 = d2.max((new - ws.r[n + a]).norm_squared());
             }
             ws.r[n + a] = new;
-            ws.v[n + a] = get3(y, lay.body_v(b)) + ct * w.cross(&att.p_body_m);
+            ws.v[n + a] = v_att;
         }
         if track {
             // relative margin: the rounding of the difference and the sqrt
@@ -261,7 +261,7 @@ impl Dynamics<'_> {
                             * gravity::point_mass_difference(&ws.ref_r, &ws.r[i], mu);
                     }
                     for b in 0..nb {
-                        let d = get3(y, lay.body_r(b));
+                        let d = vec3_at(y, lay.body_r(b));
                         ws.body_f[b] +=
                             m.bodies[b].mass_kg * gravity::point_mass_difference(&ws.ref_r, &d, mu);
                     }
@@ -271,13 +271,13 @@ impl Dynamics<'_> {
                         ws.f[i] += m.nodes.mass_kg[i] * gravity::j2(&(ws.ref_r + ws.r[i]), mu);
                     }
                     for b in 0..nb {
-                        let r = ws.ref_r + get3(y, lay.body_r(b));
+                        let r = ws.ref_r + vec3_at(y, lay.body_r(b));
                         ws.body_f[b] += m.bodies[b].mass_kg * gravity::j2(&r, mu);
                     }
                 }
                 Stage::GravityGradient => {
                     for b in 0..nb {
-                        let r = ws.ref_r + get3(y, lay.body_r(b));
+                        let r = ws.ref_r + vec3_at(y, lay.body_r(b));
                         ws.body_tau[b] += gravity_gradient::torque_body(
                             &r,
                             &ws.body_c[b],
@@ -295,8 +295,8 @@ impl Dynamics<'_> {
                         );
                         ws.body_f[c] += f;
                         ws.body_tau[c] += tau;
-                        let v_abs = ws.ref_v + get3(y, lay.body_v(c));
-                        ws.p_external += f.dot(&v_abs) + tau.dot(&get3(y, lay.body_w(c)));
+                        let v_abs = ws.ref_v + vec3_at(y, lay.body_v(c));
+                        ws.p_external += f.dot(&v_abs) + tau.dot(&vec3_at(y, lay.body_w(c)));
                     }
                 }
                 Stage::Contact => {
@@ -333,8 +333,8 @@ impl Dynamics<'_> {
             d[2] = f.z * im;
         }
         for (b, body) in m.bodies.iter().enumerate() {
-            let w = get3(y, lay.body_w(b));
-            put3(dy, lay.body_r(b), get3(y, lay.body_v(b)));
+            let w = vec3_at(y, lay.body_w(b));
+            put3(dy, lay.body_r(b), vec3_at(y, lay.body_v(b)));
             put3(dy, lay.body_v(b), ws.body_f[b] / body.mass_kg);
             let o = lay.body_q(b);
             let qd = quat_dot_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]], w);

@@ -37,7 +37,7 @@
 use super::broad::SphereTree;
 use super::compound::BodyContact;
 use super::{friction, hunt_crossley};
-use crate::math::{Mat3, Vec3};
+use crate::math::{Mat3, Vec3, vec3_at};
 use crate::model::{ContactModel, Model};
 use crate::step::{Lap, Workspace, rotation_from};
 
@@ -110,11 +110,6 @@ pub struct Scratch {
     pairs: Vec<(u32, u32)>,
 }
 
-#[inline]
-fn get3(y: &[f64], o: usize) -> Vec3 {
-    Vec3::new(y[o], y[o + 1], y[o + 2])
-}
-
 /// Points of `points` within `radius_m` of `centre` [m], by brute force;
 /// the same test as the tree's exact leaf test, so the same sets.
 fn candidates(points: &[u32], r: &[Vec3], centre: &Vec3, radius_m: f64, out: &mut Vec<u32>) {
@@ -131,9 +126,9 @@ fn candidates(points: &[u32], r: &[Vec3], centre: &Vec3, radius_m: f64, out: &mu
 fn pose(model: &Model, y: &[f64], b: usize) -> (Vec3, Vec3, Vec3) {
     let lay = &model.layout;
     (
-        get3(y, lay.body_r(b)),
-        get3(y, lay.body_v(b)),
-        get3(y, lay.body_w(b)),
+        vec3_at(y, lay.body_r(b)),
+        vec3_at(y, lay.body_v(b)),
+        vec3_at(y, lay.body_w(b)),
     )
 }
 
@@ -358,7 +353,7 @@ pub fn kick_friction(model: &Model, cm: &ContactModel, ws: &Workspace, y: &mut [
             (lay.body_v(ab), model.bodies[ab].mass_kg)
         };
         let n = rec.normal_eci;
-        let v_pre = get3(y, o) - rec.f_t_eci * (c / m);
+        let v_pre = vec3_at(y, o) - rec.f_t_eci * (c / m);
         let rel = v_pre - rec.v_surface_eci;
         let s0 = rel - n * n.dot(&rel);
         let sigma0 = s0.norm();
@@ -376,11 +371,11 @@ pub fn kick_friction(model: &Model, cm: &ContactModel, ws: &Workspace, y: &mut [
         let body = &model.bodies[b];
         let dj = impulse - rec.f_t_eci * c;
         let ob = lay.body_v(b);
-        let vb = get3(y, ob) - dj / body.mass_kg;
+        let vb = vec3_at(y, ob) - dj / body.mass_kg;
         y[ob..ob + 3].copy_from_slice(vb.as_slice());
         let ow = lay.body_w(b);
         let dw = body.inv_inertia_body * rec.arm_body_m.cross(&(ws.body_c[b] * (-dj)));
-        let wb = get3(y, ow) + dw;
+        let wb = vec3_at(y, ow) + dw;
         y[ow..ow + 3].copy_from_slice(wb.as_slice());
         y[lay.dissipated()] += impulse.norm() * 0.5 * (sigma0 + sigma1) - c * rec.p_friction_w;
     }

@@ -60,12 +60,11 @@ pub(super) fn add_tether(
                     Ok(net.first + (net.side / 2) * net.side + net.side / 2)
                 }
                 TetherEnd::Chaser | TetherEnd::Target => {
-                    let (name, bi) = if e == TetherEnd::Chaser {
-                        ("chaser", want(roles.chaser, "chaser")?)
+                    let bi = if e == TetherEnd::Chaser {
+                        want(roles.chaser, "chaser")?
                     } else {
-                        ("target", want(roles.target, "target")?)
+                        want(roles.target, "target")?
                     };
-                    let _ = name;
                     let p_body = tether_points
                         .iter()
                         .find(|(i, _)| *i == bi)
