@@ -342,6 +342,18 @@ impl Simulation {
 
     /// Outputs at the current state (one force evaluation for the tensions).
     pub fn outputs(&mut self) -> Outputs {
+        self.evaluate();
+        outputs::compute(&self.model, &self.state, &self.ws.tension, &self.ws.contact)
+    }
+
+    /// Segment tensions at the current state [N].
+    pub fn tensions(&mut self) -> Vec<f64> {
+        self.evaluate();
+        self.ws.tension.clone()
+    }
+
+    /// One force evaluation at the current state, filling the workspace.
+    fn evaluate(&mut self) {
         let st = &self.state;
         let mut dy = vec![0.0; st.y.len()];
         let mut dynamics = Dynamics {
@@ -352,12 +364,5 @@ impl Simulation {
             evals: 0,
         };
         dynamics.rhs(st.t_s, &st.y, &mut dy);
-        outputs::compute(&self.model, st, &self.ws.tension, &self.ws.contact)
-    }
-
-    /// Segment tensions at the current state [N].
-    pub fn tensions(&mut self) -> Vec<f64> {
-        self.outputs();
-        self.ws.tension.clone()
     }
 }
