@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{78acbe94-72a6-0dc0-6619-7e5dc0573d10}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{95baf2df-19af-7b0c-d0e0-d42b9517fea8}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -101,28 +101,28 @@
     <ScalarVariable name="control.torque[3]" valueReference="106" description="attitude control torque, chaser body z" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[1].reeled" valueReference="107" description="length reeled in by closing winch 1 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[1].reeled" valueReference="107" description="length reeled in by closing winch 1 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[2].reeled" valueReference="108" description="length reeled in by closing winch 2 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[2].reeled" valueReference="108" description="length reeled in by closing winch 2 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[3].reeled" valueReference="109" description="length reeled in by closing winch 3 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[3].reeled" valueReference="109" description="length reeled in by closing winch 3 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[4].reeled" valueReference="110" description="length reeled in by closing winch 4 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[4].reeled" valueReference="110" description="length reeled in by closing winch 4 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[5].reeled" valueReference="111" description="length reeled in by closing winch 5 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[5].reeled" valueReference="111" description="length reeled in by closing winch 5 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[6].reeled" valueReference="112" description="length reeled in by closing winch 6 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[6].reeled" valueReference="112" description="length reeled in by closing winch 6 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[7].reeled" valueReference="113" description="length reeled in by closing winch 7 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[7].reeled" valueReference="113" description="length reeled in by closing winch 7 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[8].reeled" valueReference="114" description="length reeled in by closing winch 8 (span k of the closing ring; clamped with a warning beyond its stored length)" causality="input" variability="continuous">
+    <ScalarVariable name="winch[8].reeled" valueReference="114" description="length reeled in by closing winch 8 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="tether.tension" valueReference="200" description="tension of the tether segment at its first end (the chaser)" causality="output" variability="continuous" initial="calculated">

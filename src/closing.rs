@@ -13,21 +13,28 @@
 //! stored length L0 = m mesh, reeled by s, clamped to [0, L0 - l_min] (a
 //! warning when clamped), keeps L = L0 - s of thread paid out, cut into n
 //! equal segments with
-//!   n = min(m, max(1, floor(L / l_min))),   l0 = L / n,
-//!   k = E A / l0,   c = 2 xi sqrt(rho E) A (or the given coefficient:
+//!   n segments (n = m while L / m >= l_min, see merging),   l0 = G L / m
+//!   for a segment over G gaps,   k = E A / l0,   c = 2 xi sqrt(rho E) A (or the given coefficient:
 //!   neither depends on l0),   m_seg = rho A l0 lumped half to each end,
 //! and the reeled mass rho A s sits on the winch's bullet. The span's mass
 //! rho A L0 is therefore constant.
 //!
-//! Merging instead of infinitely stiff segments. While L / m >= l_min the
-//! ring passes through every perimeter knot of the span. Below, the span
-//! is re-discretised with n < m segments whose ends are the knots of index
-//! floor(j m / n), j = 0..=n: the ring skips the other knots (they stay net
-//! knots with their own thread and knot mass, so no node becomes massless
-//! and the state layout is fixed). Each segment is then at least l_min
-//! long, k <= E A / l_min and the explicit step stays bounded. The unused
-//! segment slots keep their ends with k = c = 0 (they carry no force). The
-//! rule is a pure function of s: paying out again un-merges.
+//! Merging instead of infinitely stiff segments. Every gap carries the
+//! equal share l_g = L / m of the paid-out thread. While l_g >= l_min the
+//! ring passes through every perimeter knot of the span. Below, neighbouring
+//! gaps merge: with g = ceil(l_min / l_g) gaps per segment the span has
+//! n = floor(m / g) segments whose ends are the knots of index floor(j m / n),
+//! j = 0..=n, and a segment over G gaps keeps their shares, l0 = G l_g >=
+//! l_min. The ring skips the other knots (they stay net knots with their own
+//! thread and knot mass, so no node becomes massless and the state layout is
+//! fixed). Keeping the shares is what makes a merge harmless: the chord over
+//! G gaps is never longer than the G gaps it replaces, so at fixed knots a
+//! merge only releases the skipped knots and never raises a tension (a
+//! straight, uniformly strained span stores the same elastic energy before
+//! and after). Each segment is at least l_min long, k <= E A / l_min and the
+//! explicit step stays bounded. The unused segment slots keep their own gap
+//! with k = c = 0 (they carry no force). The rule is a pure function of s:
+//! paying out again un-merges.
 //!
 //! Mass moves with momentum. When the lumped masses change, every particle
 //! (node or bullet body) that loses dm keeps its velocity and the lost mass
@@ -41,8 +48,18 @@
 //! mass: both go to the external work; the kinetic energy lost in the
 //! exchange goes to the dissipated energy, so the balance closes.
 //!
+//! Ramp (first-order hold). A winch does not jump to a new command: over
+//! the communication step that follows it reels at constant speed and
+//! reaches the command at the step's end. `Simulation::advance_to` cuts the
+//! step into [`ramp_chunks`] equal chunks and calls [`reel_to`] before each,
+//! so the ring's strain moves by at most [`RAMP_STRAIN_STEP`] at a time, or
+//! the chunk is one net substep ([`RAMP_CHUNK_S`]) long. A
+//! length jump of a ring of E A ~ 20 kN would otherwise be a tension step
+//! of E A ds / L (200 N for 1 cm on 1 m) that yanks the net off the target;
+//! with the ramp a host may command every 50 ms or every second alike.
+//!
 //! Warnings. A clamped command is reported once (when the command changes):
-//! [`apply`] returns the sentences, `Simulation::set_inputs` queues them,
+//! [`targets`] returns the sentences, `Simulation::set_inputs` queues them,
 //! `Simulation::take_warnings` drains them and the FMU adapter logs each as
 //! an fmi2Warning. Commands on winches the scene does not have are ignored
 //! here (the FMU adapter warns once per winch).
@@ -117,17 +134,31 @@ impl ClosingRing {
         }
     }
 
-    /// Active segments n of span `k` reeled by `s` (clamped) [m].
-    pub fn active_segments(&self, k: usize, s: f64) -> usize {
-        let paid_out = self.spans[k].length_m - s;
-        // the tolerance keeps n = m at s = 0 when L0 / m = l_min exactly
-        let n = (paid_out / self.min_segment_m * (1.0 + 1e-12)).floor();
-        (n.max(1.0) as usize).min(self.gaps(k))
+    /// Gaps per merged segment g of span `k` reeled by `s` (clamped) [m]:
+    /// the fewest whose shares reach l_min (1 while no gap is below l_min).
+    pub fn gaps_per_segment(&self, k: usize, s: f64) -> usize {
+        let share = (self.spans[k].length_m - s) / self.gaps(k) as f64;
+        // the tolerance keeps g = 1 at s = 0 when L0 / m = l_min exactly
+        let g = (self.min_segment_m / share * (1.0 - 1e-12)).ceil();
+        (g.max(1.0) as usize).min(self.gaps(k))
     }
 
-    /// Nominal length of every active segment of span `k` reeled by `s` [m].
-    pub fn segment_length_m(&self, k: usize, s: f64) -> f64 {
-        (self.spans[k].length_m - s) / self.active_segments(k, s) as f64
+    /// Active segments n of span `k` reeled by `s` (clamped) [m].
+    pub fn active_segments(&self, k: usize, s: f64) -> usize {
+        (self.gaps(k) / self.gaps_per_segment(k, s)).max(1)
+    }
+
+    /// Gap range `[a, b)` of active segment `j` of `n` over `m` gaps.
+    pub fn segment_gaps(m: usize, n: usize, j: usize) -> (usize, usize) {
+        (j * m / n, (j + 1) * m / n)
+    }
+
+    /// Nominal length of active segment `j` of span `k` reeled by `s` [m]:
+    /// the shares of the gaps it spans.
+    pub fn segment_length_m(&self, k: usize, s: f64, j: usize) -> f64 {
+        let m = self.gaps(k);
+        let (a, b) = Self::segment_gaps(m, self.active_segments(k, s), j);
+        (self.spans[k].length_m - s) * (b - a) as f64 / m as f64
     }
 }
 
@@ -154,28 +185,27 @@ pub fn configure(model: &mut Model, reeled_m: &[f64]) {
         let s = reeled_m[k];
         let m = ring.gaps(k);
         let na = ring.active_segments(k, s);
-        let l0 = ring.segment_length_m(k, s);
-        let half = 0.5 * ring.rho_a_kg_m * l0;
         lumped[n + span.winch_body] += ring.rho_a_kg_m * s;
-        let seg = &mut model.segments;
         for (j, slot) in span.segments.clone().enumerate() {
             if j < na {
-                let (a, b) = (span.points[j * m / na], span.points[(j + 1) * m / na]);
-                (seg.i[slot], seg.j[slot]) = (a, b);
+                let (a, b) = ClosingRing::segment_gaps(m, na, j);
+                let (pa, pb) = (span.points[a], span.points[b]);
+                let l0 = ring.segment_length_m(k, s, j);
+                let half = 0.5 * ring.rho_a_kg_m * l0;
+                lumped[particle(model, pa as usize)] += half;
+                lumped[particle(model, pb as usize)] += half;
+                let seg = &mut model.segments;
+                (seg.i[slot], seg.j[slot]) = (pa, pb);
                 seg.l0_m[slot] = l0;
                 seg.k_n_m[slot] = ring.ea_n / l0;
                 seg.c_n_s_m[slot] = ring.c_n_s_m;
             } else {
                 // unused slot: its own gap, no force
+                let seg = &mut model.segments;
                 (seg.i[slot], seg.j[slot]) = (span.points[j], span.points[j + 1]);
                 seg.l0_m[slot] = span.length_m / m as f64;
                 seg.k_n_m[slot] = 0.0;
                 seg.c_n_s_m[slot] = 0.0;
-            }
-        }
-        for j in 0..na {
-            for p in [span.points[j * m / na], span.points[(j + 1) * m / na]] {
-                lumped[particle(model, p as usize)] += half;
             }
         }
     }
@@ -210,18 +240,14 @@ fn vel_index(model: &Model, q: usize) -> usize {
     }
 }
 
-/// Apply the winch commands in `state.inputs` to the ring: clamp, rewrite
-/// the model's ring, move mass with its momentum, book the energy change.
-/// `previous` are the commands before this call (a clamped command warns
-/// once, when it changes). Returns the warnings.
-pub fn apply(model: &mut Model, state: &mut State, previous: &[f64]) -> Vec<String> {
-    let Some(ring) = model.closing.as_ref() else {
-        return vec![];
-    };
+/// The winch commands in `inputs` clamped to each span's range, one per
+/// span; `previous` are the commands before (a clamped command warns once,
+/// when it changes). Returns the targets and the warnings.
+pub fn targets(ring: &ClosingRing, inputs: &[f64], previous: &[f64]) -> (Vec<f64>, Vec<String>) {
     let mut warnings = vec![];
     let mut reeled = Vec::with_capacity(ring.spans.len());
     for (k, span) in ring.spans.iter().enumerate() {
-        let cmd = state.inputs.winch_reeled_m[span.bullet];
+        let cmd = inputs[span.bullet];
         let (s, clamped) = ring.clamp(k, cmd);
         if clamped && cmd != previous[span.bullet] {
             let why = if cmd < 0.0 {
@@ -239,13 +265,52 @@ pub fn apply(model: &mut Model, state: &mut State, previous: &[f64]) -> Vec<Stri
         }
         reeled.push(s);
     }
-    if reeled == state.closing_reeled_m {
-        return warnings;
+    (reeled, warnings)
+}
+
+/// Largest change of a span's ring strain per ramp chunk: the ring's
+/// tension jumps by at most E A times this at each chunk (0.2 N for a
+/// 1 mm Technora ring), well inside its own oscillation.
+pub const RAMP_STRAIN_STEP: f64 = 1e-5;
+
+/// Shortest ramp chunk [s]: a few explicit net substeps (so the chunks cost
+/// few extra substeps) and under a third of the ring's shortest period
+/// (~0.35 ms for 1 mm Technora on a 0.2 m mesh), so the staircase acts as
+/// a ramp.
+pub const RAMP_CHUNK_S: f64 = 1e-4;
+
+/// Chunks over which a communication step of `span_s` ramps the ring from
+/// `from` to `to` (0 when nothing changes): the strain of no span moves by
+/// more than [`RAMP_STRAIN_STEP`] per chunk, and no chunk is shorter than
+/// [`RAMP_CHUNK_S`].
+pub fn ramp_chunks(ring: &ClosingRing, from: &[f64], to: &[f64], span_s: f64) -> usize {
+    let mut chunks = 0.0f64;
+    for (k, span) in ring.spans.iter().enumerate() {
+        let ds = (to[k] - from[k]).abs();
+        if ds > 0.0 {
+            let paid_out = span.length_m - from[k].max(to[k]);
+            chunks = chunks.max((ds / (RAMP_STRAIN_STEP * paid_out)).ceil());
+        }
+    }
+    chunks.min((span_s / RAMP_CHUNK_S).ceil().max(1.0)) as usize
+}
+
+/// Reel the ring to `reeled` (one per span, already clamped): rewrite the
+/// model's ring, move mass with its momentum, book the energy change. Only
+/// the ring's segments and particles change, so the ledger terms are
+/// evaluated on them alone.
+pub fn reel_to(model: &mut Model, state: &mut State, reeled: &[f64]) {
+    let Some(ring) = model.closing.as_ref() else {
+        return;
+    };
+    if reeled == state.closing_reeled_m.as_slice() {
+        return;
     }
     let particles = ring.particles.clone();
-    let before = diagnostics::energy(model, state);
+    let segments = model.roles.closing.clone();
+    let before = diagnostics::energy_of(model, state, &particles, segments.clone());
     let old_mass: Vec<f64> = particles.iter().map(|&q| mass_of(model, q)).collect();
-    configure(model, &reeled);
+    configure(model, reeled);
 
     // mass leaves with its velocity into a pool; gainers take the pool's mean velocity
     let y = &mut state.y;
@@ -271,12 +336,11 @@ pub fn apply(model: &mut Model, state: &mut State, previous: &[f64]) -> Vec<Stri
             }
         }
     }
-    state.closing_reeled_m = reeled;
+    state.closing_reeled_m = reeled.to_vec();
 
-    let after = diagnostics::energy(model, state);
+    let after = diagnostics::energy_of(model, state, &particles, segments);
     let lay = model.layout;
     state.y[lay.dissipated()] += before.kinetic_j - after.kinetic_j;
     state.y[lay.external_work()] +=
         (after.elastic_j - before.elastic_j) + (after.potential_j - before.potential_j);
-    warnings
 }

@@ -60,45 +60,85 @@ fn points(model: &Model, y: &[f64]) -> (Vec<Vec3>, Vec<Vec3>) {
     (r, v)
 }
 
-/// The energy ledger at `state`.
-pub fn energy(model: &Model, state: &State) -> Energy {
+/// Position of model point `p` (a node or an attachment) [m].
+fn point_r(model: &Model, y: &[f64], p: usize) -> Vec3 {
+    let lay = &model.layout;
+    let n = model.n_nodes();
+    if p < n {
+        return vec3_at(y, lay.node_r(p));
+    }
+    let att = &model.attachments[p - n];
+    let b = att.body;
+    vec3_at(y, lay.body_r(b)) + rotation_from(y, lay.body_q(b)).transpose() * att.p_body_m
+}
+
+/// Kinetic and potential energy of layout particle `q` (node, then bodies) [J].
+/// `r_ref`, `v_ref`: the reference orbit's absolute state now.
+fn particle_energy(model: &Model, state: &State, q: usize, r_ref: Vec3, v_ref: Vec3) -> (f64, f64) {
     let y = &state.y;
     let lay = &model.layout;
-    let (r_ref, v_ref) = state.reference.state_at(state.t_s);
-    let mu = state.reference.mu_m3_s2;
+    let n = model.n_nodes();
+    let (m, r, v, spin) = if q < n {
+        let (r, v) = (vec3_at(y, lay.node_r(q)), vec3_at(y, lay.node_v(q)));
+        (model.nodes.mass_kg[q], r, v, 0.0)
+    } else {
+        let (b, body) = (q - n, &model.bodies[q - n]);
+        let w = vec3_at(y, lay.body_w(b));
+        let spin = 0.5 * w.dot(&(body.inertia_body * w));
+        (
+            body.mass_kg,
+            vec3_at(y, lay.body_r(b)),
+            vec3_at(y, lay.body_v(b)),
+            spin,
+        )
+    };
+    let kinetic = 0.5 * m * (v_ref + v).norm_squared() + spin;
+    let potential = if model.effects.gravity {
+        let mu = state.reference.mu_m3_s2;
+        m * gravity::potential(&(r_ref + r), mu, model.effects.j2)
+    } else {
+        0.0
+    };
+    (kinetic, potential)
+}
+
+/// The energy ledger at `state`.
+pub fn energy(model: &Model, state: &State) -> Energy {
+    let particles: Vec<usize> = (0..model.n_nodes() + model.bodies.len()).collect();
+    let mut e = energy_of(model, state, &particles, 0..model.segments.len());
+    if let Some(cm) = &model.contact {
+        let (r, _) = points(model, &state.y);
+        e.elastic_j += crate::contact::stage::elastic_energy(model, cm, &state.y, &r);
+    }
+    e
+}
+
+/// The ledger's kinetic and potential energy of `particles` (layout
+/// numbering) and elastic energy of `segments` only; contact energy is not
+/// included. For changes that touch nothing else (a winch command).
+pub fn energy_of(
+    model: &Model,
+    state: &State,
+    particles: &[usize],
+    segments: std::ops::Range<usize>,
+) -> Energy {
+    let y = &state.y;
+    let lay = &model.layout;
     let mut e = Energy {
         dissipated_j: y[lay.dissipated()],
         external_work_j: y[lay.external_work()],
         ..Default::default()
     };
-    for i in 0..model.n_nodes() {
-        let m = model.nodes.mass_kg[i];
-        e.kinetic_j += 0.5 * m * (v_ref + vec3_at(y, lay.node_v(i))).norm_squared();
-        if model.effects.gravity {
-            e.potential_j +=
-                m * gravity::potential(&(r_ref + vec3_at(y, lay.node_r(i))), mu, model.effects.j2);
-        }
+    let (r_ref, v_ref) = state.reference.state_at(state.t_s);
+    for &q in particles {
+        let (k, p) = particle_energy(model, state, q, r_ref, v_ref);
+        e.kinetic_j += k;
+        e.potential_j += p;
     }
-    for (b, body) in model.bodies.iter().enumerate() {
-        let w = vec3_at(y, lay.body_w(b));
-        e.kinetic_j += 0.5 * body.mass_kg * (v_ref + vec3_at(y, lay.body_v(b))).norm_squared();
-        e.kinetic_j += 0.5 * w.dot(&(body.inertia_body * w));
-        if model.effects.gravity {
-            e.potential_j += body.mass_kg
-                * gravity::potential(&(r_ref + vec3_at(y, lay.body_r(b))), mu, model.effects.j2);
-        }
-    }
-    let (r, _) = points(model, y);
     let s = &model.segments;
-    for k in 0..s.len() {
-        e.elastic_j += tension::elastic_energy(
-            r[s.j[k] as usize] - r[s.i[k] as usize],
-            s.l0_m[k],
-            s.k_n_m[k],
-        );
-    }
-    if let Some(cm) = &model.contact {
-        e.elastic_j += crate::contact::stage::elastic_energy(model, cm, y, &r);
+    for k in segments {
+        let r_ij = point_r(model, y, s.j[k] as usize) - point_r(model, y, s.i[k] as usize);
+        e.elastic_j += tension::elastic_energy(r_ij, s.l0_m[k], s.k_n_m[k]);
     }
     e
 }

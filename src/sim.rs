@@ -145,8 +145,9 @@ impl Simulation {
     }
 
     /// Set the inputs held over the next steps; non-finite values are refused.
-    /// Winch commands act at once on the closing ring ([`crate::closing::apply`]):
-    /// a command out of range is clamped and leaves a warning
+    /// Winch commands are reached at the end of the next communication
+    /// step, reeling at constant speed through it ([`crate::closing`],
+    /// "Ramp"); a command out of range is clamped and leaves a warning
     /// ([`Simulation::take_warnings`]).
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), SimError> {
         let named = [
@@ -176,8 +177,10 @@ impl Simulation {
         }
         let previous = self.state.inputs.winch_reeled_m;
         self.state.inputs = inputs;
-        let w = crate::closing::apply(&mut self.model, &mut self.state, &previous);
-        self.warnings.extend(w);
+        if let Some(ring) = &self.model.closing {
+            let (_, w) = crate::closing::targets(ring, &inputs.winch_reeled_m, &previous);
+            self.warnings.extend(w);
+        }
         Ok(())
     }
 
@@ -270,13 +273,44 @@ impl Simulation {
         let saved = self.state.clone();
         let mut lap = Lap::start(self.ws.profile.is_some());
         self.recenter();
-        let result = self.integrate(t_end);
+        let result = self.integrate_reeling(t_end);
         if let Some(p) = &mut self.ws.profile {
             p.advance_s += lap.lap();
         }
         if let Err(e) = result {
             self.state = saved;
+            crate::closing::configure(&mut self.model, &self.state.closing_reeled_m);
             return Err(e);
+        }
+        Ok(())
+    }
+
+    /// Integrate to `t_end`, ramping the closing winches to their commands
+    /// in chunks ([`crate::closing::ramp_chunks`]).
+    fn integrate_reeling(&mut self, t_end: f64) -> Result<(), SimError> {
+        let Some(ring) = &self.model.closing else {
+            return self.integrate(t_end);
+        };
+        let from = self.state.closing_reeled_m.clone();
+        let cmd = &self.state.inputs.winch_reeled_m;
+        let (to, _) = crate::closing::targets(ring, cmd, cmd);
+        let t0 = self.state.t_s;
+        let chunks = crate::closing::ramp_chunks(ring, &from, &to, t_end - t0);
+        if chunks == 0 {
+            return self.integrate(t_end);
+        }
+        for c in 1..=chunks {
+            let f = c as f64 / chunks as f64;
+            let (reeled, t_c): (Vec<f64>, f64) = if c == chunks {
+                (to.clone(), t_end)
+            } else {
+                let r = from.iter().zip(&to).map(|(a, b)| a + (b - a) * f);
+                (r.collect(), t0 + (t_end - t0) * f)
+            };
+            crate::closing::reel_to(&mut self.model, &mut self.state, &reeled);
+            if t_c > self.state.t_s {
+                self.integrate(t_c)?;
+            }
         }
         Ok(())
     }

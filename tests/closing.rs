@@ -93,9 +93,10 @@ fn reeling_moves_mass_onto_the_winch_bullet_with_its_momentum() {
     let mass0 = sim.model().total_mass_kg();
     let (p0, _) = momentum(sim.model(), &sim.state().y);
     let e0 = energy(sim.model(), sim.state());
-    reel(&mut sim, [0.5, 0.0, 0.0, 0.0]);
-    assert!(sim.take_warnings().is_empty());
-    let m = sim.model();
+    // the kernel a communication step applies chunk by chunk, at one instant
+    let (mut model, mut state) = (sim.model().clone(), sim.state().clone());
+    tethernet::closing::reel_to(&mut model, &mut state, &[0.5, 0.0, 0.0, 0.0]);
+    let m = &model;
     // span 0 keeps 10 segments of (2 - 0.5) / 10 m, k = E A / l0
     let span = &m.closing.as_ref().unwrap().spans[0];
     for s in span.segments.clone() {
@@ -111,13 +112,13 @@ fn reeling_moves_mass_onto_the_winch_bullet_with_its_momentum() {
     );
     let mass1 = m.total_mass_kg();
     assert!((mass1 - mass0).abs() <= 4.0 * f64::EPSILON * mass0);
-    let (p1, _) = momentum(m, &sim.state().y);
+    let (p1, _) = momentum(m, &state.y);
     assert!(
         (p1 - p0).norm() <= 1e-14 * p0.norm(),
         "momentum jumps by {:e}",
         (p1 - p0).norm()
     );
-    let e1 = energy(m, sim.state());
+    let e1 = energy(m, &state);
     assert!(e1.kinetic_j <= e0.kinetic_j, "the exchange is inelastic");
     assert!(e1.dissipated_j >= e0.dissipated_j);
     assert!(
@@ -186,16 +187,21 @@ fn reeling_to_20_percent_keeps_mass_momentum_and_the_step() {
         "no command was out of range"
     );
     assert_eq!(sim.state().closing_reeled_m, vec![1.6; 4]);
-    // 0.4 m left per span, l_min = 0.1 m (half the mesh): 4 segments, 6 slots idle
+    // 0.4 m left per span, 0.04 m per gap, l_min = 0.1 m (half the mesh):
+    // segments over 3, 3 and 4 gaps keep their shares, 7 slots idle
     for span in &sim.model().closing.as_ref().unwrap().spans {
         let active: Vec<usize> = span
             .segments
             .clone()
             .filter(|&s| sim.model().segments.k_n_m[s] > 0.0)
             .collect();
-        assert_eq!(active.len(), 4);
-        for s in active {
-            assert!((sim.model().segments.l0_m[s] - 0.1).abs() < 1e-12);
+        assert_eq!(active.len(), 3);
+        let l0: Vec<f64> = active
+            .iter()
+            .map(|&s| sim.model().segments.l0_m[s])
+            .collect();
+        for (l, want) in l0.iter().zip([0.12, 0.12, 0.16]) {
+            assert!((l - want).abs() < 1e-12, "{l0:?}");
         }
     }
     let Run {
@@ -216,6 +222,58 @@ fn reeling_to_20_percent_keeps_mass_momentum_and_the_step() {
         h_min >= 0.5 * h0,
         "verlet substep fell from {h0:e} s to {h_min:e} s"
     );
+}
+
+/// Elastic energy of span 0's ring segments with its knots on a straight
+/// line, `d` [m] apart (a uniformly strained span).
+fn straight_span_energy(sim: &mut Simulation, s: f64, d: f64) -> f64 {
+    let mut model = sim.model().clone();
+    tethernet::closing::configure(&mut model, &[s, 0.0, 0.0, 0.0]);
+    let span = &model.closing.as_ref().unwrap().spans[0];
+    let mut r = vec![tethernet::math::Vec3::zeros(); model.n_points()];
+    for (g, &p) in span.points.iter().enumerate() {
+        r[p as usize] = tethernet::math::Vec3::new(g as f64 * d, 0.0, 0.0);
+    }
+    let seg = &model.segments;
+    span.segments
+        .clone()
+        .map(|k| {
+            let rij = r[seg.j[k] as usize] - r[seg.i[k] as usize];
+            tethernet::forces::tension::elastic_energy(rij, seg.l0_m[k], seg.k_n_m[k])
+        })
+        .sum()
+}
+
+#[test]
+fn a_merge_does_not_change_the_energy_of_a_uniformly_strained_span() {
+    // 10 gaps of 0.2 m, l_min 0.1 m: at s = 1 m every gap holds 0.1 m and
+    // pairs merge. A thread of E A, length L stretched uniformly by strain
+    // e stores E A L e^2 / 2 however it is cut: across the merge the energy
+    // of a straight span is continuous (1e-9 m of command apart).
+    let mut sim = common::sim(&ring_scene(""));
+    let ring = sim.model().closing.clone().unwrap();
+    let d = 0.1 * 1.01;
+    let (below, above) = (1.0 - 1e-9, 1.0 + 1e-9);
+    assert_eq!(ring.active_segments(0, below), 10);
+    assert_eq!(ring.active_segments(0, above), 5);
+    let (e0, e1) = (
+        straight_span_energy(&mut sim, below, d),
+        straight_span_energy(&mut sim, above, d),
+    );
+    let expected = 0.5 * ea() * 1.0 * 0.01f64.powi(2);
+    assert!(
+        (e0 - expected).abs() < 1e-6 * expected,
+        "{e0} vs {expected}"
+    );
+    assert!((e1 - e0).abs() < 1e-6 * e0, "merge: {e0} J -> {e1} J");
+    // and at a later merge (3 gaps per segment: 0.1 m / 3 per gap)
+    let s3 = 2.0 - 10.0 * 0.1 / 2.0;
+    assert_eq!(ring.active_segments(0, s3 + 1e-9), 3);
+    let (f0, f1) = (
+        straight_span_energy(&mut sim, s3 - 1e-9, 0.05 * 1.01),
+        straight_span_energy(&mut sim, s3 + 1e-9, 0.05 * 1.01),
+    );
+    assert!((f1 - f0).abs() < 1e-6 * f0, "merge: {f0} J -> {f1} J");
 }
 
 #[test]
@@ -277,6 +335,7 @@ fn any_command_stays_finite_and_out_of_range_commands_clamp_with_a_warning() {
     assert!(w.iter().all(|m| m.contains("clamped to")), "{w:?}");
     // a span reeled to its limit keeps one segment of l_min between two bullets
     reel(&mut sim, [1e3, 0.0, 0.0, 0.0]);
+    sim.advance_to(t + 2e-3).unwrap();
     let m = sim.model();
     let span = &m.closing.as_ref().unwrap().spans[0];
     let active: Vec<usize> = span
@@ -301,7 +360,12 @@ fn a_clamped_command_warns_once_until_it_changes() {
         "{}",
         w[0]
     );
-    assert_eq!(sim.state().closing_reeled_m[0], 1.9);
+    sim.advance_to(1e-3).unwrap();
+    assert_eq!(
+        sim.state().closing_reeled_m[0],
+        1.9,
+        "reached over the step"
+    );
     reel(&mut sim, [5.0, 0.0, 0.0, 0.0]);
     assert!(sim.take_warnings().is_empty(), "same command: no repeat");
     reel(&mut sim, [6.0, 0.0, 0.0, 0.0]);

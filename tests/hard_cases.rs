@@ -487,8 +487,9 @@ fn reeling_the_ring_to_20_percent_during_contact_stays_finite_and_conserves_mass
     let ring = sim.model().closing.as_ref().unwrap();
     for k in 0..4 {
         assert_eq!(sim.state().closing_reeled_m[k], 1.6);
-        // 0.4 m left of each 2 m span: 4 segments of l_min = 0.1 m
-        assert_eq!(ring.active_segments(k, 1.6), 4);
+        // 0.4 m left of each 2 m span, 0.04 m per gap: segments of 3, 3
+        // and 4 gaps (0.12, 0.12, 0.16 m), none below l_min = 0.1 m
+        assert_eq!(ring.active_segments(k, 1.6), 3);
     }
     let m1 = sim.model().total_mass_kg();
     assert!(
@@ -500,11 +501,10 @@ fn reeling_the_ring_to_20_percent_during_contact_stays_finite_and_conserves_mass
     assert!(before.max_count > 0 && during.max_count > 0);
     let o = &sim.state();
     let e = tethernet::diagnostics::energy(sim.model(), o);
-    // the winches do tens of kJ of work on the ring at fixed knots (no winch
-    // force limit: knots reach ~270 m/s and are squeezed into the box); the
-    // balance closes to a small fraction of the energy that flowed: 0.013%
-    // while the contact stiffness estimate followed the ring pull (and the
-    // substep collapsed 100x), 0.8% since it is capped by the box geometry
+    // reeling 1.6 m per span in 1 s with no winch force limit squeezes the
+    // knots into the box (contact forces up to ~400 N): the winches do kJ
+    // of work on the ring. The balance closes to a small fraction of the
+    // energy that flowed (0.4% measured with the ramped winches)
     let flow = e.external_work_j + e.dissipated_j;
     let drift = before.ledger_rel + during.ledger_rel + after.ledger_rel;
     let ek = 4.0 * 0.5 * 0.07 * 4.0;
