@@ -2,17 +2,21 @@
 """The paper's IOD capture (section 3.1, Table 1) through the FMU, step by
 step with fmpy's FMU2Slave, then the simplified comparison `iod_fixed_point`.
 
-Host sequence (the scene has no timeline): the net is shot at t = 0; when
-`contact.impact` latches, wait CLOSE_DELAY_S, reel `winch[1..4].reeled` at
-REEL_M / CLOSE_RAMP_S in commands every CMD_S while `net.closing_tension_max`
-is below STALL_N (event-driven closing, paper 4.2; the same winch law as
-tests/iod_capture.rs), then `thrust` = 15 N for TOW_S (Table 1: 400 s). Plots like the paper's Figs. 8-10 go to
-out/: max tensions, contact force and torque, target angular momentum and
-body rates, and |h| of both scenes. Usage: python examples/iod_capture.py
-[TOW_S] (default 400). Ends with assertions: all finite, impact latched,
-and tail wagging in the fixed-point case (rates do not decay). The net's
-damping ratio |h|_end / |h|_capture is printed; it is not asserted because
-the net currently slips off the target (see tests/iod_capture.rs).
+Host sequence (the scene has no timeline), one communication step of H_S:
+the net is shot at t = 0; when `contact.impact` latches, wait CLOSE_DELAY_S,
+then reel `winch[1..4].reeled` at WINCH_M_S while `net.closing_tension_max`
+is below STALL_N (event-driven closing, paper 4.2; the winches ramp through
+each step), and once every winch has reeled REEL_M set `thrust` = 15 N for
+TOW_S (Table 1: 400 s). The same law as tests/iod_capture.rs.
+
+Plots like the paper's Figs. 8-10 go to out/: max tensions, contact force and
+torque, target angular momentum (total, along and across the tow line) and
+body rates, and the comparison with `iod_fixed_point`. Usage:
+python examples/iod_capture.py [TOW_S] (default 400). Ends with assertions:
+all finite, impact latched, the ring closed, friction damps the angular
+momentum across the tow line in the net capture (last 20 s below 10% of its
+peak after capture), tail wagging in the fixed-point case (rates do not
+decay).
 """
 
 import os
@@ -35,14 +39,15 @@ FMU = os.environ.get("TETHERNET_FMU", str(ROOT / "target" / "fmu" / "tethernet.f
 OUT = ROOT / "out"
 H_S = 0.05
 CLOSE_DELAY_S = 0.8  # after impact (paper 4.2: a delay set by the net-target geometry)
-CLOSE_RAMP_S = 4.0
+WINCH_M_S = 0.4  # winch reeling speed
 REEL_M = 1.6  # per span of 2 m: ring 1.6 m, shorter than the cube's 2 m girth
-CMD_S = 0.005  # winch command period: a coarse command jumps the ring strain and yanks the net off
 STALL_N = 2.0  # the winches stop while the ring tension is above this
+CLOSE_MAX_S = 15.0  # tow anyway if the ring has not closed by then
 THRUST_N = 15.0  # Table 1
 SERIES = ["tether.tension_max", "net.tension_max"]
 SERIES += [f"contact.force[{i}]" for i in (1, 2, 3)] + [f"contact.torque[{i}]" for i in (1, 2, 3)]
 SERIES += [f"target.h_body[{i}]" for i in (1, 2, 3)] + [f"target.omega_body[{i}]" for i in (1, 2, 3)]
+SERIES += ["target.h_tow_axial", "target.h_tow_cross", "contact.count"]
 
 
 def run(scene, tow_s, unzip, md):
@@ -63,28 +68,26 @@ def run(scene, tow_s, unzip, md):
     while True:
         if t_impact is None and fmu.getBoolean([vr["contact.impact"]])[0]:
             t_impact = t
-        h = H_S
         if t_impact is not None:
             t_close = t_impact + CLOSE_DELAY_S
-            if winches and t_close <= t < t_close + CLOSE_RAMP_S and reeled < REEL_M:
-                h = CMD_S
-                if fmu.getReal([vr["net.closing_tension_max"]])[0] < STALL_N:
-                    reeled = min(REEL_M, reeled + REEL_M / CLOSE_RAMP_S * h)
+            if t_tow is None and t >= t_close:
+                if winches and fmu.getReal([vr["net.closing_tension_max"]])[0] < STALL_N:
+                    reeled = min(REEL_M, reeled + WINCH_M_S * H_S)
                     fmu.setReal(winches, [reeled] * 4)
-            if t_tow is None and t >= t_close + CLOSE_RAMP_S:
-                t_tow = t
+                if not winches or reeled >= REEL_M or t >= t_close + CLOSE_MAX_S:
+                    t_tow = t
             if t_tow is not None:
-                if t - t_tow >= tow_s:
+                if t - t_tow >= tow_s - 1e-9:
                     break
                 fmu.setReal([vr["thrust"]], [THRUST_N])
         assert t_impact is not None or t < 10.0, f"{scene}: no impact in 10 s"
-        fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-        t += h
+        fmu.doStep(currentCommunicationPoint=t, communicationStepSize=H_S)
+        t += H_S
         log.append([t] + list(fmu.getReal(reals)))
     fmu.terminate()
     fmu.freeInstance()
     a = np.array(log)
-    return {"time": a[:, 0], **{n: a[:, i + 1] for i, n in enumerate(SERIES)}}, t_impact, t_tow
+    return {"time": a[:, 0], **{n: a[:, i + 1] for i, n in enumerate(SERIES)}}, t_impact, t_tow, reeled
 
 
 def hnorm(r):
@@ -99,10 +102,10 @@ def main():
     OUT.mkdir(exist_ok=True)
     try:
         t0 = time.time()
-        iod, t_imp, t_tow = run("iod", tow_s, unzip, md)
+        iod, t_imp, t_tow, reeled = run("iod", tow_s, unzip, md)
         wall_iod = time.time() - t0
         t0 = time.time()
-        fix, _, f_tow = run("iod_fixed_point", tow_s, unzip, md)
+        fix, _, f_tow, _ = run("iod_fixed_point", tow_s, unzip, md)
         wall_fix = time.time() - t0
     finally:
         shutil.rmtree(unzip, ignore_errors=True)
@@ -137,7 +140,11 @@ def main():
     fig(
         "iod_target_motion.png",
         [
-            ("|I w| [N m s]", [("iod (net)", hnorm(iod))], t),
+            (
+                "I w [N m s]",
+                [("|I w|", hnorm(iod)), ("along the tow line", iod["target.h_tow_axial"]), ("across it", iod["target.h_tow_cross"])],
+                t,
+            ),
             ("body rate [deg/s]", [(f"w_{a}", iod[f"target.omega_body[{i}]"] * deg) for i, a in zip((1, 2, 3), "xyz")], t),
         ],
     )
@@ -151,15 +158,26 @@ def main():
     )
 
     h_iod, h_fix = hnorm(iod), hnorm(fix)
-    cap = np.searchsorted(t, t_tow)
+    towing = t > t_tow
+    early = towing & (t <= t_tow + 60.0)
     tail = t > t[-1] - 20.0
-    ratio_iod = h_iod[tail].mean() / h_iod[cap]
+    cross = iod["target.h_tow_cross"]
+    cross_ratio = cross[tail].mean() / cross[early].max()
+    h_ratio = h_iod[tail].mean() / h_iod[early].max()
     ratio_fix = h_fix[fix["time"] > fix["time"][-1] - 20.0].mean() / h_fix[0]
-    print(f"iod: impact {t_imp:.2f} s, tow {t_tow:.2f}..{t[-1]:.2f} s, wall {wall_iod:.0f} s; |h| end / at capture = {ratio_iod:.3f}")
+    print(
+        f"iod: impact {t_imp:.2f} s, tow {t_tow:.2f}..{t[-1]:.2f} s, wall {wall_iod:.0f} s; "
+        f"|h| last 20 s / peak after capture = {h_ratio:.3f}; across the tow line {cross_ratio:.4f}; "
+        f"along it {iod['target.h_tow_axial'][towing][0]:+.3f} -> {iod['target.h_tow_axial'][tail].mean():+.3f} N m s"
+    )
     print(f"iod_fixed_point: tow from {f_tow:.2f} s, wall {wall_fix:.0f} s; |h| end / initial = {ratio_fix:.3f}")
     print(f"plots in {OUT}: iod_tensions.png iod_contact.png iod_target_motion.png iod_vs_fixed_point.png")
 
     assert t_imp is not None, "the net hit the target"
+    assert reeled >= REEL_M, f"the ring closed ({reeled} m reeled)"
+    if tow_s >= 100.0:
+        assert (iod["contact.count"][towing] > 0).mean() > 0.95, "the net holds the target"
+        assert cross_ratio < 0.1, f"friction damps the tumble across the tow line: {cross_ratio}"
     w = np.sqrt(sum(fix[f"target.omega_body[{i}]"] ** 2 for i in (1, 2, 3)))
     ft = fix["time"] - f_tow
     span = min(30.0, tow_s / 3)

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{95baf2df-19af-7b0c-d0e0-d42b9517fea8}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{aafd4caf-88ac-9db5-a9c1-a534990eb802}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -341,6 +341,12 @@
     <ScalarVariable name="work.rhs_evals" valueReference="270" description="force (right-hand-side) evaluations so far" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <ScalarVariable name="target.h_tow_axial" valueReference="272" description="target angular momentum along the tow line (target to chaser centre of mass); no tether or net torque acts about it" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="target.h_tow_cross" valueReference="273" description="magnitude of the target angular momentum across the tow line (tumble, tail wagging)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -416,6 +422,8 @@
       <Unknown index="95"/>
       <Unknown index="96"/>
       <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -490,6 +498,8 @@
       <Unknown index="95"/>
       <Unknown index="96"/>
       <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

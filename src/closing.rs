@@ -21,20 +21,33 @@
 //!
 //! Merging instead of infinitely stiff segments. Every gap carries the
 //! equal share l_g = L / m of the paid-out thread. While l_g >= l_min the
-//! ring passes through every perimeter knot of the span. Below, neighbouring
-//! gaps merge: with g = ceil(l_min / l_g) gaps per segment the span has
-//! n = floor(m / g) segments whose ends are the knots of index floor(j m / n),
-//! j = 0..=n, and a segment over G gaps keeps their shares, l0 = G l_g >=
-//! l_min. The ring skips the other knots (they stay net knots with their own
-//! thread and knot mass, so no node becomes massless and the state layout is
-//! fixed). Keeping the shares is what makes a merge harmless: the chord over
-//! G gaps is never longer than the G gaps it replaces, so at fixed knots a
-//! merge only releases the skipped knots and never raises a tension (a
-//! straight, uniformly strained span stores the same elastic energy before
-//! and after). Each segment is at least l_min long, k <= E A / l_min and the
-//! explicit step stays bounded. The unused segment slots keep their own gap
-//! with k = c = 0 (they carry no force). The rule is a pure function of s:
-//! paying out again un-merges.
+//! ring passes through every perimeter knot of the span. Below, it skips
+//! knots in nested levels: at level l (the fewest doublings with
+//! 2^l l_g >= l_min) it passes through the knots of index 2^l j that keep
+//! at least l_min to the span's end, and through both ends
+//! ([`ClosingRing::ring_knots`]). A segment over G gaps keeps their shares,
+//! l0 = G l_g >= l_min. The skipped knots stay net knots with their own
+//! thread and knot mass, so no node becomes massless and the state layout
+//! is fixed. Two choices make a merge harmless while reeling in:
+//! - the shares are kept, and the chord over G gaps is never longer than
+//!   the G gaps it replaces: at fixed knots a merge only releases knots and
+//!   never raises a tension (a straight, uniformly strained span stores the
+//!   same elastic energy before and after);
+//! - the levels are nested, so the knot set only shrinks as s grows: the
+//!   ring never threads a knot it skipped before. (Equal re-cutting into
+//!   n = L / l_min pieces did: a knot hanging 0.2 m off the ring's line got
+//!   a 0.15 m segment and yanked the net off the target with ~3.6 kJ.)
+//!
+//! Paying out again un-merges (the rule is a pure function of s); a knot
+//! threaded again may then start taut. Each segment is at least l_min long,
+//! k <= E A / l_min and the explicit step stays bounded. The unused segment
+//! slots keep their own gap with k = c = 0 (they carry no force).
+//!
+//! Contact resolution. The net touches the target at its knots only, so a
+//! merged ring, which passes through fewer knots, is a coarser fence: the
+//! `iod` preset sets l_min below the gap share at its closing length, so
+//! the closed ring keeps every perimeter knot (with l_min at half the mesh
+//! the ring thinned to the 4 bullets' knots and the cube slipped through).
 //!
 //! Mass moves with momentum. When the lumped masses change, every particle
 //! (node or bullet body) that loses dm keeps its velocity and the lost mass
@@ -134,31 +147,38 @@ impl ClosingRing {
         }
     }
 
-    /// Gaps per merged segment g of span `k` reeled by `s` (clamped) [m]:
-    /// the fewest whose shares reach l_min (1 while no gap is below l_min).
-    pub fn gaps_per_segment(&self, k: usize, s: f64) -> usize {
-        let share = (self.spans[k].length_m - s) / self.gaps(k) as f64;
-        // the tolerance keeps g = 1 at s = 0 when L0 / m = l_min exactly
-        let g = (self.min_segment_m / share * (1.0 - 1e-12)).ceil();
-        (g.max(1.0) as usize).min(self.gaps(k))
+    /// Gap share l_g = L / m of span `k` reeled by `s` (clamped) [m].
+    pub fn gap_share_m(&self, k: usize, s: f64) -> f64 {
+        (self.spans[k].length_m - s) / self.gaps(k) as f64
+    }
+
+    /// Knots the ring passes through on span `k` reeled by `s` (clamped), as
+    /// indices 0..=m into `points`: at merge level l (the fewest doublings
+    /// with 2^l l_g >= l_min) the multiples of 2^l whose remaining gaps to
+    /// the span's end still hold l_min, plus both ends. The set only shrinks
+    /// as s grows (nested levels), so reeling in never threads a knot again.
+    pub fn ring_knots(&self, k: usize, s: f64) -> Vec<usize> {
+        let m = self.gaps(k);
+        let share = self.gap_share_m(k, s);
+        // the tolerance keeps every knot at s = 0 when L0 / m = l_min exactly
+        let need = self.min_segment_m * (1.0 - 1e-12);
+        let mut step = 1;
+        while (step as f64) * share < need && step < m {
+            step *= 2;
+        }
+        let mut knots = vec![0];
+        knots.extend(
+            (step..m)
+                .step_by(step)
+                .filter(|&j| (m - j) as f64 * share >= need),
+        );
+        knots.push(m);
+        knots
     }
 
     /// Active segments n of span `k` reeled by `s` (clamped) [m].
     pub fn active_segments(&self, k: usize, s: f64) -> usize {
-        (self.gaps(k) / self.gaps_per_segment(k, s)).max(1)
-    }
-
-    /// Gap range `[a, b)` of active segment `j` of `n` over `m` gaps.
-    pub fn segment_gaps(m: usize, n: usize, j: usize) -> (usize, usize) {
-        (j * m / n, (j + 1) * m / n)
-    }
-
-    /// Nominal length of active segment `j` of span `k` reeled by `s` [m]:
-    /// the shares of the gaps it spans.
-    pub fn segment_length_m(&self, k: usize, s: f64, j: usize) -> f64 {
-        let m = self.gaps(k);
-        let (a, b) = Self::segment_gaps(m, self.active_segments(k, s), j);
-        (self.spans[k].length_m - s) * (b - a) as f64 / m as f64
+        self.ring_knots(k, s).len() - 1
     }
 }
 
@@ -184,13 +204,15 @@ pub fn configure(model: &mut Model, reeled_m: &[f64]) {
     for (k, span) in ring.spans.iter().enumerate() {
         let s = reeled_m[k];
         let m = ring.gaps(k);
-        let na = ring.active_segments(k, s);
+        let knots = ring.ring_knots(k, s);
+        let na = knots.len() - 1;
+        let share = ring.gap_share_m(k, s);
         lumped[n + span.winch_body] += ring.rho_a_kg_m * s;
         for (j, slot) in span.segments.clone().enumerate() {
             if j < na {
-                let (a, b) = ClosingRing::segment_gaps(m, na, j);
+                let (a, b) = (knots[j], knots[j + 1]);
                 let (pa, pb) = (span.points[a], span.points[b]);
-                let l0 = ring.segment_length_m(k, s, j);
+                let l0 = (b - a) as f64 * share;
                 let half = 0.5 * ring.rho_a_kg_m * l0;
                 lumped[particle(model, pa as usize)] += half;
                 lumped[particle(model, pb as usize)] += half;

@@ -45,6 +45,13 @@ pub struct Outputs {
     pub target_omega_body_rad_s: [f64; 3],
     /// Target angular momentum I w, body axes [N m s].
     pub target_h_body_n_m_s: [f64; 3],
+    /// Its component along the tow line, the unit vector from the target's
+    /// to the chaser's centre of mass [N m s] (0 without a chaser). A
+    /// tension-only tether and net exert no torque about that line.
+    pub target_h_tow_axial_n_m_s: f64,
+    /// The magnitude of its part across the tow line [N m s]: the tumble and
+    /// tail wagging that net friction can damp.
+    pub target_h_tow_cross_n_m_s: f64,
     /// Bullets relative to the chaser, chaser LVLH [m].
     pub bullet_r_lvlh_m: [[f64; 3]; MAX_BULLETS],
     /// Contact force of the nodes on the target, chaser LVLH axes [N].
@@ -112,7 +119,17 @@ pub fn compute(model: &Model, state: &State, tension: &[f64], contact: &Scratch)
         o.target_q_eci_to_body = quat_of(y, lay.body_q(t));
         let w = vec3_at(y, lay.body_w(t));
         o.target_omega_body_rad_s = arr(w);
-        o.target_h_body_n_m_s = arr(model.bodies[t].inertia_body * w);
+        let h_body = model.bodies[t].inertia_body * w;
+        o.target_h_body_n_m_s = arr(h_body);
+        if roles.chaser.is_some() {
+            let d = d_c - vec3_at(y, lay.body_r(t));
+            if d.norm() > 0.0 {
+                let u_body = rotation_from(y, lay.body_q(t)) * d.normalize();
+                let axial = h_body.dot(&u_body);
+                o.target_h_tow_axial_n_m_s = axial;
+                o.target_h_tow_cross_n_m_s = (h_body - axial * u_body).norm();
+            }
+        }
     }
     o.contact_force_n = arr(c_lvlh * contact.target_force_eci_n);
     o.contact_torque_n_m = arr(contact.target_torque_body_n_m);

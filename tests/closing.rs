@@ -188,19 +188,20 @@ fn reeling_to_20_percent_keeps_mass_momentum_and_the_step() {
     );
     assert_eq!(sim.state().closing_reeled_m, vec![1.6; 4]);
     // 0.4 m left per span, 0.04 m per gap, l_min = 0.1 m (half the mesh):
-    // segments over 3, 3 and 4 gaps keep their shares, 7 slots idle
+    // level 2 (4 gaps hold 0.16 m), knot 8 is dropped (2 gaps to the end
+    // hold 0.08 m): segments over 4 and 6 gaps keep their shares, 8 slots idle
     for span in &sim.model().closing.as_ref().unwrap().spans {
         let active: Vec<usize> = span
             .segments
             .clone()
             .filter(|&s| sim.model().segments.k_n_m[s] > 0.0)
             .collect();
-        assert_eq!(active.len(), 3);
+        assert_eq!(active.len(), 2);
         let l0: Vec<f64> = active
             .iter()
             .map(|&s| sim.model().segments.l0_m[s])
             .collect();
-        for (l, want) in l0.iter().zip([0.12, 0.12, 0.16]) {
+        for (l, want) in l0.iter().zip([0.16, 0.24]) {
             assert!((l - want).abs() < 1e-12, "{l0:?}");
         }
     }
@@ -266,14 +267,49 @@ fn a_merge_does_not_change_the_energy_of_a_uniformly_strained_span() {
         "{e0} vs {expected}"
     );
     assert!((e1 - e0).abs() < 1e-6 * e0, "merge: {e0} J -> {e1} J");
-    // and at a later merge (3 gaps per segment: 0.1 m / 3 per gap)
+    // and at the next level (0.05 m per gap: knots 0, 4, 10)
     let s3 = 2.0 - 10.0 * 0.1 / 2.0;
-    assert_eq!(ring.active_segments(0, s3 + 1e-9), 3);
+    assert_eq!(ring.ring_knots(0, s3 - 1e-9), vec![0, 2, 4, 6, 8, 10]);
+    assert_eq!(ring.ring_knots(0, s3 + 1e-9), vec![0, 4, 10]);
     let (f0, f1) = (
         straight_span_energy(&mut sim, s3 - 1e-9, 0.05 * 1.01),
         straight_span_energy(&mut sim, s3 + 1e-9, 0.05 * 1.01),
     );
     assert!((f1 - f0).abs() < 1e-6 * f0, "merge: {f0} J -> {f1} J");
+}
+
+#[test]
+fn reeling_in_never_threads_a_skipped_knot_again_and_keeps_l_min() {
+    // a knot the ring skipped hangs on its slack perimeter thread up to a
+    // mesh off the ring's line: threading it again would start its segment
+    // far beyond l0 (a yank). Sweep every span's command over its range.
+    for lmin in ["", "min_segment_m = 0.03", "min_segment_m = 0.07"] {
+        let sim = common::sim(&ring_scene(lmin));
+        let ring = sim.model().closing.clone().unwrap();
+        let l_min = ring.min_segment_m;
+        let mut prev = ring.ring_knots(0, 0.0);
+        assert_eq!(prev, (0..=10).collect::<Vec<_>>());
+        let top = ring.max_reel_m(0);
+        for i in 1..=4000 {
+            let s = top * i as f64 / 4000.0;
+            let knots = ring.ring_knots(0, s);
+            assert!(
+                knots.iter().all(|j| prev.contains(j)),
+                "l_min {l_min}, s {s}: {knots:?} not within {prev:?}"
+            );
+            let share = ring.gap_share_m(0, s);
+            for w in knots.windows(2) {
+                assert!((w[1] - w[0]) as f64 * share >= l_min * (1.0 - 1e-9));
+            }
+            assert_eq!(
+                (knots[0], *knots.last().unwrap()),
+                (0, 10),
+                "both ends stay"
+            );
+            prev = knots;
+        }
+        assert_eq!(prev, vec![0, 10], "one segment at the limit");
+    }
 }
 
 #[test]

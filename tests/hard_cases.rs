@@ -487,9 +487,9 @@ fn reeling_the_ring_to_20_percent_during_contact_stays_finite_and_conserves_mass
     let ring = sim.model().closing.as_ref().unwrap();
     for k in 0..4 {
         assert_eq!(sim.state().closing_reeled_m[k], 1.6);
-        // 0.4 m left of each 2 m span, 0.04 m per gap: segments of 3, 3
-        // and 4 gaps (0.12, 0.12, 0.16 m), none below l_min = 0.1 m
-        assert_eq!(ring.active_segments(k, 1.6), 3);
+        // 0.4 m left of each 2 m span, 0.04 m per gap: segments of 4 and 6
+        // gaps (0.16, 0.24 m), none below l_min = 0.1 m
+        assert_eq!(ring.active_segments(k, 1.6), 2);
     }
     let m1 = sim.model().total_mass_kg();
     assert!(

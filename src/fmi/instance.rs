@@ -616,6 +616,8 @@ fn output_real(o: &Outputs, slot: Output) -> f64 {
         Output::TetherTensionMax => o.tether_tension_max_n,
         Output::NetTensionMax => o.net_tension_max_n,
         Output::ClosingTensionMax => o.closing_tension_max_n,
+        Output::TargetHTowAxial => o.target_h_tow_axial_n_m_s,
+        Output::TargetHTowCross => o.target_h_tow_cross_n_m_s,
         Output::RelR(k) => o.rel_r_lvlh_m[k],
         Output::RelV(k) => o.rel_v_lvlh_m_s[k],
         Output::RelDistance => o.rel_distance_m,

@@ -87,6 +87,8 @@ pub enum Output {
     TetherTensionMax,
     NetTensionMax,
     ClosingTensionMax,
+    TargetHTowAxial,
+    TargetHTowCross,
     RelR(usize),
     RelV(usize),
     RelDistance,
@@ -347,6 +349,8 @@ pub static VARIABLES: &[Var] = &[
     output("energy.dissipated", 268, "J", "energy dissipated since t = 0 (thread damping, contact hysteresis, friction)", O::Energy(E::Dissipated)),
     output("energy.external_work", 269, "J", "work done by the host inputs since t = 0", O::Energy(E::ExternalWork)),
     output_discrete("work.rhs_evals", 270, Integer, "force (right-hand-side) evaluations so far", O::RhsEvals),
+    output("target.h_tow_axial", 272, "N.m.s", "target angular momentum along the tow line (target to chaser centre of mass); no tether or net torque acts about it", O::TargetHTowAxial),
+    output("target.h_tow_cross", 273, "N.m.s", "magnitude of the target angular momentum across the tow line (tumble, tail wagging)", O::TargetHTowCross),
 ];
 
 /// The row of value reference `vr`, if any.
