@@ -47,7 +47,7 @@ THRUST_N = 15.0  # Table 1
 SERIES = ["tether.tension_max", "net.tension_max"]
 SERIES += [f"contact.force[{i}]" for i in (1, 2, 3)] + [f"contact.torque[{i}]" for i in (1, 2, 3)]
 SERIES += [f"target.h_body[{i}]" for i in (1, 2, 3)] + [f"target.omega_body[{i}]" for i in (1, 2, 3)]
-SERIES += ["target.h_tow_axial", "target.h_tow_cross", "contact.count"]
+SERIES += ["target.h_tow_axial", "target.h_tow_cross"]
 
 
 def run(scene, tow_s, unzip, md):
@@ -83,11 +83,12 @@ def run(scene, tow_s, unzip, md):
         assert t_impact is not None or t < 10.0, f"{scene}: no impact in 10 s"
         fmu.doStep(currentCommunicationPoint=t, communicationStepSize=H_S)
         t += H_S
-        log.append([t] + list(fmu.getReal(reals)))
+        log.append([t] + list(fmu.getReal(reals)) + list(fmu.getInteger([vr["contact.count"]])))
     fmu.terminate()
     fmu.freeInstance()
     a = np.array(log)
-    return {"time": a[:, 0], **{n: a[:, i + 1] for i, n in enumerate(SERIES)}}, t_impact, t_tow, reeled
+    cols = {n: a[:, i + 1] for i, n in enumerate(SERIES + ["contact.count"])}
+    return {"time": a[:, 0], **cols}, t_impact, t_tow, reeled
 
 
 def hnorm(r):

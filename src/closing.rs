@@ -311,10 +311,16 @@ pub fn ramp_chunks(ring: &ClosingRing, from: &[f64], to: &[f64], span_s: f64) ->
         let ds = (to[k] - from[k]).abs();
         if ds > 0.0 {
             let paid_out = span.length_m - from[k].max(to[k]);
-            chunks = chunks.max((ds / (RAMP_STRAIN_STEP * paid_out)).ceil());
+            chunks = chunks.max(ceil_tol(ds / (RAMP_STRAIN_STEP * paid_out)));
         }
     }
-    chunks.min((span_s / RAMP_CHUNK_S).ceil().max(1.0)) as usize
+    chunks.min(ceil_tol(span_s / RAMP_CHUNK_S).max(1.0)) as usize
+}
+
+/// `x.ceil()` that ignores round-off above an integer (0.05 / 1e-4 is
+/// 500.00000000000006): equal chunks for equal spans, however they are cut.
+fn ceil_tol(x: f64) -> f64 {
+    (x * (1.0 - 1e-12)).ceil()
 }
 
 /// Reel the ring to `reeled` (one per span, already clamped): rewrite the

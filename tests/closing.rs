@@ -313,6 +313,59 @@ fn reeling_in_never_threads_a_skipped_knot_again_and_keeps_l_min() {
 }
 
 #[test]
+fn one_coarse_winch_command_follows_the_same_ramp_as_fine_commands() {
+    // first-order hold: a command is reached at the end of the step at
+    // constant speed, so one 50 ms step to 0.1 m and 10 steps of 5 ms along
+    // the straight line to 0.1 m reel the ring alike. (The deploying net is
+    // chaotic, a 1e-15 m change of command grows to cm in 0.5 s, so the
+    // comparison is kept short.)
+    let mut coarse = common::sim(&ring_scene(""));
+    let mut fine = common::sim(&ring_scene(""));
+    let mut jump = common::sim(&ring_scene(""));
+    for s in [&mut coarse, &mut fine, &mut jump] {
+        s.advance_to(0.3).unwrap();
+    }
+    let target = [0.1, 0.05, 0.0, 0.1];
+    reel(&mut coarse, target);
+    coarse.advance_to(0.35).unwrap();
+    for k in 1..=10 {
+        let f = k as f64 / 10.0;
+        reel(&mut fine, target.map(|x| x * f));
+        fine.advance_to(0.3 + 0.005 * k as f64).unwrap();
+    }
+    assert_eq!(coarse.state().closing_reeled_m, target.to_vec());
+    assert_eq!(
+        coarse.state().closing_reeled_m,
+        fine.state().closing_reeled_m
+    );
+    let lay = coarse.model().layout;
+    let (a, b) = (&coarse.state().y, &fine.state().y);
+    let worst = (0..coarse.model().n_nodes())
+        .flat_map(|i| (0..3).map(move |c| lay.node_r(i) + c))
+        .map(|k| (a[k] - b[k]).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-9, "knots differ by {worst} m");
+    // what the ramp avoids: the same length applied at once pulls the ring
+    // with up to E A ds / L (~4 kN for 0.1 m of a 2 m span of 2 mm
+    // Technora; less the slack it had)
+    let ring_max = |s: &mut Simulation| {
+        let t = s.tensions();
+        t[closing_segments(s)].iter().copied().fold(0.0, f64::max)
+    };
+    let mut model = jump.model().clone();
+    let mut state = jump.state().clone();
+    tethernet::closing::reel_to(&mut model, &mut state, &target);
+    jump.set_state(state).unwrap();
+    let (ramped, jumped) = (ring_max(&mut coarse), ring_max(&mut jump));
+    eprintln!("ring tension: ramped {ramped} N, jumped {jumped} N");
+    assert!(jumped > 0.25 * ea() * 0.1 / 2.0, "jump {jumped} N");
+    assert!(
+        ramped < 0.1 * jumped,
+        "ramped {ramped} N vs jump {jumped} N"
+    );
+}
+
+#[test]
 fn merging_keeps_the_substep_longer_than_shrinking_every_segment() {
     let merged = reel_to_20_percent("");
     // l_min far below 0.04 m: all 10 segments of every span shrink to 0.04 m
