@@ -1,10 +1,9 @@
-//! IOD capture benchmark (paper section 3.1, Table 1): the net shot at the
-//! tumbling 0.5 m cube 2.5 m away with contact and friction on, the closing
-//! ring reeled in after the impact (30% of each span over 4 s, commands fed
-//! every 5 ms: coarser reel steps are strain jumps of the stiff ring that
-//! collapse the verlet step), then 400 s of towing at 15 N, verlet.
-//! Scene: `examples/scenes/iod_capture_bench.toml` (a fixed copy, so the
-//! figures stay comparable while the `iod` preset evolves).
+//! IOD capture benchmark (paper section 3.1, Table 1): the `iod` preset, the
+//! net shot at the tumbling 0.5 m cube 2.5 m away with contact and friction
+//! on, driven by the host law of tests/iod_capture.rs and
+//! examples/iod_capture.py (communication step 0.05 s; 0.8 s after the
+//! impact the winches reel at 0.4 m/s while the ring pulls less than 2 N,
+//! to 1.6 m of each span; then 400 s of towing at 15 N), verlet.
 //!
 //! Prints wall and thread CPU time, x real time, force evaluations and the
 //! CPU split by stage (opt-in stage profile of the workspace: kinematics,
@@ -14,13 +13,12 @@
 //! broad-phase cost per step for a 3,025-knot net far from the target,
 //! tree against brute force.
 //!
-//! `cargo run --release --example bench_iod [-- --tow 400 --capture 10 --reel 0.3 --reel-time 4 --comm 0.1 --every 20 --no-profile]`
+//! `cargo run --release --example bench_iod [-- --tow 400 --every 20 --no-profile]`
 
 use std::time::Instant;
 use tethernet::contact::broad::SphereTree;
 use tethernet::forces::external::Inputs;
 use tethernet::math::Vec3;
-use tethernet::scene;
 use tethernet::sim::Simulation;
 
 fn cpu_seconds() -> f64 {
@@ -33,19 +31,14 @@ fn cpu_seconds() -> f64 {
     ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
 }
 
-const SCENE: &str = include_str!("scenes/iod_capture_bench.toml");
 /// Communication step of the host [s].
-const COMM_S: f64 = 0.1;
-/// Free flight and wrapping before the thrust [s].
-const CAPTURE_S: f64 = 10.0;
-/// Winches reel from the impact + this delay [s] ...
-const REEL_DELAY_S: f64 = 0.5;
-/// ... over this time [s] ...
-const REEL_TIME_S: f64 = 4.0;
-/// ... to this fraction of each span's reelable length.
-const REEL_FRACTION: f64 = 0.3;
-/// Communication step while the winches reel [s].
-const REEL_COMM_S: f64 = 0.005;
+const COMM_S: f64 = 0.05;
+/// Delay between impact and the closing command [s].
+const CLOSE_DELAY_S: f64 = 0.8;
+/// Winch speed [m/s], stall tension [N], reeled length that closes the ring [m].
+const WINCH_M_S: f64 = 0.4;
+const STALL_N: f64 = 2.0;
+const REEL_M: f64 = 1.6;
 /// Towing thrust [N] (Table 1).
 const THRUST_N: f64 = 15.0;
 
@@ -67,14 +60,9 @@ fn distance_chaser_target(sim: &Simulation) -> f64 {
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let tow_s = arg(&args, "--tow").unwrap_or(400.0);
-    let capture_s = arg(&args, "--capture").unwrap_or(CAPTURE_S);
-    let reel_fraction = arg(&args, "--reel").unwrap_or(REEL_FRACTION);
-    let every = arg(&args, "--every").unwrap_or(0.0);
-    let comm_s = arg(&args, "--comm").unwrap_or(COMM_S);
-    let reel_time_s = arg(&args, "--reel-time").unwrap_or(REEL_TIME_S);
+    let every = arg(&args, "--every").unwrap_or(tow_s / 10.0);
     let profile = !args.iter().any(|a| a == "--no-profile");
-    let sc = scene::parse(SCENE, "iod_capture_bench").expect("bench scene");
-    let mut sim = Simulation::new(&sc).expect("bench scene compiles");
+    let mut sim = Simulation::from_source("iod", None, &Default::default()).expect("iod preset");
     sim.set_stage_profile(profile);
     let m = sim.model();
     println!(
@@ -87,67 +75,71 @@ fn main() {
         m.contact.as_ref().map_or(0, |c| c.shapes.len())
     );
     let winches = m.winches();
-    let max_reel: Vec<f64> = (0..winches)
-        .map(|k| m.closing.as_ref().unwrap().max_reel_m(k))
-        .collect();
 
-    let t_end = capture_s + tow_s;
-    let every = if every > 0.0 { every } else { t_end / 10.0 };
     let mut next_print = every;
-    let mut impact_s: Option<f64> = None;
+    let (mut impact_s, mut tow_from): (Option<f64>, Option<f64>) = (None, None);
     let (wall0, cpu0) = (Instant::now(), cpu_seconds());
     let mut inputs = Inputs::default();
     let mut k = 0u64;
-    while sim.time() < t_end - 1e-9 {
-        let t = sim.time();
+    loop {
+        let t = k as f64 * COMM_S;
         if impact_s.is_none() && sim.state().contact_impact {
             impact_s = Some(t);
         }
-        // the winches move in small steps: a reel command is a strain jump
-        // of the stiff ring, so it is fed at REEL_COMM_S while reeling
-        let mut dt = comm_s;
-        if let Some(ti) = impact_s {
-            let x = (t - ti - REEL_DELAY_S) / reel_time_s;
-            if (0.0..1.0).contains(&x) {
-                dt = dt.min(REEL_COMM_S);
+        if let Some(ti) = impact_s
+            && tow_from.is_none()
+            && t >= ti + CLOSE_DELAY_S
+        {
+            if sim.outputs().closing_tension_max_n < STALL_N {
+                for w in inputs.winch_reeled_m[..winches].iter_mut() {
+                    *w = (*w + WINCH_M_S * COMM_S).min(REEL_M);
+                }
             }
-            let f = x.clamp(0.0, 1.0) * reel_fraction;
-            for (w, max) in max_reel.iter().enumerate() {
-                inputs.winch_reeled_m[w] = f * max;
+            if inputs.winch_reeled_m[..winches]
+                .iter()
+                .all(|&w| w >= REEL_M)
+            {
+                tow_from = Some(t);
+                next_print = t + every;
             }
-        } else {
-            // land on the reel start
-            dt = dt.min(REEL_COMM_S.max(0.01));
         }
-        inputs.thrust_n = if t >= capture_s - 1e-9 { THRUST_N } else { 0.0 };
+        if let Some(tt) = tow_from {
+            if t >= tt + tow_s - 1e-9 {
+                break;
+            }
+            inputs.thrust_n = THRUST_N;
+        }
+        assert!(impact_s.is_some() || t < 10.0, "no impact in 10 s");
         sim.set_inputs(inputs).expect("inputs");
         for w in sim.take_warnings() {
             eprintln!("warning: {w}");
         }
         k += 1;
-        let t_next = (t + dt).min(t_end);
-        if let Err(e) = sim.advance_to(t_next) {
+        if let Err(e) = sim.advance_to(k as f64 * COMM_S) {
             eprintln!("failed: {e}");
             std::process::exit(1);
         }
-        if sim.time() >= next_print - 1e-9 {
+        if tow_from.is_some() && sim.time() >= next_print - 1e-9 {
             next_print += every;
             let o = sim.outputs();
             println!(
-                "  t = {:6.1} s  contacts {:3}  chaser-target {:6.2} m  evals {}",
+                "  t = {:6.1} s  contacts {:3}  chaser-target {:6.2} m  |h| across the tow line {:.4} N m s  evals {}",
                 sim.time(),
                 o.contact_count,
                 distance_chaser_target(&sim),
+                o.target_h_tow_cross_n_m_s,
                 sim.state().work.rhs_evals
             );
         }
     }
+    let t_end = sim.time();
     let _ = k;
     let wall = wall0.elapsed().as_secs_f64();
     let cpu = cpu_seconds() - cpu0;
     let w = sim.state().work;
     println!(
-        "\ncapture {capture_s} s + towing {tow_s} s at {THRUST_N} N (verlet, comm step {comm_s} s, {REEL_COMM_S} s while reeling); impact at {}",
+        "\ncapture {:.2} s + towing {tow_s} s at {THRUST_N} N (verlet, comm step {COMM_S} s); impact at {}",
+        tow_from.unwrap_or(t_end),
         impact_s.map_or("never".into(), |t| format!("{t:.2} s"))
     );
     println!(
