@@ -10,9 +10,22 @@
 //! system matrix symmetric). Slack or clamped (T = 0) segments contribute
 //! nothing. Attachments are approximated by their body as a translational
 //! particle at its centre of mass: their rows map onto the body's particle.
+//!
+//! Contacts of the last evaluation ([`crate::contact::stage`]), on the
+//! point's particle with the body's surface moving as given: with normal n,
+//! depth x, rate x_dot and slip s = v_t t (t unit) in the tangent plane
+//! (projector P = I - n n^T),
+//!   -d f / d x = (d F_n / d x) n n^T = 1.5 x^0.5 (k_c + lambda x_dot) n n^T,
+//!   -d f / d v = lambda x^1.5 n n^T
+//!               + mu F_n (g'(v_t) t t^T + g(v_t) / v_t (P - t t^T)),
+//! the friction part the derivative of eq. 12, F_t = -mu F_n g(v_t) t
+//! (g / v_t -> g'(0) = 2 / v_s in every tangent direction at v_t = 0). The
+//! terms coupling friction to the depth (through F_n) are dropped, as the
+//! non-symmetric thread term is. Clamped contacts (F_n = 0) add nothing.
 
+use crate::contact::{friction, hunt_crossley};
 use crate::forces::tension;
-use crate::integrators::implicit::Jacobian;
+use crate::integrators::implicit::{ContactBlock, Jacobian};
 use crate::math::{Mat3, Vec3};
 use crate::step::Dynamics;
 
@@ -67,8 +80,63 @@ impl Dynamics<'_> {
             jac.stiffness.push(ks);
             jac.damping.push(cs);
         }
+        jac.contacts.clear();
+        if let Some(cm) = &m.contact {
+            for rec in &ws.contact.records {
+                if rec.f_n <= 0.0 {
+                    continue;
+                }
+                let p = rec.point as usize;
+                let v_rel = ws.v[p] - rec.v_surface_eci;
+                let (stiffness, damping) =
+                    contact_blocks(cm, rec.normal_eci, rec.depth_m, v_rel, rec.f_n);
+                jac.contacts.push(ContactBlock {
+                    particle: particle(p) as u32,
+                    stiffness,
+                    damping,
+                    v_rel_m_s: v_rel,
+                });
+            }
+        }
         true
     }
+}
+
+/// Stiffness -df/dx [N/m] and damping -df/dv [N s/m] of one point-body
+/// contact with outward normal `n`, depth `x_m`, point velocity relative to
+/// the surface `v_rel` and normal force `f_n` (> 0).
+pub fn contact_blocks(
+    cm: &crate::model::ContactModel,
+    n: Vec3,
+    x_m: f64,
+    v_rel: Vec3,
+    f_n: f64,
+) -> (Mat3, Mat3) {
+    let nn = n * n.transpose();
+    let x_dot = -n.dot(&v_rel);
+    let (k_n, d_n) = hunt_crossley::tangent(x_m, x_dot.abs(), cm.k_c, cm.lambda);
+    let stiffness = k_n * nn;
+    let mut damping = d_n * nn;
+    if cm.mu > 0.0 {
+        let p = Mat3::identity() - nn;
+        let slip = p * v_rel;
+        let v_t = slip.norm();
+        let v_s = cm.v_s_m_s;
+        let g_prime = if v_t < v_s {
+            2.0 / v_s * (1.0 - v_t / v_s)
+        } else {
+            0.0
+        };
+        let mu_fn = cm.mu * f_n;
+        damping += if v_t > 0.0 {
+            let t = slip / v_t;
+            let tt = t * t.transpose();
+            mu_fn * (g_prime * tt + friction::fade(v_t, v_s) / v_t * (p - tt))
+        } else {
+            mu_fn * g_prime * p
+        };
+    }
+    (stiffness, damping)
 }
 
 #[cfg(test)]
@@ -122,6 +190,75 @@ mod tests {
                 );
             }
         }
+    }
+
+    fn contact_model(lambda: f64, mu: f64, v_s: f64) -> crate::model::ContactModel {
+        crate::model::ContactModel {
+            node_radius_m: 0.01,
+            k_c: 500.0,
+            lambda,
+            alpha_s_m: 0.0,
+            mu,
+            v_s_m_s: v_s,
+            self_contact: false,
+            shapes: vec![],
+            points: vec![],
+        }
+    }
+
+    /// Contact force on the point at depth `x`, normal `n`, relative velocity `v`.
+    fn contact_force(cm: &crate::model::ContactModel, n: Vec3, x: f64, v: Vec3) -> Vec3 {
+        let (f_n, _) = hunt_crossley::normal_force(x, -n.dot(&v), cm.k_c, cm.lambda);
+        let slip = v - n * n.dot(&v);
+        let (f_t, _) = friction::force(&slip, cm.mu, f_n, cm.v_s_m_s);
+        f_n * n + f_t
+    }
+
+    #[test]
+    fn contact_blocks_match_finite_differences_of_the_contact_law() {
+        let n = Vec3::new(0.3, -0.4, 0.866).normalize();
+        let x = 4e-3;
+        // friction without hysteresis (no F_n-slip coupling), below and above v_s
+        for slip_speed in [0.3e-4, 2e-4] {
+            let cm = contact_model(0.0, 0.1, 1e-4);
+            let t = n.cross(&Vec3::x()).normalize();
+            let v = t * slip_speed - n * 1e-3;
+            let (f_n, _) = hunt_crossley::normal_force(x, -n.dot(&v), cm.k_c, cm.lambda);
+            let (_, d) = contact_blocks(&cm, n, x, v, f_n);
+            let eps = 1e-9;
+            for col in 0..3 {
+                let mut dv = Vec3::zeros();
+                dv[col] = eps;
+                let fd = -(contact_force(&cm, n, x, v + dv) - contact_force(&cm, n, x, v - dv))
+                    / (2.0 * eps);
+                for row in 0..3 {
+                    let scale = cm.mu * f_n / cm.v_s_m_s;
+                    assert!(
+                        (fd[row] - d[(row, col)]).abs() < 1e-5 * scale,
+                        "slip {slip_speed}: D[{row}][{col}] fd {} vs {}",
+                        fd[row],
+                        d[(row, col)]
+                    );
+                }
+            }
+        }
+        // normal law with hysteresis, no friction: stiffness along n at
+        // x_dot = 0 and damping lambda x^1.5
+        let cm = contact_model(300.0, 0.0, 1e-4);
+        let (f_n, _) = hunt_crossley::normal_force(x, 0.0, cm.k_c, cm.lambda);
+        let (k, d) = contact_blocks(&cm, n, x, Vec3::zeros(), f_n);
+        let eps = 1e-8;
+        let fd_k = (hunt_crossley::normal_force(x + eps, 0.0, cm.k_c, 0.0).0
+            - hunt_crossley::normal_force(x - eps, 0.0, cm.k_c, 0.0).0)
+            / (2.0 * eps);
+        assert!((n.dot(&(k * n)) - fd_k).abs() < 1e-6 * fd_k);
+        let fd_d = (hunt_crossley::normal_force(x, eps, cm.k_c, cm.lambda).0
+            - hunt_crossley::normal_force(x, -eps, cm.k_c, cm.lambda).0)
+            / (2.0 * eps);
+        assert!((n.dot(&(d * n)) - fd_d).abs() < 1e-6 * fd_d);
+        // tangent directions carry no normal-law terms
+        let t = n.cross(&Vec3::y()).normalize();
+        assert!((k * t).norm() < 1e-9 * fd_k && (d * t).norm() < 1e-9 * fd_d);
     }
 
     #[test]

@@ -134,8 +134,19 @@ fn sliding_node_decelerates_at_mu_fn_over_m() {
 
 #[test]
 fn below_mu_fn_it_creeps_at_the_regularised_speed_with_steps_not_bound_by_v_s() {
+    // verlet: locally implicit friction kick; implicit: the contact blocks
+    // in its matrix, at a fixed step 10^3 x the explicit friction bound
+    for integ in [
+        "method = \"verlet\"",
+        "method = \"implicit\"\nstep_s = 2e-3",
+    ] {
+        creeps_at_the_regularised_speed(integ);
+    }
+}
+
+fn creeps_at_the_regularised_speed(integ: &str) {
     let v_s = 1e-5;
-    let mut r = rig(905.0, v_s, "method = \"verlet\"");
+    let mut r = rig(905.0, v_s, integ);
     let ratio = r.w_n / (MU * r.f_n);
     assert!(ratio > 0.3 && ratio < 0.7);
     r.sim.advance_to(5.0).unwrap();
@@ -152,16 +163,17 @@ fn below_mu_fn_it_creeps_at_the_regularised_speed_with_steps_not_bound_by_v_s() 
     }
     let v = (x_of(&r.sim) - x0) / 10.0;
     let v_true = v_s * (1.0 - (1.0 - ratio).sqrt());
+    eprintln!("{integ}: creep {v:e} m/s, law {v_true:e} m/s");
     assert!(
         (v - v_true).abs() < 0.02 * v_true,
-        "creep {v} m/s, law gives {v_true} m/s"
+        "{integ}: creep {v} m/s, law gives {v_true} m/s"
     );
     assert!(v <= ratio * v_s, "creep {v} faster than W v_s / (mu F_n)");
     let steps_per_s = (r.sim.state().work.steps - s0) as f64 / 10.0;
     let explicit_bound = 2.0 * M * v_s / (MU * r.f_n);
     assert!(
         steps_per_s * explicit_bound < 0.01,
-        "{steps_per_s} steps/s; an explicit kick needs h < {explicit_bound} s"
+        "{integ}: {steps_per_s} steps/s; an explicit kick needs h < {explicit_bound} s"
     );
 }
 

@@ -501,19 +501,15 @@ fn reeling_the_ring_to_20_percent_during_contact_stays_finite_and_conserves_mass
     assert!(before.max_count > 0 && during.max_count > 0);
     let o = &sim.state();
     let e = tethernet::diagnostics::energy(sim.model(), o);
-    // reeling 1.6 m per span in 1 s with no winch force limit squeezes the
-    // knots into the box (contact forces up to ~400 N): the winches do kJ
-    // of work on the ring. The balance closes to a small fraction of the
-    // energy that flowed (0.4% measured with the ramped winches)
+    // reeling 1.6 m per span in 1 s squeezes the knots onto the box: the
+    // winches do work on the ring (5.3 J measured; kJ before merges kept
+    // the gaps' shares and nested levels). Each phase keeps the ledger
+    // within the bound of every other hard case (verlet's damping error)
     let flow = e.external_work_j + e.dissipated_j;
-    let drift = before.ledger_rel + during.ledger_rel + after.ledger_rel;
-    let ek = 4.0 * 0.5 * 0.07 * 4.0;
-    eprintln!("flow {flow} J, drift {} J", drift * ek);
-    assert!(
-        drift * ek < 1e-2 * flow + 0.2 * ek,
-        "ledger drift {} J of {flow} J",
-        drift * ek
-    );
+    eprintln!("flow {flow} J");
+    for (what, r) in [("before", &before), ("during", &during), ("after", &after)] {
+        assert!(r.ledger_rel < LEDGER_RUN, "{what}: ledger {}", r.ledger_rel);
+    }
 }
 
 #[test]

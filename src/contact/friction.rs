@@ -19,8 +19,10 @@
 //! and a creeping node settles exactly where mu F_n g = pull. The opposite
 //! impulse goes to the body at the contact point. rk4 and dopri5 see the
 //! explicit law and accept the stiffness (dopri5 shrinks its step; use a
-//! v_s around 1e-3 m/s with them). The implicit integrator's matrix holds
-//! thread blocks only: contact enters it as an explicit force (documented gap).
+//! v_s around 1e-3 m/s with them). The implicit integrator carries the
+//! friction's derivative (and the normal law's) in its matrix, on the
+//! node's diagonal ([`crate::jacobian::contact_blocks`]): backward Euler in
+//! the friction term as well, at any step.
 
 use crate::math::Vec3;
 

@@ -2,7 +2,10 @@
 //! simulation", SIGGRAPH 1998, eq. 6-7) for stiff scenes; order 1.
 //!
 //! Translational particles (nodes and body centres of mass) with forces
-//! f(x, v), stiffness K = df/dx and damping D = df/dv of the threads. One
+//! f(x, v), stiffness K = df/dx and damping D = df/dv of the threads and of
+//! the point-body contacts (normal law and friction, on the particle's
+//! diagonal: [`crate::jacobian`]), so neither a stiff thread nor a tiny
+//! friction threshold v_s bounds the step. One
 //! step of h from (x0, v0), with f0 the full force at the start:
 //!   (M - h D - h^2 K) dv = h (f0 + h K v0),  v1 = v0 + dv,  x1 = x0 + h v1.
 //! M - h D - h^2 K is SPD (every segment block of -K and -D is PSD), solved
@@ -37,6 +40,24 @@ pub struct Jacobian {
     pub stiffness: Vec<Mat3>,
     /// Symmetric PSD damping block of each pair [N s/m].
     pub damping: Vec<Mat3>,
+    /// Point-body contacts: blocks on the particle's diagonal only (the
+    /// body, heavy and rigid, moves explicitly), changing every step
+    /// without touching the matrix pattern.
+    pub contacts: Vec<ContactBlock>,
+}
+
+/// One contact's linearisation on its particle: df/dx = -`stiffness`,
+/// df/dv = -`damping` (both symmetric PSD), about the body surface moving
+/// at the particle's velocity minus `v_rel_m_s`.
+#[derive(Debug, Clone, Copy)]
+pub struct ContactBlock {
+    pub particle: u32,
+    /// [N/m]
+    pub stiffness: Mat3,
+    /// [N s/m]
+    pub damping: Mat3,
+    /// Particle velocity relative to the body's surface point [m/s].
+    pub v_rel_m_s: Vec3,
 }
 
 pub struct Implicit {
@@ -146,6 +167,15 @@ impl Integrator for Implicit {
                 for k in 0..3 {
                     rhs[3 * pa + k] += kv[k];
                     rhs[3 * pb + k] -= kv[k];
+                }
+            }
+            // contacts: -K v0 is -S v_rel on the particle alone
+            for c in &jac.contacts {
+                let p = c.particle as usize;
+                a.add_diagonal_block(p, &(h * h * c.stiffness + h * c.damping));
+                let kv = c.stiffness * c.v_rel_m_s * (h * h);
+                for k in 0..3 {
+                    rhs[3 * p + k] -= kv[k];
                 }
             }
             a.factor().map_err(|row| IntegrationError {
