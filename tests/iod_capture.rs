@@ -140,7 +140,20 @@ struct Capture {
 
 /// Shoot, wait for impact, close after a delay, tow for `tow_s`.
 fn capture(preset: &str, reel_m: f64, tow_s: f64) -> Capture {
-    let mut s = Simulation::from_source(preset, None, &Default::default()).unwrap();
+    // exploration only: IOD_METHOD=implicit|rk4|dopri5, IOD_STEP_S
+    let mut ov = tethernet::scene::Overrides::default();
+    if let Ok(m) = std::env::var("IOD_METHOD") {
+        ov.method = Some(match m.as_str() {
+            "implicit" => tethernet::scene::Method::Implicit,
+            "rk4" => tethernet::scene::Method::Rk4,
+            "dopri5" => tethernet::scene::Method::Dopri5,
+            _ => tethernet::scene::Method::Verlet,
+        });
+        ov.step_s = std::env::var("IOD_STEP_S")
+            .ok()
+            .and_then(|v| v.parse().ok());
+    }
+    let mut s = Simulation::from_source(preset, None, &ov).unwrap();
     let spans = s.model().closing.as_ref().map_or(0, |r| r.spans.len());
     let mut log = vec![sample(&mut s)];
     let mut inputs = Inputs::default();
@@ -235,6 +248,17 @@ fn explore_iod() {
     }
 }
 
+/// The ledger's drift is tiny against the thrust work (absolute frame, ~1e7 J).
+fn assert_ledger_closes_against_the_thrust_work(c: &Capture) {
+    let end = c.log.last().unwrap();
+    let drift = (end.balance_j - c.log[0].balance_j).abs();
+    assert!(
+        drift < 1e-6 * end.external_j.abs(),
+        "ledger drift {drift} J vs work {} J",
+        end.external_j
+    );
+}
+
 fn rms(xs: &[Sample]) -> f64 {
     let n = xs.len() as f64;
     (xs.iter()
@@ -325,14 +349,7 @@ fn iod_fixed_point_tow_shows_tail_wagging() {
     // the offset tether point turns the thrust into a swing torque: a limit
     // cycle much larger than the initial tumble (paper 3.1)
     assert!(h_last > 2.0 * h0, "|h| {h_last} vs initial {h0}");
-    // ledger: drift tiny against the thrust work (absolute frame, ~1e7 J)
-    let end = c.log.last().unwrap();
-    let drift = (end.balance_j - c.log[0].balance_j).abs();
-    assert!(
-        drift < 1e-6 * end.external_j.abs(),
-        "ledger drift {drift} J vs work {} J",
-        end.external_j
-    );
+    assert_ledger_closes_against_the_thrust_work(&c);
 }
 
 /// The paper's result (section 3.1, Figs. 8-10): the closed net holds the
@@ -407,12 +424,5 @@ fn iod_closed_net_holds_the_cube_and_friction_damps_its_tumble() {
         "across the tow line: {cross_end} vs peak {cross_peak}"
     );
     assert!(h_end < 0.3 * h_peak, "|h| {h_end} vs peak {h_peak}");
-    // ledger: drift tiny against the thrust work (absolute frame, ~1e7 J)
-    let end = c.log.last().unwrap();
-    let drift = (end.balance_j - c.log[0].balance_j).abs();
-    assert!(
-        drift < 1e-6 * end.external_j.abs(),
-        "ledger drift {drift} J vs work {} J",
-        end.external_j
-    );
+    assert_ledger_closes_against_the_thrust_work(&c);
 }
