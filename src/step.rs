@@ -256,14 +256,11 @@ impl Dynamics<'_> {
         for stage in &m.stages {
             match stage {
                 Stage::Gravity => {
-                    for i in 0..n {
-                        ws.f[i] += m.nodes.mass_kg[i]
-                            * gravity::point_mass_difference(&ws.ref_r, &ws.r[i], mu);
-                    }
+                    let field = gravity::PointMassField::new(&ws.ref_r, mu);
+                    field.add_forces(&ws.r[..n], &m.nodes.mass_kg, &mut ws.f[..n]);
                     for b in 0..nb {
                         let d = vec3_at(y, lay.body_r(b));
-                        ws.body_f[b] +=
-                            m.bodies[b].mass_kg * gravity::point_mass_difference(&ws.ref_r, &d, mu);
+                        ws.body_f[b] += m.bodies[b].mass_kg * field.difference(&d);
                     }
                 }
                 Stage::J2 => {
