@@ -38,7 +38,7 @@ impl System for Dynamics<'_> {
         Dynamics::rhs(self, t, y, dy)
     }
     fn stable_step(&mut self, t: f64, y: &[f64]) -> f64 {
-        (self.ws.ref_r, self.ws.ref_v) = self.reference.state_at(t);
+        (self.ws.ref_r, self.ws.ref_v) = self.ws.ref_cache.state_at(self.reference, t);
         Dynamics::stable_step(self, y)
     }
     fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut Jacobian) -> bool {

@@ -13,7 +13,7 @@ use crate::forces::external::{Inputs, chaser_wrench};
 use crate::forces::{gravity, gravity_gradient, tension};
 use crate::math::{Mat3, Vec3, body_point, quat_dot_xyzw, vec3_at};
 use crate::model::{Model, Stage};
-use crate::orbit::Reference;
+use crate::orbit::{Reference, ReferenceCache};
 use std::time::Instant;
 
 /// Opt-in split of the run time by stage, for benchmarks
@@ -109,6 +109,8 @@ pub struct Workspace {
     /// Reference orbit state at the evaluation time [m, m/s].
     pub ref_r: Vec3,
     pub ref_v: Vec3,
+    /// The reference orbit's constants and last state.
+    pub ref_cache: ReferenceCache,
     /// Power dissipated by threads [W] and done by host inputs [W].
     pub p_dissipated: f64,
     pub p_external: f64,
@@ -161,6 +163,29 @@ fn put3(y: &mut [f64], o: usize, v: Vec3) {
     y[o + 2] = v.z;
 }
 
+/// Largest |new_k - old_k|^2 over the points, `new` flat `[x, y, z, ...]`.
+/// Four running maxima, not one: a single chain of `max` is latency bound.
+/// Max is exact, so the order does not change the result.
+fn max_sq_displacement(old: &[Vec3], new: &[f64]) -> f64 {
+    let mut m = [0.0f64; 4];
+    let mut olds = old.chunks_exact(4);
+    let mut news = new.chunks_exact(12);
+    for (o, p) in (&mut olds).zip(&mut news) {
+        for l in 0..4 {
+            let d = (Vec3::new(p[3 * l], p[3 * l + 1], p[3 * l + 2]) - o[l]).norm_squared();
+            m[l] = m[l].max(d);
+        }
+    }
+    for (o, p) in olds
+        .remainder()
+        .iter()
+        .zip(news.remainder().chunks_exact(3))
+    {
+        m[0] = m[0].max((Vec3::new(p[0], p[1], p[2]) - o).norm_squared());
+    }
+    m[0].max(m[1]).max(m[2].max(m[3]))
+}
+
 /// Rotation matrix ECI -> body from the scalar-last quaternion at `y[o..o+4]`
 /// (normalised on the fly: RK stages are not unit).
 #[inline]
@@ -183,26 +208,20 @@ impl Dynamics<'_> {
             &y[lay.node_v(0)..lay.node_v(n)],
         );
         // contact only: largest squared displacement since the previous
-        // call, folded into the copy (the old position is in the same cache
-        // line); without contact the copy is all there is
+        // call, before the copy overwrites the old positions
         let track = m.contact.is_some();
-        let mut d2 = 0.0f64;
+        let mut d2 = if track {
+            max_sq_displacement(&ws.r[..n], r)
+        } else {
+            0.0
+        };
         let pairs = ws.r[..n]
             .iter_mut()
             .zip(r.chunks_exact(3))
             .zip(ws.v[..n].iter_mut().zip(v.chunks_exact(3)));
-        if track {
-            for ((dst, src), (dv, sv)) in pairs {
-                let new = Vec3::new(src[0], src[1], src[2]);
-                d2 = d2.max((new - *dst).norm_squared());
-                *dst = new;
-                *dv = Vec3::new(sv[0], sv[1], sv[2]);
-            }
-        } else {
-            for ((dst, src), (dv, sv)) in pairs {
-                *dst = Vec3::new(src[0], src[1], src[2]);
-                *dv = Vec3::new(sv[0], sv[1], sv[2]);
-            }
+        for ((dst, src), (dv, sv)) in pairs {
+            *dst = Vec3::new(src[0], src[1], src[2]);
+            *dv = Vec3::new(sv[0], sv[1], sv[2]);
         }
         for b in 0..m.bodies.len() {
             ws.body_c[b] = rotation_from(y, lay.body_q(b));
@@ -236,7 +255,7 @@ impl Dynamics<'_> {
         let n = m.n_nodes();
         let nb = m.bodies.len();
         let mut lap = Lap::start(self.ws.profile.is_some());
-        (self.ws.ref_r, self.ws.ref_v) = self.reference.state_at(t);
+        (self.ws.ref_r, self.ws.ref_v) = self.ws.ref_cache.state_at(self.reference, t);
         self.kinematics(y);
         let t_kin = lap.lap();
 

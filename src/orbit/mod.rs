@@ -7,9 +7,9 @@ mod lvlh;
 mod reference;
 
 pub use elements::elements_to_eci;
-pub use kepler::propagate_kepler;
+pub use kepler::{KeplerOrbit, propagate_kepler};
 pub use lvlh::{lvlh_axes, lvlh_omega_lvlh};
-pub use reference::Reference;
+pub use reference::{Reference, ReferenceCache};
 
 /// Earth gravitational parameter [m^3/s^2].
 pub const MU_EARTH: f64 = 3.986004418e14;
