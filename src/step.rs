@@ -127,6 +127,39 @@ pub struct Workspace {
     pub horizon_s: f64,
     /// Stage timing, `None` unless a benchmark asked for it.
     pub profile: Option<StageProfile>,
+    /// Per-point sums of the stability bound, kept so the closing ramp
+    /// (a bound every 1e-4 s) does not allocate them each time.
+    pub bound: BoundScratch,
+}
+
+/// Scratch of [`Dynamics::stable_step`], one entry per point.
+#[derive(Debug, Clone, Default)]
+pub struct BoundScratch {
+    /// Sum of segment stiffness [N/m] and damping [N s/m].
+    pub ksum: Vec<f64>,
+    pub csum: Vec<f64>,
+    /// Effective mass [kg] (attachments: the body's along the segment).
+    pub meff: Vec<f64>,
+    /// Sum of segment tensions [N].
+    pub tsum: Vec<f64>,
+    /// Contact depth [m] and candidates of the contact estimate.
+    pub depth: Vec<f64>,
+    pub cand: Vec<u32>,
+}
+
+impl BoundScratch {
+    fn reset(&mut self, np: usize) {
+        for (v, x) in [
+            (&mut self.ksum, 0.0),
+            (&mut self.csum, 0.0),
+            (&mut self.meff, f64::INFINITY),
+            (&mut self.tsum, 0.0),
+            (&mut self.depth, 0.0),
+        ] {
+            v.clear();
+            v.resize(np, x);
+        }
+    }
 }
 
 impl Workspace {
@@ -392,10 +425,16 @@ impl Dynamics<'_> {
         let np = m.n_points();
         let n = m.n_nodes();
         // per point: sum of k, sum of c
-        let mut ksum = vec![0.0; np];
-        let mut csum = vec![0.0; np];
-        let mut meff = vec![f64::INFINITY; np];
-        let mut tsum = vec![0.0; np];
+        let mut bs = std::mem::take(&mut self.ws.bound);
+        bs.reset(np);
+        let BoundScratch {
+            ksum,
+            csum,
+            meff,
+            tsum,
+            depth,
+            cand,
+        } = &mut bs;
         let seg = &m.segments;
         for s in 0..seg.len() {
             let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
@@ -436,10 +475,11 @@ impl Dynamics<'_> {
                 }
             };
             crate::contact::stage::stiffness_estimate(
-                m, cm, y, &*self.ws, &tsum, &mass, &mut ksum, &mut csum,
+                m, cm, y, &*self.ws, tsum, &mass, ksum, csum, depth, cand,
             );
-            let bodies: Vec<f64> = (n..np).map(mass).collect();
-            meff[n..].copy_from_slice(&bodies);
+            for (me, att) in meff[n..].iter_mut().zip(&m.attachments) {
+                *me = me.min(m.bodies[att.body].mass_kg);
+            }
         }
         let mut h = f64::INFINITY;
         for p in 0..np {
@@ -452,6 +492,7 @@ impl Dynamics<'_> {
             let zeta = csum[p] / (mass * w); // 2 * c_total / (2 m w)
             h = h.min(2.0 * ((1.0 + zeta * zeta).sqrt() - zeta) / w);
         }
+        self.ws.bound = bs;
         h
     }
 }

@@ -426,10 +426,11 @@ pub fn stiffness_estimate(
     mass: &dyn Fn(usize) -> f64,
     ksum: &mut [f64],
     csum: &mut [f64],
+    depth: &mut [f64],
+    cand: &mut Vec<u32>,
 ) {
-    let mut depth = vec![0.0; ws.r.len()];
-    let mut cand = vec![];
-    each_contact(model, cm, y, &ws.r, &ws.body_c, &mut cand, |p, _, k, _| {
+    // depth: zeros on entry, one per point
+    each_contact(model, cm, y, &ws.r, &ws.body_c, cand, |p, _, k, _| {
         depth[p] = f64::max(depth[p], k.depth_m);
     });
     // the coming macro step [s]; unknown (0): every pair counts
