@@ -165,18 +165,32 @@ fn each_contact(
 /// bodies in the next stage), reactions on the shape bodies, dissipated
 /// power into `ws.p_dissipated`, records for the verlet friction kick.
 pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
-    let mut lap = Lap::start(ws.profile.is_some());
+    // disjoint borrows of the workspace: moving the scratch out and back
+    // was two ~200-byte copies per evaluation
+    let Workspace {
+        r: ws_r,
+        v: ws_v,
+        f: ws_f,
+        body_f,
+        body_tau,
+        body_c,
+        p_dissipated,
+        contact: sc,
+        drift_m: ws_drift_m,
+        profile,
+        ..
+    } = ws;
+    let mut lap = Lap::start(profile.is_some());
     let (mut t_broad, mut t_narrow) = (0.0, 0.0);
     let (mut queries, mut misses, mut narrow_points) = (0u64, 0u64, 0u64);
     let target = model.roles.target;
-    let mut sc = std::mem::take(&mut ws.contact);
     sc.target_force_eci_n = Vec3::zeros();
     sc.target_torque_body_n_m = Vec3::zeros();
     sc.target_count = 0;
     let mut cand = std::mem::take(&mut sc.candidates);
     let mut records = std::mem::take(&mut sc.records);
     records.clear();
-    let drift_m = std::mem::take(&mut ws.drift_m);
+    let drift_m = std::mem::take(ws_drift_m);
     if sc.brute_force {
         // a tree or cache left behind would miss the drift of these evaluations
         sc.tree = None;
@@ -184,7 +198,7 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
     } else if let Some(tree) = &mut sc.tree {
         tree.inflate(drift_m);
     } else {
-        let mut tree = SphereTree::build(&cm.points, &ws.r);
+        let mut tree = SphereTree::build(&cm.points, ws_r);
         tree.set_refit_margin(REFIT_MARGIN_RADII * cm.node_radius_m);
         sc.tree = Some(tree);
     }
@@ -208,7 +222,7 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
             if !(cache.valid && moved < margin_m * (1.0 - 1e-9)) {
                 cache.points.clear();
                 let tested = tree.query_sphere_lazy(
-                    &ws.r,
+                    ws_r,
                     cm.node_radius_m,
                     &r_b,
                     shape.bound_radius_m + margin_m,
@@ -226,25 +240,25 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
                     .points
                     .iter()
                     .copied()
-                    .filter(|&p| (ws.r[p as usize] - r_b).norm() <= reach),
+                    .filter(|&p| (ws_r[p as usize] - r_b).norm() <= reach),
             );
         } else {
-            candidates(&cm.points, &ws.r, &r_b, reach, &mut cand);
+            candidates(&cm.points, ws_r, &r_b, reach, &mut cand);
         }
         narrow_points += cand.len() as u64;
         t_broad += lap.lap();
         if cand.is_empty() {
             continue;
         }
-        let c = ws.body_c[b];
+        let c = body_c[b];
         let ct = c.transpose();
         for &p in cand.iter() {
             let p = p as usize;
-            let p_body = c * (ws.r[p] - r_b);
+            let p_body = c * (ws_r[p] - r_b);
             shape.contacts(&p_body, cm.node_radius_m, |k| {
                 let n = ct * k.normal_body;
                 let v_a = v_b + ct * w_b.cross(&p_body);
-                let v_rel = ws.v[p] - v_a;
+                let v_rel = ws_v[p] - v_a;
                 let x_dot = -n.dot(&v_rel);
                 let (f_n, p_n) = hunt_crossley::normal_force(k.depth_m, x_dot, cm.k_c, cm.lambda);
                 let (f_t, p_t) = if cm.mu > 0.0 {
@@ -254,11 +268,11 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
                     (Vec3::zeros(), 0.0)
                 };
                 let f = n * f_n + f_t;
-                ws.f[p] += f;
-                ws.body_f[b] -= f;
+                ws_f[p] += f;
+                body_f[b] -= f;
                 let tau = p_body.cross(&(c * (-f)));
-                ws.body_tau[b] += tau;
-                ws.p_dissipated += p_n + p_t;
+                body_tau[b] += tau;
+                *p_dissipated += p_n + p_t;
                 if Some(b) == target {
                     sc.target_force_eci_n -= f;
                     sc.target_torque_body_n_m += tau;
@@ -283,21 +297,21 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
         let n_nodes = model.n_nodes();
         let d = 2.0 * cm.node_radius_m;
         let mut pair = |i: usize, j: usize| {
-            let r_ij = ws.r[j] - ws.r[i];
+            let r_ij = ws_r[j] - ws_r[i];
             let l2 = r_ij.norm_squared();
             if l2 >= d * d || l2 == 0.0 {
                 return;
             }
             let l = l2.sqrt();
             let u = r_ij / l;
-            let x_dot = -u.dot(&(ws.v[j] - ws.v[i]));
+            let x_dot = -u.dot(&(ws_v[j] - ws_v[i]));
             let (f_n, p_n) = hunt_crossley::normal_force(d - l, x_dot, cm.k_c, cm.lambda);
-            ws.f[j] += u * f_n;
-            ws.f[i] -= u * f_n;
-            ws.p_dissipated += p_n;
+            ws_f[j] += u * f_n;
+            ws_f[i] -= u * f_n;
+            *p_dissipated += p_n;
         };
         if let Some(tree) = &mut sc.tree {
-            tree.refresh(&ws.r, cm.node_radius_m);
+            tree.refresh(ws_r, cm.node_radius_m);
             sc.pairs.clear();
             // free nodes only: bullets are bodies, not net
             tree.self_pairs(&|_, hi| hi as usize >= n_nodes, &mut sc.pairs);
@@ -315,7 +329,7 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
         }
         t_narrow += lap.lap();
     }
-    if let Some(p) = &mut ws.profile {
+    if let Some(p) = profile {
         p.broad_s += t_broad;
         p.narrow_s += t_narrow;
         p.broad_queries += queries;
@@ -326,7 +340,6 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
     sc.target_seen |= sc.target_count > 0;
     sc.records = records;
     sc.candidates = cand;
-    ws.contact = sc;
 }
 
 /// Locally implicit friction after a verlet velocity kick of length `c` [s]
