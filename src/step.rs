@@ -13,7 +13,7 @@ use crate::forces::external::{Inputs, chaser_wrench};
 use crate::forces::{gravity, gravity_gradient, tension};
 use crate::math::{Mat3, Vec3, body_point, quat_dot_xyzw, vec3_at};
 use crate::model::{Model, Stage};
-use crate::orbit::Reference;
+use crate::orbit::{Reference, ReferenceCache};
 use std::time::Instant;
 
 /// Opt-in split of the run time by stage, for benchmarks
@@ -109,6 +109,8 @@ pub struct Workspace {
     /// Reference orbit state at the evaluation time [m, m/s].
     pub ref_r: Vec3,
     pub ref_v: Vec3,
+    /// The reference orbit's constants and last state.
+    pub ref_cache: ReferenceCache,
     /// Power dissipated by threads [W] and done by host inputs [W].
     pub p_dissipated: f64,
     pub p_external: f64,
@@ -125,6 +127,39 @@ pub struct Workspace {
     pub horizon_s: f64,
     /// Stage timing, `None` unless a benchmark asked for it.
     pub profile: Option<StageProfile>,
+    /// Per-point sums of the stability bound, kept so the closing ramp
+    /// (a bound every 1e-4 s) does not allocate them each time.
+    pub bound: BoundScratch,
+}
+
+/// Scratch of [`Dynamics::stable_step`], one entry per point.
+#[derive(Debug, Clone, Default)]
+pub struct BoundScratch {
+    /// Sum of segment stiffness [N/m] and damping [N s/m].
+    pub ksum: Vec<f64>,
+    pub csum: Vec<f64>,
+    /// Effective mass [kg] (attachments: the body's along the segment).
+    pub meff: Vec<f64>,
+    /// Sum of segment tensions [N].
+    pub tsum: Vec<f64>,
+    /// Contact depth [m] and candidates of the contact estimate.
+    pub depth: Vec<f64>,
+    pub cand: Vec<u32>,
+}
+
+impl BoundScratch {
+    fn reset(&mut self, np: usize) {
+        for (v, x) in [
+            (&mut self.ksum, 0.0),
+            (&mut self.csum, 0.0),
+            (&mut self.meff, f64::INFINITY),
+            (&mut self.tsum, 0.0),
+            (&mut self.depth, 0.0),
+        ] {
+            v.clear();
+            v.resize(np, x);
+        }
+    }
 }
 
 impl Workspace {
@@ -161,6 +196,29 @@ fn put3(y: &mut [f64], o: usize, v: Vec3) {
     y[o + 2] = v.z;
 }
 
+/// Largest |new_k - old_k|^2 over the points, `new` flat `[x, y, z, ...]`.
+/// Four running maxima, not one: a single chain of `max` is latency bound.
+/// Max is exact, so the order does not change the result.
+fn max_sq_displacement(old: &[Vec3], new: &[f64]) -> f64 {
+    let mut m = [0.0f64; 4];
+    let mut olds = old.chunks_exact(4);
+    let mut news = new.chunks_exact(12);
+    for (o, p) in (&mut olds).zip(&mut news) {
+        for l in 0..4 {
+            let d = (Vec3::new(p[3 * l], p[3 * l + 1], p[3 * l + 2]) - o[l]).norm_squared();
+            m[l] = m[l].max(d);
+        }
+    }
+    for (o, p) in olds
+        .remainder()
+        .iter()
+        .zip(news.remainder().chunks_exact(3))
+    {
+        m[0] = m[0].max((Vec3::new(p[0], p[1], p[2]) - o).norm_squared());
+    }
+    m[0].max(m[1]).max(m[2].max(m[3]))
+}
+
 /// Rotation matrix ECI -> body from the scalar-last quaternion at `y[o..o+4]`
 /// (normalised on the fly: RK stages are not unit).
 #[inline]
@@ -183,26 +241,20 @@ impl Dynamics<'_> {
             &y[lay.node_v(0)..lay.node_v(n)],
         );
         // contact only: largest squared displacement since the previous
-        // call, folded into the copy (the old position is in the same cache
-        // line); without contact the copy is all there is
+        // call, before the copy overwrites the old positions
         let track = m.contact.is_some();
-        let mut d2 = 0.0f64;
+        let mut d2 = if track {
+            max_sq_displacement(&ws.r[..n], r)
+        } else {
+            0.0
+        };
         let pairs = ws.r[..n]
             .iter_mut()
             .zip(r.chunks_exact(3))
             .zip(ws.v[..n].iter_mut().zip(v.chunks_exact(3)));
-        if track {
-            for ((dst, src), (dv, sv)) in pairs {
-                let new = Vec3::new(src[0], src[1], src[2]);
-                d2 = d2.max((new - *dst).norm_squared());
-                *dst = new;
-                *dv = Vec3::new(sv[0], sv[1], sv[2]);
-            }
-        } else {
-            for ((dst, src), (dv, sv)) in pairs {
-                *dst = Vec3::new(src[0], src[1], src[2]);
-                *dv = Vec3::new(sv[0], sv[1], sv[2]);
-            }
+        for ((dst, src), (dv, sv)) in pairs {
+            *dst = Vec3::new(src[0], src[1], src[2]);
+            *dv = Vec3::new(sv[0], sv[1], sv[2]);
         }
         for b in 0..m.bodies.len() {
             ws.body_c[b] = rotation_from(y, lay.body_q(b));
@@ -236,7 +288,7 @@ impl Dynamics<'_> {
         let n = m.n_nodes();
         let nb = m.bodies.len();
         let mut lap = Lap::start(self.ws.profile.is_some());
-        (self.ws.ref_r, self.ws.ref_v) = self.reference.state_at(t);
+        (self.ws.ref_r, self.ws.ref_v) = self.ws.ref_cache.state_at(self.reference, t);
         self.kinematics(y);
         let t_kin = lap.lap();
 
@@ -256,14 +308,11 @@ impl Dynamics<'_> {
         for stage in &m.stages {
             match stage {
                 Stage::Gravity => {
-                    for i in 0..n {
-                        ws.f[i] += m.nodes.mass_kg[i]
-                            * gravity::point_mass_difference(&ws.ref_r, &ws.r[i], mu);
-                    }
+                    let field = gravity::PointMassField::new(&ws.ref_r, mu);
+                    field.add_forces(&ws.r[..n], &m.nodes.mass_kg, &mut ws.f[..n]);
                     for b in 0..nb {
                         let d = vec3_at(y, lay.body_r(b));
-                        ws.body_f[b] +=
-                            m.bodies[b].mass_kg * gravity::point_mass_difference(&ws.ref_r, &d, mu);
+                        ws.body_f[b] += m.bodies[b].mass_kg * field.difference(&d);
                     }
                 }
                 Stage::J2 => {
@@ -376,10 +425,16 @@ impl Dynamics<'_> {
         let np = m.n_points();
         let n = m.n_nodes();
         // per point: sum of k, sum of c
-        let mut ksum = vec![0.0; np];
-        let mut csum = vec![0.0; np];
-        let mut meff = vec![f64::INFINITY; np];
-        let mut tsum = vec![0.0; np];
+        let mut bs = std::mem::take(&mut self.ws.bound);
+        bs.reset(np);
+        let BoundScratch {
+            ksum,
+            csum,
+            meff,
+            tsum,
+            depth,
+            cand,
+        } = &mut bs;
         let seg = &m.segments;
         for s in 0..seg.len() {
             let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
@@ -420,10 +475,11 @@ impl Dynamics<'_> {
                 }
             };
             crate::contact::stage::stiffness_estimate(
-                m, cm, y, &*self.ws, &tsum, &mass, &mut ksum, &mut csum,
+                m, cm, y, &*self.ws, tsum, &mass, ksum, csum, depth, cand,
             );
-            let bodies: Vec<f64> = (n..np).map(mass).collect();
-            meff[n..].copy_from_slice(&bodies);
+            for (me, att) in meff[n..].iter_mut().zip(&m.attachments) {
+                *me = me.min(m.bodies[att.body].mass_kg);
+            }
         }
         let mut h = f64::INFINITY;
         for p in 0..np {
@@ -436,6 +492,7 @@ impl Dynamics<'_> {
             let zeta = csum[p] / (mass * w); // 2 * c_total / (2 m w)
             h = h.min(2.0 * ((1.0 + zeta * zeta).sqrt() - zeta) / w);
         }
+        self.ws.bound = bs;
         h
     }
 }
