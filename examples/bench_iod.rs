@@ -137,6 +137,11 @@ fn main() {
     let wall = wall0.elapsed().as_secs_f64();
     let cpu = cpu_seconds() - cpu0;
     let w = sim.state().work;
+    // bit-identity check across code changes: FNV-1a over the state's bits
+    let hash = sim.state().y.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, x| {
+        (h ^ x.to_bits()).wrapping_mul(0x0100_0000_01b3)
+    });
+    println!("final state hash {hash:016x}");
     println!(
         "\ncapture {:.2} s + towing {tow_s} s at {THRUST_N} N (verlet, comm step {COMM_S} s); impact at {}",
         tow_from.unwrap_or(t_end),

@@ -37,6 +37,7 @@ pub struct BoxContact {
 
 /// Contact of a sphere at `p` [m] of radius `radius_m` with the box of half
 /// extents `half_m` [m]; `None` when they do not overlap (x <= 0).
+#[inline]
 pub fn sphere_box(p: &Vec3, radius_m: f64, half_m: &Vec3) -> Option<BoxContact> {
     let mut q = *p;
     let mut clamped = 0;

@@ -62,9 +62,17 @@ impl Compound {
 
     /// Every contact of a sphere at `p_body` (body axes, from the centre of
     /// mass) [m] of radius `radius_m`, passed to `out`.
+    #[inline]
     pub fn contacts(&self, p_body: &Vec3, radius_m: f64, mut out: impl FnMut(BodyContact)) {
         for (k, b) in self.boxes.iter().enumerate() {
-            let p_box = b.c_body_to_box * (p_body - b.center_body_m);
+            // a box centred and aligned with the body (a plain cube) skips
+            // the two identity transforms: same values up to the sign of a zero
+            let plain = b.center_body_m == Vec3::zeros() && b.c_body_to_box == Mat3::identity();
+            let p_box = if plain {
+                *p_body
+            } else {
+                b.c_body_to_box * (p_body - b.center_body_m)
+            };
             if let Some(BoxContact {
                 normal,
                 point_m,
@@ -72,10 +80,15 @@ impl Compound {
                 ..
             }) = sphere_box(&p_box, radius_m, &b.half_m)
             {
-                let back = b.c_body_to_box.transpose();
+                let (normal_body, point_body_m) = if plain {
+                    (normal, point_m)
+                } else {
+                    let back = b.c_body_to_box.transpose();
+                    (back * normal, b.center_body_m + back * point_m)
+                };
                 out(BodyContact {
-                    normal_body: back * normal,
-                    point_body_m: b.center_body_m + back * point_m,
+                    normal_body,
+                    point_body_m,
                     depth_m,
                     box_index: k,
                 });
