@@ -34,9 +34,13 @@ pub struct BodyContact {
 /// A union of boxes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Compound {
+    /// The boxes; fixed once built ([`Compound::new`] derives the rest).
     pub boxes: Vec<OrientedBox>,
     /// Radius of a sphere about the centre of mass enclosing every box [m].
     pub bound_radius_m: f64,
+    /// Per box: centred and aligned with the body (a plain cube), so the
+    /// transforms are the identity; set once, not tested per point.
+    plain: Vec<bool>,
 }
 
 impl Compound {
@@ -45,9 +49,14 @@ impl Compound {
             .iter()
             .map(|b| b.center_body_m.norm() + b.half_m.norm())
             .fold(0.0, f64::max);
+        let plain = boxes
+            .iter()
+            .map(|b| b.center_body_m == Vec3::zeros() && b.c_body_to_box == Mat3::identity())
+            .collect();
         Self {
             boxes,
             bound_radius_m,
+            plain,
         }
     }
 
@@ -64,10 +73,9 @@ impl Compound {
     /// mass) [m] of radius `radius_m`, passed to `out`.
     #[inline]
     pub fn contacts(&self, p_body: &Vec3, radius_m: f64, mut out: impl FnMut(BodyContact)) {
-        for (k, b) in self.boxes.iter().enumerate() {
-            // a box centred and aligned with the body (a plain cube) skips
-            // the two identity transforms: same values up to the sign of a zero
-            let plain = b.center_body_m == Vec3::zeros() && b.c_body_to_box == Mat3::identity();
+        for (k, (b, &plain)) in self.boxes.iter().zip(&self.plain).enumerate() {
+            // a plain box skips the two identity transforms: same values up
+            // to the sign of a zero
             let p_box = if plain {
                 *p_body
             } else {
