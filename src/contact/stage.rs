@@ -110,6 +110,22 @@ pub struct Scratch {
     pairs: Vec<(u32, u32)>,
 }
 
+/// `(a - b).norm() <= radius_m`, bit for bit, taking the sqrt only in a
+/// thin shell: sqrt is correctly rounded and monotone, so a squared distance
+/// clearly inside or outside decides alone.
+#[inline]
+fn within(a: &Vec3, b: &Vec3, radius_m: f64) -> bool {
+    let d2 = (a - b).norm_squared();
+    let r2 = radius_m * radius_m;
+    if d2 <= r2 * (1.0 - 1e-9) {
+        true
+    } else if d2 > r2 * (1.0 + 1e-9) {
+        false
+    } else {
+        d2.sqrt() <= radius_m
+    }
+}
+
 /// Points of `points` within `radius_m` of `centre` [m], by brute force;
 /// the same test as the tree's exact leaf test, so the same sets.
 fn candidates(points: &[u32], r: &[Vec3], centre: &Vec3, radius_m: f64, out: &mut Vec<u32>) {
@@ -118,7 +134,7 @@ fn candidates(points: &[u32], r: &[Vec3], centre: &Vec3, radius_m: f64, out: &mu
         points
             .iter()
             .copied()
-            .filter(|&p| (r[p as usize] - centre).norm() <= radius_m),
+            .filter(|&p| within(&r[p as usize], centre, radius_m)),
     );
 }
 
@@ -240,7 +256,7 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
                     .points
                     .iter()
                     .copied()
-                    .filter(|&p| (ws_r[p as usize] - r_b).norm() <= reach),
+                    .filter(|&p| within(&ws_r[p as usize], &r_b, reach)),
             );
         } else {
             candidates(&cm.points, ws_r, &r_b, reach, &mut cand);
