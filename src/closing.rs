@@ -11,11 +11,11 @@
 //!
 //! Reeling (equal sharing, SPEC section 2). A span of m perimeter gaps and
 //! stored length L0 = m mesh, reeled by s, clamped to [0, L0 - l_min] (a
-//! warning when clamped), keeps L = L0 - s of thread paid out, cut into n
-//! equal segments with
-//!   n segments (n = m while L / m >= l_min, see merging),   l0 = G L / m
-//!   for a segment over G gaps,   k = E A / l0,   c = 2 xi sqrt(rho E) A (or the given coefficient:
-//!   neither depends on l0),   m_seg = rho A l0 lumped half to each end,
+//! warning when clamped), keeps L = L0 - s of thread paid out, cut into
+//! segments (one per gap while L / m >= l_min, see merging) with
+//!   l0 = G L / m for a segment over G gaps,   k = E A / l0,
+//!   c = 2 xi sqrt(rho E) A (or the given coefficient: neither depends on l0),
+//!   m_seg = rho A l0 lumped half to each end,
 //! and the reeled mass rho A s sits on the winch's bullet. The span's mass
 //! rho A L0 is therefore constant.
 //!
@@ -66,8 +66,8 @@
 //! reaches the command at the step's end. `Simulation::advance_to` cuts the
 //! step into [`ramp_chunks`] equal chunks and calls [`reel_to`] before each,
 //! so the ring's strain moves by at most [`RAMP_STRAIN_STEP`] at a time, or
-//! the chunk is one net substep ([`RAMP_CHUNK_S`]) long. A
-//! length jump of a ring of E A ~ 20 kN would otherwise be a tension step
+//! the chunk is a few net substeps ([`RAMP_CHUNK_S`]) long. A length jump
+//! of a ring of E A ~ 20 kN would otherwise be a tension step
 //! of E A ds / L (200 N for 1 cm on 1 m) that yanks the net off the target;
 //! with the ramp a host may command every 50 ms or every second alike.
 //!
