@@ -14,15 +14,8 @@
 use tethernet::contact::broad::SphereTree;
 use tethernet::math::Vec3;
 
-fn cpu_seconds() -> f64 {
-    let mut ts = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: clock_gettime writes into the timespec we own.
-    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
-}
+mod common;
+use common::cpu_seconds;
 
 const KNOTS: usize = 55;
 const MESH_M: f64 = 0.04;

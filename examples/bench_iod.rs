@@ -21,15 +21,8 @@ use tethernet::forces::external::Inputs;
 use tethernet::math::Vec3;
 use tethernet::sim::Simulation;
 
-fn cpu_seconds() -> f64 {
-    let mut ts = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: clock_gettime writes into the timespec we own.
-    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
-}
+mod common;
+use common::cpu_seconds;
 
 /// Communication step of the host [s].
 const COMM_S: f64 = 0.05;

@@ -192,6 +192,23 @@ impl Drop for Fmu {
     }
 }
 
+/// fmi2GetFMUstate, then its serialized bytes; the state stays allocated.
+fn get_and_serialize_state(f: &Fmu) -> (fmi2FMUstate, Vec<u8>) {
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, fmi2Status::OK);
+    let mut size = 0;
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) },
+        fmi2Status::OK
+    );
+    let mut blob = vec![0u8; size];
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(f.c, s, blob.as_mut_ptr() as *mut c_char, size) },
+        fmi2Status::OK
+    );
+    (s, blob)
+}
+
 fn run_steps(f: &Fmu, t0: f64, h: f64, n: usize) -> f64 {
     let mut t = t0;
     for _ in 0..n {
@@ -622,18 +639,8 @@ fn debug_logging_follows_set_debug_logging() {
 fn restored_and_deserialized_states_continue_bit_identically() {
     let f = Fmu::tug(800.0);
     let t = run_steps(&f, 0.0, 0.1, 5);
-    let mut s: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, fmi2Status::OK);
-    let mut size = 0;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) },
-        fmi2Status::OK
-    );
-    let mut blob = vec![0u8; size];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(f.c, s, blob.as_mut_ptr() as *mut c_char, size) },
-        fmi2Status::OK
-    );
+    let (mut s, blob) = get_and_serialize_state(&f);
+    let size = blob.len();
     // the reference continuation, with an input change on the way
     let continuation = |g: &Fmu| {
         let t1 = run_steps(g, t, 0.1, 3);
@@ -671,18 +678,8 @@ fn restored_and_deserialized_states_continue_bit_identically() {
 fn foreign_truncated_or_corrupted_state_blobs_are_refused() {
     let f = Fmu::tug(800.0);
     run_steps(&f, 0.0, 0.1, 2);
-    let mut s: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, fmi2Status::OK);
-    let mut size = 0;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(f.c, s, &mut size) },
-        fmi2Status::OK
-    );
-    let mut blob = vec![0u8; size];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(f.c, s, blob.as_mut_ptr() as *mut c_char, size) },
-        fmi2Status::OK
-    );
+    let (mut s, blob) = get_and_serialize_state(&f);
+    let size = blob.len();
     let try_blob = |b: &[u8]| {
         let mut out: fmi2FMUstate = null_mut();
         let st =
