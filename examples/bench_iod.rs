@@ -63,7 +63,7 @@ fn main() {
         m.name,
         m.n_nodes(),
         m.n_points(),
-        m.segments.len(),
+        m.rigging.segments.len(),
         m.bodies.len(),
         m.contact.as_ref().map_or(0, |c| c.shapes.len())
     );
@@ -72,7 +72,10 @@ fn main() {
     let mut next_print = every;
     let (mut impact_s, mut tow_from): (Option<f64>, Option<f64>) = (None, None);
     let (wall0, cpu0) = (Instant::now(), cpu_seconds());
-    let mut inputs = Inputs::default();
+    let mut inputs = Inputs {
+        winch_reeled_m: vec![0.0; winches],
+        ..Default::default()
+    };
     let mut k = 0u64;
     loop {
         let t = k as f64 * COMM_S;
@@ -103,7 +106,7 @@ fn main() {
             inputs.thrust_n = THRUST_N;
         }
         assert!(impact_s.is_some() || t < 10.0, "no impact in 10 s");
-        sim.set_inputs(inputs).expect("inputs");
+        sim.set_inputs(inputs.clone()).expect("inputs");
         for w in sim.take_warnings() {
             eprintln!("warning: {w}");
         }

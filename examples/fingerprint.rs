@@ -23,7 +23,11 @@ fn fnv(h: u64, bytes: &[u8]) -> u64 {
 /// Every number of the state, in a form that does not depend on the codec.
 fn state_text(sim: &Simulation) -> String {
     let s = sim.state();
-    let bits = |v: &[f64]| v.iter().map(|x| format!("{:016x}", x.to_bits())).collect::<String>();
+    let bits = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{:016x}", x.to_bits()))
+            .collect::<String>()
+    };
     let r = &s.reference;
     format!(
         "t {:016x} y {} ref {:?} {:?} {:?} {:?} in {:?} {:?} {:?} {} reel {} solver {:?} {:?} work {:?} rec {} imp {}",
@@ -36,7 +40,7 @@ fn state_text(sim: &Simulation) -> String {
         s.inputs.thrust_n,
         s.inputs.rcs_force_body_n,
         s.inputs.control_torque_body_n_m,
-        bits(&s.inputs.winch_reeled_m[..sim.model().winches()]),
+        bits(&s.inputs.winch_reeled_m[..sim.model().winches().min(s.inputs.winch_reeled_m.len())]),
         bits(&s.closing_reeled_m),
         s.solver.h_next_s,
         s.solver.err_prev,
@@ -113,7 +117,7 @@ fn short_run(preset: &str, method: Option<Method>, t_end: f64) -> Result<u64, St
             thrust_n: 5.0,
             rcs_force_body_n: Vec3::new(0.1, -0.2, 0.05),
             control_torque_body_n_m: Vec3::new(0.01, 0.0, -0.02),
-            ..Default::default()
+            winch_reeled_m: vec![0.0; 4],
         };
         if t >= 0.1 {
             for (w, x) in inputs.winch_reeled_m.iter_mut().zip([0.05, 0.02, 0.0, 0.1]) {
@@ -139,7 +143,10 @@ fn capture(method: Option<Method>, tow_s: f64, max_s: f64) -> Result<u64, String
     let winches = sim.model().winches();
     let comm = 0.05;
     let (mut impact_s, mut tow_from): (Option<f64>, Option<f64>) = (None, None);
-    let mut inputs = Inputs::default();
+    let mut inputs = Inputs {
+        winch_reeled_m: vec![0.0; winches],
+        ..Default::default()
+    };
     let mut k = 0u64;
     loop {
         let t = k as f64 * comm;
@@ -168,7 +175,7 @@ fn capture(method: Option<Method>, tow_s: f64, max_s: f64) -> Result<u64, String
             }
             inputs.thrust_n = 15.0;
         }
-        sim.set_inputs(inputs).map_err(|e| e.to_string())?;
+        sim.set_inputs(inputs.clone()).map_err(|e| e.to_string())?;
         let _ = sim.take_warnings();
         k += 1;
         sim.advance_to(k as f64 * comm).map_err(|e| e.to_string())?;

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{aafd4caf-88ac-9db5-a9c1-a534990eb802}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{1d9e636a-ddc6-3803-7388-0e6f531f7bf0}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -50,7 +50,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
   <ModelVariables>
-    <ScalarVariable name="scene" valueReference="1" description="scene: a preset (deploy, tug, iod, deorbit) or a .toml path, relative paths resolved in the FMU resources" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="scene" valueReference="1" description="scene: a preset (deploy, tug, iod, iod_fixed_point, deorbit) or a .toml path, relative paths resolved in the FMU resources" causality="parameter" variability="fixed" initial="exact">
       <String start="iod"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="2" description="integrator (1 = the scene&apos;s own)" causality="parameter" variability="fixed" initial="exact">
@@ -101,28 +101,28 @@
     <ScalarVariable name="control.torque[3]" valueReference="106" description="attitude control torque, chaser body z" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[1].reeled" valueReference="107" description="length reeled in by closing winch 1 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[1].reeled" valueReference="107" description="length reeled in by closing winch 1, in bullet[1]: the ring span from bullet 1&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[2].reeled" valueReference="108" description="length reeled in by closing winch 2 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[2].reeled" valueReference="108" description="length reeled in by closing winch 2, in bullet[2]: the ring span from bullet 2&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[3].reeled" valueReference="109" description="length reeled in by closing winch 3 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[3].reeled" valueReference="109" description="length reeled in by closing winch 3, in bullet[3]: the ring span from bullet 3&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[4].reeled" valueReference="110" description="length reeled in by closing winch 4 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[4].reeled" valueReference="110" description="length reeled in by closing winch 4, in bullet[4]: the ring span from bullet 4&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[5].reeled" valueReference="111" description="length reeled in by closing winch 5 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[5].reeled" valueReference="111" description="length reeled in by closing winch 5, in bullet[5]: the ring span from bullet 5&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[6].reeled" valueReference="112" description="length reeled in by closing winch 6 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[6].reeled" valueReference="112" description="length reeled in by closing winch 6, in bullet[6]: the ring span from bullet 6&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[7].reeled" valueReference="113" description="length reeled in by closing winch 7 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[7].reeled" valueReference="113" description="length reeled in by closing winch 7, in bullet[7]: the ring span from bullet 7&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[8].reeled" valueReference="114" description="length reeled in by closing winch 8 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[8].reeled" valueReference="114" description="length reeled in by closing winch 8, in bullet[8]: the ring span from bullet 8&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="tether.tension" valueReference="200" description="tension of the tether segment at its first end (the chaser)" causality="output" variability="continuous" initial="calculated">

@@ -5,20 +5,21 @@
 //! E(t) + dissipated(t) - external_work(t) = E(0).
 
 use crate::forces::{gravity, tension};
-use crate::math::{Vec3, body_point, vec3_at};
-use crate::model::Model;
+use crate::math::{Vec3, rotation_from, vec3_at};
+use crate::model::{Masses, Model, Rigging};
 use crate::state::State;
-use crate::step::rotation_from;
 
-/// Energy bookkeeping [J].
+/// Energy bookkeeping \[J\].
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Energy {
+    /// Kinetic energy, absolute velocities, body spin included.
     pub kinetic_j: f64,
+    /// Elastic energy of threads, and of contacts (k_c x^2.5 / 2.5).
     pub elastic_j: f64,
     /// Gravitational potential (0 without gravity).
     pub potential_j: f64,
     /// Dissipated by thread damping, contact hysteresis and friction (and
-    /// the clamps) since t = 0. `elastic_j` includes contact k_c x^2.5/2.5.
+    /// the clamps) since t = 0.
     pub dissipated_j: f64,
     /// Work done by host inputs since t = 0.
     pub external_work_j: f64,
@@ -35,58 +36,27 @@ impl Energy {
     }
 }
 
-/// Point positions and velocities (offsets from the reference): free nodes from `y`, attachments from their bodies.
-fn points(model: &Model, y: &[f64]) -> (Vec<Vec3>, Vec<Vec3>) {
-    let lay = &model.layout;
-    let n = model.n_nodes();
-    let mut r = Vec::with_capacity(model.n_points());
-    let mut v = Vec::with_capacity(model.n_points());
-    for i in 0..n {
-        r.push(vec3_at(y, lay.node_r(i)));
-        v.push(vec3_at(y, lay.node_v(i)));
-    }
-    for att in &model.attachments {
-        let b = att.body;
-        let (rp, vp) = body_point(
-            vec3_at(y, lay.body_r(b)),
-            vec3_at(y, lay.body_v(b)),
-            &rotation_from(y, lay.body_q(b)).transpose(),
-            vec3_at(y, lay.body_w(b)),
-            &att.p_body_m,
-        );
-        r.push(rp);
-        v.push(vp);
-    }
-    (r, v)
-}
-
-/// Position of model point `p` (a node or an attachment) [m].
-fn point_r(model: &Model, y: &[f64], p: usize) -> Vec3 {
-    let lay = &model.layout;
-    let n = model.n_nodes();
-    if p < n {
-        return vec3_at(y, lay.node_r(p));
-    }
-    let att = &model.attachments[p - n];
-    let b = att.body;
-    vec3_at(y, lay.body_r(b)) + rotation_from(y, lay.body_q(b)).transpose() * att.p_body_m
-}
-
-/// Kinetic and potential energy of layout particle `q` (node, then bodies) [J].
+/// Kinetic and potential energy of layout particle `q` (node, then bodies) \[J\].
 /// `r_ref`, `v_ref`: the reference orbit's absolute state now.
-fn particle_energy(model: &Model, state: &State, q: usize, r_ref: Vec3, v_ref: Vec3) -> (f64, f64) {
+fn particle_energy(
+    model: &Model,
+    masses: &Masses,
+    state: &State,
+    q: usize,
+    (r_ref, v_ref): (Vec3, Vec3),
+) -> (f64, f64) {
     let y = &state.y;
     let lay = &model.layout;
     let n = model.n_nodes();
     let (m, r, v, spin) = if q < n {
         let (r, v) = (vec3_at(y, lay.node_r(q)), vec3_at(y, lay.node_v(q)));
-        (model.nodes.mass_kg[q], r, v, 0.0)
+        (masses.node_kg[q], r, v, 0.0)
     } else {
         let (b, body) = (q - n, &model.bodies[q - n]);
         let w = vec3_at(y, lay.body_w(b));
         let spin = 0.5 * w.dot(&(body.inertia_body * w));
         (
-            body.mass_kg,
+            masses.body_kg[b],
             vec3_at(y, lay.body_r(b)),
             vec3_at(y, lay.body_v(b)),
             spin,
@@ -102,13 +72,16 @@ fn particle_energy(model: &Model, state: &State, q: usize, r_ref: Vec3, v_ref: V
     (kinetic, potential)
 }
 
-/// The energy ledger at `state`.
-pub fn energy(model: &Model, state: &State) -> Energy {
+/// The energy ledger at `state`, the closing ring as `rigging` has it.
+pub fn energy(model: &Model, rigging: &Rigging, state: &State) -> Energy {
     let particles: Vec<usize> = (0..model.n_nodes() + model.bodies.len()).collect();
-    let mut e = energy_of(model, state, &particles, 0..model.segments.len());
+    let segments = 0..rigging.segments.len();
+    let mut e = energy_of(model, rigging, state, &particles, segments);
     if let Some(cm) = &model.contact {
-        let (r, _) = points(model, &state.y);
-        e.elastic_j += crate::contact::stage::elastic_energy(model, cm, &state.y, &r);
+        let r: Vec<Vec3> = (0..model.n_points())
+            .map(|p| model.point_state(&state.y, p).0)
+            .collect();
+        e.elastic_j += crate::contact::query::elastic_energy(model, cm, &state.y, &r);
     }
     e
 }
@@ -118,6 +91,7 @@ pub fn energy(model: &Model, state: &State) -> Energy {
 /// included. For changes that touch nothing else (a winch command).
 pub fn energy_of(
     model: &Model,
+    rigging: &Rigging,
     state: &State,
     particles: &[usize],
     segments: std::ops::Range<usize>,
@@ -129,27 +103,28 @@ pub fn energy_of(
         external_work_j: y[lay.external_work()],
         ..Default::default()
     };
-    let (r_ref, v_ref) = state.reference.state_at(state.t_s);
+    let reference = state.reference.state_at(state.t_s);
     for &q in particles {
-        let (k, p) = particle_energy(model, state, q, r_ref, v_ref);
+        let (k, p) = particle_energy(model, &rigging.masses, state, q, reference);
         e.kinetic_j += k;
         e.potential_j += p;
     }
-    let s = &model.segments;
+    let s = &rigging.segments;
     for k in segments {
-        let r_ij = point_r(model, y, s.j[k] as usize) - point_r(model, y, s.i[k] as usize);
+        let r_j = model.point_state(y, s.j[k] as usize).0;
+        let r_ij = r_j - model.point_state(y, s.i[k] as usize).0;
         e.elastic_j += tension::elastic_energy(r_ij, s.l0_m[k], s.k_n_m[k]);
     }
     e
 }
 
-/// Linear momentum [kg m/s] and angular momentum about the reference
-/// point [kg m^2/s], ECI axes, in the relative frame.
-pub fn momentum(model: &Model, y: &[f64]) -> (Vec3, Vec3) {
+/// Linear momentum \[kg m/s\] and angular momentum about the reference
+/// point \[kg m^2/s\], ECI axes, in the relative frame.
+pub fn momentum(model: &Model, masses: &Masses, y: &[f64]) -> (Vec3, Vec3) {
     let lay = &model.layout;
     let (mut p, mut l) = (Vec3::zeros(), Vec3::zeros());
     for i in 0..model.n_nodes() {
-        let m = model.nodes.mass_kg[i];
+        let m = masses.node_kg[i];
         let (r, v) = (vec3_at(y, lay.node_r(i)), vec3_at(y, lay.node_v(i)));
         p += m * v;
         l += m * r.cross(&v);
@@ -160,27 +135,29 @@ pub fn momentum(model: &Model, y: &[f64]) -> (Vec3, Vec3) {
             vec3_at(y, lay.body_v(b)),
             vec3_at(y, lay.body_w(b)),
         );
-        p += body.mass_kg * v;
+        let m = masses.body_kg[b];
+        p += m * v;
         let c = rotation_from(y, lay.body_q(b)).transpose();
-        l += body.mass_kg * r.cross(&v) + c * (body.inertia_body * w);
+        l += m * r.cross(&v) + c * (body.inertia_body * w);
     }
     (p, l)
 }
 
-/// Centre of mass offset [m] and velocity [m/s] in the relative frame.
-pub fn centre_of_mass(model: &Model, y: &[f64]) -> (Vec3, Vec3) {
+/// Centre of mass offset \[m\] and velocity \[m/s\] in the relative frame.
+pub fn centre_of_mass(model: &Model, masses: &Masses, y: &[f64]) -> (Vec3, Vec3) {
     let lay = &model.layout;
     let (mut r, mut v, mut m_tot) = (Vec3::zeros(), Vec3::zeros(), 0.0);
     for i in 0..model.n_nodes() {
-        let m = model.nodes.mass_kg[i];
+        let m = masses.node_kg[i];
         r += m * vec3_at(y, lay.node_r(i));
         v += m * vec3_at(y, lay.node_v(i));
         m_tot += m;
     }
-    for (b, body) in model.bodies.iter().enumerate() {
-        r += body.mass_kg * vec3_at(y, lay.body_r(b));
-        v += body.mass_kg * vec3_at(y, lay.body_v(b));
-        m_tot += body.mass_kg;
+    for b in 0..model.bodies.len() {
+        let m = masses.body_kg[b];
+        r += m * vec3_at(y, lay.body_r(b));
+        v += m * vec3_at(y, lay.body_v(b));
+        m_tot += m;
     }
     (r / m_tot, v / m_tot)
 }
@@ -190,10 +167,19 @@ pub fn check_finite(model: &Model, y: &[f64]) -> Result<(), String> {
     let Some(k) = y.iter().position(|x| !x.is_finite()) else {
         return Ok(());
     };
+    Err(format!(
+        "non-finite state: {} = {}",
+        name_of_entry(model, k),
+        y[k]
+    ))
+}
+
+/// What entry `k` of the state vector is, for messages.
+fn name_of_entry(model: &Model, k: usize) -> String {
     let lay = &model.layout;
     let n = model.n_nodes();
     let np = lay.n_particles();
-    let what = if lay.pos().contains(&k) || lay.vel().contains(&k) {
+    if lay.pos().contains(&k) || lay.vel().contains(&k) {
         let (base, q) = if k < 3 * np {
             (k, "position")
         } else {
@@ -214,6 +200,5 @@ pub fn check_finite(model: &Model, y: &[f64]) -> Result<(), String> {
         format!("{} omega_body[{}]", model.bodies[o / 3].name(), o % 3)
     } else {
         "energy ledger".to_string()
-    };
-    Err(format!("non-finite state: {what} = {}", y[k]))
+    }
 }

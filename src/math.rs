@@ -71,3 +71,21 @@ pub fn body_point(
         v + c_body_to_eci * omega_body.cross(p_body),
     )
 }
+
+/// Rotation matrix ECI -> body from the scalar-last quaternion at `y[o..o+4]`
+/// (normalised on the fly: RK stages are not unit).
+#[inline]
+pub fn rotation_from(y: &[f64], o: usize) -> Mat3 {
+    let q = nalgebra::Quaternion::new(y[o + 3], y[o], y[o + 1], y[o + 2]);
+    nalgebra::UnitQuaternion::from_quaternion(q)
+        .to_rotation_matrix()
+        .into_inner()
+}
+
+/// Store `v` at `y[o..o + 3]`.
+#[inline]
+pub fn put3(y: &mut [f64], o: usize, v: Vec3) {
+    y[o] = v.x;
+    y[o + 1] = v.y;
+    y[o + 2] = v.z;
+}

@@ -5,18 +5,15 @@
 //! that rotating frame. Without an orbit, LVLH means the scene's inertial
 //! axes; without a chaser, the reference point is the origin.
 
-use crate::contact::stage::Scratch;
+use crate::contact::scratch::Scratch;
 use crate::diagnostics::{self, Energy};
-use crate::math::{Vec3, quat_to_xyzw, vec3_at};
-use crate::model::Model;
+use crate::math::{Mat3, Vec3, quat_to_xyzw, rotation_from, vec3_at};
+use crate::model::{Model, Rigging};
 use crate::orbit::{lvlh_axes, lvlh_omega_lvlh};
 use crate::state::State;
-use crate::step::rotation_from;
 
-/// Most bullets reported.
-pub const MAX_BULLETS: usize = 8;
-
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+/// Everything a host reads at a communication point.
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct Outputs {
     /// Tension of the tether segment at its `from` end (the chaser) [N].
     pub tether_tension_n: f64,
@@ -52,8 +49,8 @@ pub struct Outputs {
     /// The magnitude of its part across the tow line [N m s]: the tumble and
     /// tail wagging that net friction can damp.
     pub target_h_tow_cross_n_m_s: f64,
-    /// Bullets relative to the chaser, chaser LVLH [m].
-    pub bullet_r_lvlh_m: [[f64; 3]; MAX_BULLETS],
+    /// Each bullet relative to the chaser, chaser LVLH [m], in scene order.
+    pub bullet_r_lvlh_m: Vec<[f64; 3]>,
     /// Contact force of the nodes on the target, chaser LVLH axes [N].
     pub contact_force_n: [f64; 3],
     /// Contact torque on the target about its centre of mass, target body axes [N m].
@@ -62,6 +59,7 @@ pub struct Outputs {
     pub contact_count: i32,
     /// Latched at the first node-target contact (or active now).
     pub contact_impact: bool,
+    /// The energy ledger.
     pub energy: Energy,
 }
 
@@ -69,76 +67,114 @@ fn arr(v: Vec3) -> [f64; 3] {
     [v.x, v.y, v.z]
 }
 
-/// Outputs at `state`; `tension` holds the segment tensions and `contact`
-/// the contact results of an evaluation at that state.
-pub fn compute(model: &Model, state: &State, tension: &[f64], contact: &Scratch) -> Outputs {
-    let y = &state.y;
-    let lay = &model.layout;
+/// The chaser's LVLH at a state: where it is and how it turns.
+struct Lvlh {
+    /// Chaser offset from the reference \[m\] and its velocity \[m/s\].
+    d_c: Vec3,
+    v_c: Vec3,
+    /// Rotation ECI -> LVLH and the frame's rate in LVLH axes \[rad/s\].
+    c: Mat3,
+    w: Vec3,
+}
+
+impl Lvlh {
+    /// Position \[m\] and velocity \[m/s\] of offset (`d`, `v`) relative to
+    /// the chaser, LVLH axes, as seen in the rotating frame.
+    fn rel(&self, d: Vec3, v: Vec3) -> (Vec3, Vec3) {
+        let r_l = self.c * (d - self.d_c);
+        (r_l, self.c * (v - self.v_c) - self.w.cross(&r_l))
+    }
+}
+
+/// Outputs at `state`, the ring as `rigging` has it; `tension` holds the
+/// segment tensions and `contact` the contact results of an evaluation at
+/// that state.
+pub fn compute(
+    model: &Model,
+    rigging: &Rigging,
+    state: &State,
+    tension: &[f64],
+    contact: &Scratch,
+) -> Outputs {
     let mut o = Outputs {
-        energy: diagnostics::energy(model, state),
+        energy: diagnostics::energy(model, rigging, state),
         ..Default::default()
     };
-    let roles = &model.roles;
-    if !roles.tether.is_empty() {
-        o.tether_tension_n = tension[roles.tether.start];
-        o.tether_tension_max_n = tension[roles.tether.clone()]
-            .iter()
-            .copied()
-            .fold(0.0, f64::max);
-    }
-    let max_of = |r: std::ops::Range<usize>| tension[r].iter().copied().fold(0.0, f64::max);
-    o.net_tension_max_n = max_of(roles.net.clone());
-    o.closing_tension_max_n = max_of(roles.closing.clone());
-
+    tensions(model, tension, &mut o);
     let (r_ref, v_ref) = state.reference.state_at(state.t_s);
-    let (d_c, v_c) = match roles.chaser {
+    let y = &state.y;
+    let lay = &model.layout;
+    let (d_c, v_c) = match model.roles.chaser {
         Some(c) => (vec3_at(y, lay.body_r(c)), vec3_at(y, lay.body_v(c))),
         None => (Vec3::zeros(), Vec3::zeros()),
     };
     let (r_abs, v_abs) = (r_ref + d_c, v_ref + v_c);
-    let (c_lvlh, w_lvlh) = if model.orbit.is_some() {
+    let (c, w) = if model.orbit.is_some() {
         (lvlh_axes(&r_abs, &v_abs), lvlh_omega_lvlh(&r_abs, &v_abs))
     } else {
-        (crate::math::Mat3::identity(), Vec3::zeros())
+        (Mat3::identity(), Vec3::zeros())
     };
-    let rel = |d: Vec3, v: Vec3| {
-        let r_l = c_lvlh * (d - d_c);
-        (r_l, c_lvlh * (v - v_c) - w_lvlh.cross(&r_l))
-    };
-    if let Some(c) = roles.chaser {
+    let lvlh = Lvlh { d_c, v_c, c, w };
+    if let Some(c) = model.roles.chaser {
         o.chaser_r_eci_m = arr(r_abs);
         o.chaser_v_eci_m_s = arr(v_abs);
         o.chaser_q_eci_to_body = quat_of(y, lay.body_q(c));
         o.chaser_omega_body_rad_s = arr(vec3_at(y, lay.body_w(c)));
     }
-    if let Some(t) = roles.target {
-        let (r_l, v_l) = rel(vec3_at(y, lay.body_r(t)), vec3_at(y, lay.body_v(t)));
-        o.rel_r_lvlh_m = arr(r_l);
-        o.rel_v_lvlh_m_s = arr(v_l);
-        o.rel_distance_m = r_l.norm();
-        o.target_q_eci_to_body = quat_of(y, lay.body_q(t));
-        let w = vec3_at(y, lay.body_w(t));
-        o.target_omega_body_rad_s = arr(w);
-        let h_body = model.bodies[t].inertia_body * w;
-        o.target_h_body_n_m_s = arr(h_body);
-        if roles.chaser.is_some() {
-            let d = d_c - vec3_at(y, lay.body_r(t));
-            if d.norm() > 0.0 {
-                let u_body = rotation_from(y, lay.body_q(t)) * d.normalize();
-                let axial = h_body.dot(&u_body);
-                o.target_h_tow_axial_n_m_s = axial;
-                o.target_h_tow_cross_n_m_s = (h_body - axial * u_body).norm();
-            }
-        }
+    if let Some(t) = model.roles.target {
+        target(model, y, t, &lvlh, &mut o);
     }
-    o.contact_force_n = arr(c_lvlh * contact.target_force_eci_n);
+    o.contact_force_n = arr(lvlh.c * contact.target_force_eci_n);
     o.contact_torque_n_m = arr(contact.target_torque_body_n_m);
     o.contact_count = contact.target_count.min(i32::MAX as usize) as i32;
     o.contact_impact = state.contact_impact || contact.target_count > 0;
-    for (k, &b) in roles.bullets.iter().take(MAX_BULLETS).enumerate() {
-        o.bullet_r_lvlh_m[k] = arr(rel(vec3_at(y, lay.body_r(b)), vec3_at(y, lay.body_v(b))).0);
-    }
+    o.bullet_r_lvlh_m = model
+        .roles
+        .bullets
+        .iter()
+        .map(|&b| {
+            arr(lvlh
+                .rel(vec3_at(y, lay.body_r(b)), vec3_at(y, lay.body_v(b)))
+                .0)
+        })
+        .collect();
     o
+}
+
+/// Tether tension at its first end and the largest of each part.
+fn tensions(model: &Model, tension: &[f64], o: &mut Outputs) {
+    let roles = &model.roles;
+    let max_of = |r: std::ops::Range<usize>| tension[r].iter().copied().fold(0.0, f64::max);
+    if !roles.tether.is_empty() {
+        o.tether_tension_n = tension[roles.tether.start];
+        o.tether_tension_max_n = max_of(roles.tether.clone());
+    }
+    o.net_tension_max_n = max_of(roles.net.clone());
+    o.closing_tension_max_n = max_of(roles.closing.clone());
+}
+
+/// The target relative to the chaser, its attitude, rates and angular
+/// momentum, split along and across the tow line.
+fn target(model: &Model, y: &[f64], t: usize, lvlh: &Lvlh, o: &mut Outputs) {
+    let lay = &model.layout;
+    let (r_l, v_l) = lvlh.rel(vec3_at(y, lay.body_r(t)), vec3_at(y, lay.body_v(t)));
+    o.rel_r_lvlh_m = arr(r_l);
+    o.rel_v_lvlh_m_s = arr(v_l);
+    o.rel_distance_m = r_l.norm();
+    o.target_q_eci_to_body = quat_of(y, lay.body_q(t));
+    let w = vec3_at(y, lay.body_w(t));
+    o.target_omega_body_rad_s = arr(w);
+    let h_body = model.bodies[t].inertia_body * w;
+    o.target_h_body_n_m_s = arr(h_body);
+    if model.roles.chaser.is_some() {
+        let d = lvlh.d_c - vec3_at(y, lay.body_r(t));
+        if d.norm() > 0.0 {
+            let u_body = rotation_from(y, lay.body_q(t)) * d.normalize();
+            let axial = h_body.dot(&u_body);
+            o.target_h_tow_axial_n_m_s = axial;
+            o.target_h_tow_cross_n_m_s = (h_body - axial * u_body).norm();
+        }
+    }
 }
 
 fn quat_of(y: &[f64], o: usize) -> [f64; 4] {

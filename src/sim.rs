@@ -2,23 +2,27 @@
 //! build from a scene, set inputs, advance to a time, read outputs, save and
 //! restore state. A failed step leaves the state at the last good point.
 
-use crate::diagnostics;
+use crate::diagnostics::{self, Energy};
 use crate::forces::external::Inputs;
-use crate::integrators::{self, Integrator, System, implicit::Jacobian};
-use crate::model::{Layout, Model};
+use crate::integrators::{self, Integrator};
+use crate::model::{Model, Rigging};
 use crate::orbit::Reference;
 use crate::outputs::{self, Outputs};
+use crate::profile::{Lap, StageProfile};
 use crate::scene::{self, Overrides, Scene, SceneError};
 use crate::state::State;
-use crate::step::{Dynamics, Lap, StageProfile, Workspace};
+use crate::step::Dynamics;
+use crate::winch;
+use crate::workspace::Workspace;
 use std::fmt;
 use std::path::Path;
 
 /// A numerical or usage failure while stepping.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimError {
-    /// Time of the last good state [s].
+    /// Time of the last good state \[s\].
     pub t_s: f64,
+    /// What went wrong, naming the element and the value.
     pub message: String,
 }
 
@@ -30,64 +34,32 @@ impl fmt::Display for SimError {
 
 impl std::error::Error for SimError {}
 
-impl System for Dynamics<'_> {
-    fn layout(&self) -> Layout {
-        self.model.layout
-    }
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
-        Dynamics::rhs(self, t, y, dy)
-    }
-    fn stable_step(&mut self, t: f64, y: &[f64]) -> f64 {
-        (self.ws.ref_r, self.ws.ref_v) = self.ws.ref_cache.state_at(self.reference, t);
-        Dynamics::stable_step(self, y)
-    }
-    fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut Jacobian) -> bool {
-        Dynamics::jacobian(self, t, y, jac)
-    }
-    fn kick_implicit(&mut self, y: &mut [f64], c: f64) {
-        if let Some(cm) = &self.model.contact {
-            let mut lap = Lap::start(self.ws.profile.is_some());
-            crate::contact::stage::kick_friction(self.model, cm, self.ws, y, c);
-            if let Some(p) = &mut self.ws.profile {
-                p.kicks_s += lap.lap();
-            }
-        }
-    }
-    /// w1 = w0 + h/2 I^-1 (tau - w1 x I w1) by fixed point (h |w| << 1),
-    /// tau from the last `rhs`: trapezoidal in the gyroscopic term.
-    fn kick_rates(&mut self, y: &mut [f64], dy: &mut [f64], half_h: f64) {
-        let mut lap = Lap::start(self.ws.profile.is_some());
-        let lay = self.model.layout;
-        for (b, body) in self.model.bodies.iter().enumerate() {
-            let o = lay.body_w(b);
-            let w0 = crate::math::Vec3::new(y[o], y[o + 1], y[o + 2]);
-            let tau = self.ws.body_tau[b];
-            if w0 == crate::math::Vec3::zeros() && tau == crate::math::Vec3::zeros() {
-                dy[o..o + 3].fill(0.0); // at rest and unloaded: stays so
-                continue;
-            }
-            let mut w1 = w0;
-            for _ in 0..4 {
-                w1 = w0
-                    + half_h
-                        * (body.inv_inertia_body * (tau - w1.cross(&(body.inertia_body * w1))));
-            }
-            y[o..o + 3].copy_from_slice(w1.as_slice());
-            // the next opening kick needs the rate derivative at w1, not at w0
-            let wd = body.inv_inertia_body * (tau - w1.cross(&(body.inertia_body * w1)));
-            dy[o..o + 3].copy_from_slice(wd.as_slice());
-        }
-        if let Some(p) = &mut self.ws.profile {
-            p.kicks_s += lap.lap();
-        }
+/// The state and the rigging it reels, replaced together so that neither
+/// goes stale: the rigging is derived from `state.closing_reeled_m` when a
+/// state comes in, and only [`winch::reel_to`] changes both.
+#[derive(Debug, Clone)]
+struct Live {
+    state: State,
+    /// `None` without a closing ring: the model's own rigging holds.
+    rigging: Option<Rigging>,
+}
+
+impl Live {
+    fn new(model: &Model, state: State) -> Self {
+        let rigging = model.closing.as_ref().map(|ring| {
+            let mut r = model.rigging.clone();
+            ring.configure(&state.closing_reeled_m, &mut r);
+            r
+        });
+        Self { state, rigging }
     }
 }
 
 /// A running scene.
 pub struct Simulation {
     model: Model,
-    initial: State,
-    state: State,
+    initial: Live,
+    live: Live,
     ws: Workspace,
     integrator: Box<dyn Integrator + Send>,
     /// Warnings not yet collected by the host ([`Simulation::take_warnings`]).
@@ -112,30 +84,38 @@ impl Simulation {
         Self::new(&scene)
     }
 
+    /// A simulation of an already compiled model, from its initial state.
     pub fn from_model(model: Model, reference: Reference) -> Self {
-        let initial = State::initial(&model, reference);
+        let initial = Live::new(&model, State::initial(&model, reference));
         Self {
             ws: Workspace::for_model(&model),
             integrator: integrators::for_settings(&model.integrator),
-            state: initial.clone(),
+            live: initial.clone(),
             initial,
             model,
             warnings: vec![],
         }
     }
 
+    /// The compiled scene.
     pub fn model(&self) -> &Model {
         &self.model
     }
+    /// The current state.
     pub fn state(&self) -> &State {
-        &self.state
+        &self.live.state
     }
-    /// Time since scene start [s].
+    /// Segments and masses now: the model's, with the closing ring as reeled.
+    pub fn rigging(&self) -> &Rigging {
+        self.live.rigging.as_ref().unwrap_or(&self.model.rigging)
+    }
+    /// Time since scene start \[s\].
     pub fn time(&self) -> f64 {
-        self.state.t_s
+        self.live.state.t_s
     }
+    /// The inputs held over the next steps.
     pub fn inputs(&self) -> &Inputs {
-        &self.state.inputs
+        &self.live.state.inputs
     }
 
     /// Warnings raised since the last call (e.g. a clamped winch command);
@@ -146,10 +126,12 @@ impl Simulation {
 
     /// Set the inputs held over the next steps; non-finite values are refused.
     /// Winch commands are reached at the end of the next communication
-    /// step, reeling at constant speed through it ([`crate::closing`],
-    /// "Ramp"); a command out of range is clamped and leaves a warning
+    /// step, reeling at constant speed through it ([`crate::winch`]); a
+    /// command out of range is clamped and leaves a warning
     /// ([`Simulation::take_warnings`]).
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), SimError> {
+        let t_s = self.time();
+        let refuse = |message: String| Err(SimError { t_s, message });
         let named = [
             ("thrust", inputs.thrust_n),
             ("rcs.force[1]", inputs.rcs_force_body_n.x),
@@ -161,24 +143,21 @@ impl Simulation {
         ];
         for (name, v) in named {
             if !v.is_finite() {
-                return Err(SimError {
-                    t_s: self.state.t_s,
-                    message: format!("input {name} = {v}: must be finite"),
-                });
+                return refuse(format!("input {name} = {v}: must be finite"));
             }
         }
         for (k, w) in inputs.winch_reeled_m.iter().enumerate() {
             if !w.is_finite() {
-                return Err(SimError {
-                    t_s: self.state.t_s,
-                    message: format!("input winch[{}].reeled = {w}: must be finite", k + 1),
-                });
+                return refuse(format!(
+                    "input winch[{}].reeled = {w}: must be finite",
+                    k + 1
+                ));
             }
         }
-        let previous = self.state.inputs.winch_reeled_m;
-        self.state.inputs = inputs;
+        let previous = std::mem::replace(&mut self.live.state.inputs, inputs);
         if let Some(ring) = &self.model.closing {
-            let (_, w) = crate::closing::targets(ring, &inputs.winch_reeled_m, &previous);
+            let commands = &self.live.state.inputs.winch_reeled_m;
+            let (_, w) = winch::targets(ring, commands, &previous.winch_reeled_m);
             self.warnings.extend(w);
         }
         Ok(())
@@ -203,65 +182,63 @@ impl Simulation {
     }
 
     /// Contact results of the last force evaluation.
-    pub fn contact_scratch(&self) -> &crate::contact::stage::Scratch {
+    pub fn contact_scratch(&self) -> &crate::contact::scratch::Scratch {
         &self.ws.contact
     }
 
     /// Back to the initial state (time 0, inputs zero).
     pub fn reset(&mut self) {
-        self.state = self.initial.clone();
-        crate::closing::configure(&mut self.model, &self.state.closing_reeled_m);
+        self.live = self.initial.clone();
     }
 
     /// Replace the state (e.g. an FMU state restored by the host).
     pub fn set_state(&mut self, state: State) -> Result<(), SimError> {
-        if state.y.len() != self.model.layout.len() {
-            return Err(SimError {
-                t_s: self.state.t_s,
-                message: format!(
-                    "state vector length {} does not match the model's {}",
-                    state.y.len(),
-                    self.model.layout.len()
-                ),
-            });
+        self.check_fits(&state).map_err(|message| SimError {
+            t_s: self.time(),
+            message,
+        })?;
+        self.live = Live::new(&self.model, state);
+        Ok(())
+    }
+
+    /// Why `state` cannot be this model's, if it cannot.
+    fn check_fits(&self, state: &State) -> Result<(), String> {
+        let expected = self.model.layout.len();
+        if state.y.len() != expected {
+            return Err(format!(
+                "state vector length {} does not match the model's {expected}",
+                state.y.len()
+            ));
         }
-        if let Some(ring) = &self.model.closing {
-            let n = ring.spans.len();
-            if state.closing_reeled_m.len() != n {
-                return Err(SimError {
-                    t_s: self.state.t_s,
-                    message: format!(
-                        "state has {} closing spans, the model {n}",
-                        state.closing_reeled_m.len()
-                    ),
-                });
-            }
-            for (k, &s) in state.closing_reeled_m.iter().enumerate() {
-                if !(s.is_finite() && ring.clamp(k, s) == (s, false)) {
-                    return Err(SimError {
-                        t_s: self.state.t_s,
-                        message: format!(
-                            "state reels closing span {k} by {s} m: expected 0..={} m",
-                            ring.max_reel_m(k)
-                        ),
-                    });
-                }
-            }
-        } else if !state.closing_reeled_m.is_empty() {
-            return Err(SimError {
-                t_s: self.state.t_s,
-                message: "state has closing spans, the model has no closing ring".into(),
-            });
+        let reeled = &state.closing_reeled_m;
+        let Some(ring) = &self.model.closing else {
+            return match reeled.is_empty() {
+                true => Ok(()),
+                false => Err("state has closing spans, the model has no closing ring".into()),
+            };
+        };
+        if reeled.len() != ring.spans.len() {
+            return Err(format!(
+                "state has {} closing spans, the model {}",
+                reeled.len(),
+                ring.spans.len()
+            ));
         }
-        self.state = state;
-        crate::closing::configure(&mut self.model, &self.state.closing_reeled_m);
+        for (k, &s) in reeled.iter().enumerate() {
+            if !(s.is_finite() && ring.clamp(k, s) == (s, false)) {
+                return Err(format!(
+                    "state reels closing span {k} by {s} m: expected 0..={} m",
+                    ring.max_reel_m(k)
+                ));
+            }
+        }
         Ok(())
     }
 
     /// Advance to `t_end` (> current time). On failure the state stays at the
     /// last good point and the error names the element and time.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SimError> {
-        let t0 = self.state.t_s;
+        let t0 = self.time();
         if t_end.is_nan() || t_end <= t0 || !t_end.is_finite() {
             return Err(SimError {
                 t_s: t0,
@@ -270,32 +247,30 @@ impl Simulation {
                 ),
             });
         }
-        let saved = self.state.clone();
+        let saved = self.live.clone();
         let mut lap = Lap::start(self.ws.profile.is_some());
         self.recenter();
         let result = self.integrate_reeling(t_end);
         if let Some(p) = &mut self.ws.profile {
             p.advance_s += lap.lap();
         }
-        if let Err(e) = result {
-            self.state = saved;
-            crate::closing::configure(&mut self.model, &self.state.closing_reeled_m);
-            return Err(e);
+        if result.is_err() {
+            self.live = saved;
         }
-        Ok(())
+        result
     }
 
     /// Integrate to `t_end`, ramping the closing winches to their commands
-    /// in chunks ([`crate::closing::ramp_chunks`]).
+    /// in chunks ([`winch::ramp_chunks`]).
     fn integrate_reeling(&mut self, t_end: f64) -> Result<(), SimError> {
         let Some(ring) = &self.model.closing else {
             return self.integrate(t_end);
         };
-        let from = self.state.closing_reeled_m.clone();
-        let cmd = &self.state.inputs.winch_reeled_m;
-        let (to, _) = crate::closing::targets(ring, cmd, cmd);
-        let t0 = self.state.t_s;
-        let chunks = crate::closing::ramp_chunks(ring, &from, &to, t_end - t0);
+        let from = self.live.state.closing_reeled_m.clone();
+        let cmd = &self.live.state.inputs.winch_reeled_m;
+        let (to, _) = winch::targets(ring, cmd, cmd);
+        let t0 = self.time();
+        let chunks = winch::ramp_chunks(ring, &from, &to, t_end - t0);
         if chunks == 0 {
             return self.integrate(t_end);
         }
@@ -307,8 +282,10 @@ impl Simulation {
                 let r = from.iter().zip(&to).map(|(a, b)| a + (b - a) * f);
                 (r.collect(), t0 + (t_end - t0) * f)
             };
-            crate::closing::reel_to(&mut self.model, &mut self.state, &reeled);
-            if t_c > self.state.t_s {
+            let Live { state, rigging } = &mut self.live;
+            let rigging = rigging.as_mut().expect("a ring has its rigging");
+            winch::reel_to(&self.model, rigging, state, &reeled);
+            if t_c > self.time() {
                 self.integrate(t_c)?;
             }
         }
@@ -317,10 +294,11 @@ impl Simulation {
 
     fn integrate(&mut self, t_end: f64) -> Result<(), SimError> {
         self.ws.contact.target_seen = false;
-        self.ws.horizon_s = t_end - self.state.t_s;
-        let st = &mut self.state;
+        self.ws.horizon_s = t_end - self.time();
+        let Live { state: st, rigging } = &mut self.live;
         let mut dynamics = Dynamics {
             model: &self.model,
+            rigging: rigging.as_ref().unwrap_or(&self.model.rigging),
             inputs: &st.inputs,
             reference: &st.reference,
             ws: &mut self.ws,
@@ -352,11 +330,12 @@ impl Simulation {
         let Some(orbit) = self.model.orbit else {
             return;
         };
-        let (d_cm, v_cm) = diagnostics::centre_of_mass(&self.model, &self.state.y);
+        let masses = &self.rigging().masses;
+        let (d_cm, v_cm) = diagnostics::centre_of_mass(&self.model, masses, &self.state().y);
         if d_cm.norm() <= orbit.recenter_distance_m {
             return;
         }
-        let st = &mut self.state;
+        let st = &mut self.live.state;
         let (r, v) = st.reference.state_at(st.t_s);
         st.reference = Reference {
             t_anchor_s: st.t_s,
@@ -377,10 +356,16 @@ impl Simulation {
     /// Outputs at the current state (one force evaluation for the tensions).
     pub fn outputs(&mut self) -> Outputs {
         self.evaluate();
-        outputs::compute(&self.model, &self.state, &self.ws.tension, &self.ws.contact)
+        let (m, ws) = (&self.model, &self.ws);
+        outputs::compute(m, self.rigging(), self.state(), &ws.tension, &ws.contact)
     }
 
-    /// Segment tensions at the current state [N].
+    /// The energy ledger at the current state.
+    pub fn energy(&self) -> Energy {
+        diagnostics::energy(&self.model, self.rigging(), self.state())
+    }
+
+    /// Segment tensions at the current state \[N\].
     pub fn tensions(&mut self) -> Vec<f64> {
         self.evaluate();
         self.ws.tension.clone()
@@ -388,10 +373,11 @@ impl Simulation {
 
     /// One force evaluation at the current state, filling the workspace.
     fn evaluate(&mut self) {
-        let st = &self.state;
+        let Live { state: st, rigging } = &self.live;
         let mut dy = vec![0.0; st.y.len()];
         let mut dynamics = Dynamics {
             model: &self.model,
+            rigging: rigging.as_ref().unwrap_or(&self.model.rigging),
             inputs: &st.inputs,
             reference: &st.reference,
             ws: &mut self.ws,

@@ -1,4 +1,4 @@
-//! Closing ring on the winch inputs (src/closing.rs): topology along the
+//! Closing ring on the winch inputs (src/model/ring.rs, src/winch.rs): topology along the
 //! mouth, reeled mass on the winch's bullet, momentum-conserving mass
 //! exchange, the energy ledger across a command, merging instead of
 //! infinitely stiff segments, clamping with a warning, state round trip,
@@ -36,8 +36,8 @@ fn ea() -> f64 {
 }
 
 fn reel(sim: &mut Simulation, s: [f64; 4]) {
-    let mut i = *sim.inputs();
-    i.winch_reeled_m[..4].copy_from_slice(&s);
+    let mut i = sim.inputs().clone();
+    i.winch_reeled_m = s.to_vec();
     sim.set_inputs(i).expect("finite inputs");
 }
 
@@ -52,7 +52,7 @@ fn ring_runs_along_the_mouth_through_every_bullet() {
     let m = sim.model();
     let ring = m.closing.as_ref().expect("ring");
     assert_eq!(m.winches(), 4, "one winch per bullet");
-    let seg = &m.segments;
+    let seg = &sim.rigging().segments;
     let n_ring = seg
         .kind
         .iter()
@@ -76,7 +76,7 @@ fn ring_runs_along_the_mouth_through_every_bullet() {
         }
     }
     // the ring adds rho A times the 8 m perimeter, nothing else
-    let added = m.total_mass_kg() - plain.model().total_mass_kg();
+    let added = sim.rigging().masses.total_kg() - plain.rigging().masses.total_kg();
     let expected = rho_a() * 8.0;
     assert!(
         (added - expected).abs() < 1e-12 * expected,
@@ -89,36 +89,40 @@ fn reeling_moves_mass_onto_the_winch_bullet_with_its_momentum() {
     let mut sim = common::sim(&ring_scene(""));
     sim.advance_to(0.3).unwrap(); // knots moving at different velocities
     let bullet0 = sim.model().roles.bullets[0];
-    let m_b0 = sim.model().bodies[bullet0].mass_kg;
-    let mass0 = sim.model().total_mass_kg();
-    let (p0, _) = momentum(sim.model(), &sim.state().y);
-    let e0 = energy(sim.model(), sim.state());
+    let m_b0 = sim.rigging().masses.body_kg[bullet0];
+    let mass0 = sim.rigging().masses.total_kg();
+    let (p0, _) = momentum(sim.model(), &sim.rigging().masses, &sim.state().y);
+    let e0 = sim.energy();
     // the kernel a communication step applies chunk by chunk, at one instant
-    let (mut model, mut state) = (sim.model().clone(), sim.state().clone());
-    tethernet::closing::reel_to(&mut model, &mut state, &[0.5, 0.0, 0.0, 0.0]);
-    let m = &model;
+    let (model, mut rigging, mut state) = (
+        sim.model().clone(),
+        sim.rigging().clone(),
+        sim.state().clone(),
+    );
+    tethernet::winch::reel_to(&model, &mut rigging, &mut state, &[0.5, 0.0, 0.0, 0.0]);
+    let (m, rg) = (&model, &rigging);
     // span 0 keeps 10 segments of (2 - 0.5) / 10 m, k = E A / l0
     let span = &m.closing.as_ref().unwrap().spans[0];
     for s in span.segments.clone() {
-        assert!((m.segments.l0_m[s] - 0.15).abs() < 1e-15);
-        assert!((m.segments.k_n_m[s] - ea() / 0.15).abs() < 1e-9 * m.segments.k_n_m[s]);
+        assert!((rg.segments.l0_m[s] - 0.15).abs() < 1e-15);
+        assert!((rg.segments.k_n_m[s] - ea() / 0.15).abs() < 1e-9 * rg.segments.k_n_m[s]);
     }
     // bullet 0: the reeled rho A s plus the change of its half segment
     let expected = rho_a() * 0.5 + 0.5 * rho_a() * (0.15 - 0.2);
-    let got = m.bodies[bullet0].mass_kg - m_b0;
+    let got = rg.masses.body_kg[bullet0] - m_b0;
     assert!(
         (got - expected).abs() < 1e-12 * expected,
         "bullet gains {got} kg, expected {expected} kg"
     );
-    let mass1 = m.total_mass_kg();
+    let mass1 = rg.masses.total_kg();
     assert!((mass1 - mass0).abs() <= 4.0 * f64::EPSILON * mass0);
-    let (p1, _) = momentum(m, &state.y);
+    let (p1, _) = momentum(m, &rg.masses, &state.y);
     assert!(
         (p1 - p0).norm() <= 1e-14 * p0.norm(),
         "momentum jumps by {:e}",
         (p1 - p0).norm()
     );
-    let e1 = energy(m, &state);
+    let e1 = energy(m, rg, &state);
     assert!(e1.kinetic_j <= e0.kinetic_j, "the exchange is inelastic");
     assert!(e1.dissipated_j >= e0.dissipated_j);
     assert!(
@@ -145,8 +149,8 @@ struct Run {
 /// span) from 0.5 s to 3 s in 0.01 s steps through `set_inputs`, held to 3.5 s.
 fn reel_to_20_percent(extra: &str) -> Run {
     let mut sim = common::sim(&ring_scene(extra));
-    let mass0 = sim.model().total_mass_kg();
-    let (p0, _) = momentum(sim.model(), &sim.state().y);
+    let mass0 = sim.rigging().masses.total_kg();
+    let (p0, _) = momentum(sim.model(), &sim.rigging().masses, &sim.state().y);
     let dt = 0.01;
     let (t_reel0, t_reel1, n_steps) = (0.5, 3.0, 350);
     let mut h0 = None;
@@ -164,8 +168,8 @@ fn reel_to_20_percent(extra: &str) -> Run {
         h_min = h_min.min(h);
         h_last = h;
         assert!(sim.state().y.iter().all(|x| x.is_finite()));
-        mass_err = mass_err.max((sim.model().total_mass_kg() - mass0).abs() / mass0);
-        let (p, _) = momentum(sim.model(), &sim.state().y);
+        mass_err = mass_err.max((sim.rigging().masses.total_kg() - mass0).abs() / mass0);
+        let (p, _) = momentum(sim.model(), &sim.rigging().masses, &sim.state().y);
         p_err = p_err.max((p - p0).norm() / p0.norm());
     }
     Run {
@@ -194,12 +198,12 @@ fn reeling_to_20_percent_keeps_mass_momentum_and_the_step() {
         let active: Vec<usize> = span
             .segments
             .clone()
-            .filter(|&s| sim.model().segments.k_n_m[s] > 0.0)
+            .filter(|&s| sim.rigging().segments.k_n_m[s] > 0.0)
             .collect();
         assert_eq!(active.len(), 2);
         let l0: Vec<f64> = active
             .iter()
-            .map(|&s| sim.model().segments.l0_m[s])
+            .map(|&s| sim.rigging().segments.l0_m[s])
             .collect();
         for (l, want) in l0.iter().zip([0.16, 0.24]) {
             assert!((l - want).abs() < 1e-12, "{l0:?}");
@@ -228,14 +232,16 @@ fn reeling_to_20_percent_keeps_mass_momentum_and_the_step() {
 /// Elastic energy of span 0's ring segments with its knots on a straight
 /// line, `d` [m] apart (a uniformly strained span).
 fn straight_span_energy(sim: &mut Simulation, s: f64, d: f64) -> f64 {
-    let mut model = sim.model().clone();
-    tethernet::closing::configure(&mut model, &[s, 0.0, 0.0, 0.0]);
-    let span = &model.closing.as_ref().unwrap().spans[0];
+    let model = sim.model().clone();
+    let mut rigging = model.rigging.clone();
+    let ring = model.closing.as_ref().unwrap();
+    ring.configure(&[s, 0.0, 0.0, 0.0], &mut rigging);
+    let span = &ring.spans[0];
     let mut r = vec![tethernet::math::Vec3::zeros(); model.n_points()];
     for (g, &p) in span.points.iter().enumerate() {
         r[p as usize] = tethernet::math::Vec3::new(g as f64 * d, 0.0, 0.0);
     }
-    let seg = &model.segments;
+    let seg = &rigging.segments;
     span.segments
         .clone()
         .map(|k| {
@@ -352,9 +358,10 @@ fn one_coarse_winch_command_follows_the_same_ramp_as_fine_commands() {
         let t = s.tensions();
         t[closing_segments(s)].iter().copied().fold(0.0, f64::max)
     };
-    let mut model = jump.model().clone();
+    let model = jump.model().clone();
+    let mut rigging = jump.rigging().clone();
     let mut state = jump.state().clone();
-    tethernet::closing::reel_to(&mut model, &mut state, &target);
+    tethernet::winch::reel_to(&model, &mut rigging, &mut state, &target);
     jump.set_state(state).unwrap();
     let (ramped, jumped) = (ring_max(&mut coarse), ring_max(&mut jump));
     eprintln!("ring tension: ramped {ramped} N, jumped {jumped} N");
@@ -386,7 +393,7 @@ fn merging_keeps_the_substep_longer_than_shrinking_every_segment() {
 #[test]
 fn any_command_stays_finite_and_out_of_range_commands_clamp_with_a_warning() {
     let mut sim = common::sim(&ring_scene("min_segment_m = 0.05"));
-    let mass0 = sim.model().total_mass_kg();
+    let mass0 = sim.rigging().masses.total_kg();
     let mut t = 0.0;
     for s in [
         -0.3, 0.0, 0.4, 1.0, 1.5, 1.9, 1.95, 1.999, 2.0, 2.5, 50.0, 0.2,
@@ -396,13 +403,13 @@ fn any_command_stays_finite_and_out_of_range_commands_clamp_with_a_warning() {
         sim.advance_to(t)
             .unwrap_or_else(|e| panic!("command {s}: {e}"));
         assert!(sim.state().y.iter().all(|x| x.is_finite()), "command {s}");
-        let m = sim.model();
-        assert!((m.total_mass_kg() - mass0).abs() <= 1e-14 * mass0);
+        let (m, rg) = (sim.model(), sim.rigging());
+        assert!((rg.masses.total_kg() - mass0).abs() <= 1e-14 * mass0);
         for (k, span) in m.closing.as_ref().unwrap().spans.iter().enumerate() {
             let reeled = sim.state().closing_reeled_m[k];
             assert!((0.0..=2.0 - 0.05).contains(&reeled));
             for seg in span.segments.clone() {
-                let (l0, kk) = (m.segments.l0_m[seg], m.segments.k_n_m[seg]);
+                let (l0, kk) = (rg.segments.l0_m[seg], rg.segments.k_n_m[seg]);
                 assert!(l0 >= 0.05 * (1.0 - 1e-12) && kk <= ea() / 0.05 * (1.0 + 1e-12));
             }
         }
@@ -425,17 +432,17 @@ fn any_command_stays_finite_and_out_of_range_commands_clamp_with_a_warning() {
     // a span reeled to its limit keeps one segment of l_min between two bullets
     reel(&mut sim, [1e3, 0.0, 0.0, 0.0]);
     sim.advance_to(t + 2e-3).unwrap();
-    let m = sim.model();
+    let (m, seg) = (sim.model(), &sim.rigging().segments);
     let span = &m.closing.as_ref().unwrap().spans[0];
     let active: Vec<usize> = span
         .segments
         .clone()
-        .filter(|&s| m.segments.k_n_m[s] > 0.0)
+        .filter(|&s| seg.k_n_m[s] > 0.0)
         .collect();
     assert_eq!(active.len(), 1);
-    assert!((m.segments.l0_m[active[0]] - 0.05).abs() < 1e-12);
-    assert_eq!(m.segments.i[active[0]], span.points[0]);
-    assert_eq!(m.segments.j[active[0]], *span.points.last().unwrap());
+    assert!((seg.l0_m[active[0]] - 0.05).abs() < 1e-12);
+    assert_eq!(seg.i[active[0]], span.points[0]);
+    assert_eq!(seg.j[active[0]], *span.points.last().unwrap());
 }
 
 #[test]
@@ -460,7 +467,8 @@ fn a_clamped_command_warns_once_until_it_changes() {
     reel(&mut sim, [6.0, 0.0, 0.0, 0.0]);
     assert_eq!(sim.take_warnings().len(), 1);
     // winches 5..8 do not exist here: ignored by the core (the FMU warns)
-    let mut i = *sim.inputs();
+    let mut i = sim.inputs().clone();
+    i.winch_reeled_m.resize(8, 0.0);
     i.winch_reeled_m[6] = 1.0;
     sim.set_inputs(i).unwrap();
     assert!(sim.take_warnings().is_empty());
@@ -473,23 +481,23 @@ fn state_round_trip_and_reset_restore_the_ring() {
     reel(&mut a, [0.3, 1.2, 1.85, 0.0]);
     a.advance_to(0.45).unwrap();
     let saved = a.state().encode();
-    let masses = a.model().nodes.mass_kg.clone();
+    let masses = a.rigging().masses.node_kg.clone();
     let decoded = State::decode(&saved, a.state().y.len()).unwrap();
     assert_eq!(&decoded, a.state());
 
     let mut b = common::sim(&ring_scene(""));
     b.set_state(decoded).unwrap();
-    assert_eq!(b.model().nodes.mass_kg, masses);
-    assert_eq!(b.model().segments.l0_m, a.model().segments.l0_m);
-    assert_eq!(b.model().segments.i, a.model().segments.i);
+    assert_eq!(b.rigging().masses.node_kg, masses);
+    assert_eq!(b.rigging().segments.l0_m, a.rigging().segments.l0_m);
+    assert_eq!(b.rigging().segments.i, a.rigging().segments.i);
     a.advance_to(0.5).unwrap();
     b.advance_to(0.5).unwrap();
     assert_eq!(a.state().y, b.state().y, "bit-identical continuation");
 
     let fresh = common::sim(&ring_scene(""));
     a.reset();
-    assert_eq!(a.model().nodes.mass_kg, fresh.model().nodes.mass_kg);
-    assert_eq!(a.model().segments.k_n_m, fresh.model().segments.k_n_m);
+    assert_eq!(a.rigging().masses.node_kg, fresh.rigging().masses.node_kg);
+    assert_eq!(a.rigging().segments.k_n_m, fresh.rigging().segments.k_n_m);
     assert_eq!(a.state().closing_reeled_m, vec![0.0; 4]);
     assert_eq!(a.inputs(), &Inputs::default());
 }
@@ -630,8 +638,8 @@ fn implicit_integrator_follows_the_rewired_ring() {
         1,
     );
     let mut sim = common::sim(&text);
-    let mass0 = sim.model().total_mass_kg();
-    let (p0, _) = momentum(sim.model(), &sim.state().y);
+    let mass0 = sim.rigging().masses.total_kg();
+    let (p0, _) = momentum(sim.model(), &sim.rigging().masses, &sim.state().y);
     for k in 0..40 {
         let s = 1.9 * (k as f64 / 39.0);
         reel(&mut sim, [s, s, s, s]);
@@ -639,8 +647,8 @@ fn implicit_integrator_follows_the_rewired_ring() {
             .unwrap_or_else(|e| panic!("{e}"));
     }
     assert!(sim.state().y.iter().all(|x| x.is_finite()));
-    assert!((sim.model().total_mass_kg() - mass0).abs() <= 1e-14 * mass0);
-    let (p, _) = momentum(sim.model(), &sim.state().y);
+    assert!((sim.rigging().masses.total_kg() - mass0).abs() <= 1e-14 * mass0);
+    let (p, _) = momentum(sim.model(), &sim.rigging().masses, &sim.state().y);
     assert!(
         (p - p0).norm() <= 1e-10 * p0.norm(),
         "momentum drift {:e}",

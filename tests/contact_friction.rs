@@ -79,7 +79,7 @@ damping_n_s_m = 0.0
     st.y[lay.node_r(0)..lay.node_r(0) + 3].copy_from_slice(&[0.0, 0.0, z]);
     st.y[lay.node_v(0)..lay.node_v(0) + 3].fill(0.0);
     sim.set_state(st).unwrap();
-    let m = sim.model().nodes.mass_kg[0];
+    let m = sim.rigging().masses.node_kg[0];
     assert!((m - M).abs() < 1e-9, "bead mass {m}");
     Rig {
         sim,

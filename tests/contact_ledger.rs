@@ -87,11 +87,11 @@ fn ledger_closes_on_a_frictionless_oblique_drop() {
 #[test]
 fn ledger_closes_with_friction_on_a_tumbling_box_and_momentum_is_conserved() {
     let mut s = thrown(&scene_text("\"contact\", \"friction\"", 0.4, DOPRI));
-    let (p0, l0) = momentum(s.model(), &s.state().y);
+    let (p0, l0) = momentum(s.model(), &s.rigging().masses, &s.state().y);
     let (rel, diss, _) = run(&mut s, 0.5, 50);
     assert!(rel < 1e-8, "balance drift {rel} of the kinetic energy");
     assert!(diss > 0.0);
-    let (p1, l1) = momentum(s.model(), &s.state().y);
+    let (p1, l1) = momentum(s.model(), &s.rigging().masses, &s.state().y);
     assert!((p1 - p0).norm() < 1e-9, "linear momentum {p0:?} -> {p1:?}");
     assert!(
         (l1 - l0).norm() < 1e-8 * (1.0 + l0.norm()),
@@ -107,7 +107,7 @@ fn verlet_with_implicit_friction_keeps_the_ledger_and_momentum() {
     let mut s = thrown(&scene_text("\"contact\"", 0.0, verlet));
     let (rel_frictionless, _, _) = run(&mut s, 0.5, 50);
     let mut s = thrown(&scene_text("\"contact\", \"friction\"", 0.4, verlet));
-    let (p0, _) = momentum(s.model(), &s.state().y);
+    let (p0, _) = momentum(s.model(), &s.rigging().masses, &s.state().y);
     let (rel, _, _) = run(&mut s, 0.5, 50);
     assert!(
         rel < 1e-2,
@@ -117,7 +117,7 @@ fn verlet_with_implicit_friction_keeps_the_ledger_and_momentum() {
         rel < 2.0 * rel_frictionless + 1e-4,
         "friction adds drift: {rel} vs frictionless {rel_frictionless}"
     );
-    let (p1, _) = momentum(s.model(), &s.state().y);
+    let (p1, _) = momentum(s.model(), &s.rigging().masses, &s.state().y);
     assert!((p1 - p0).norm() < 1e-9, "linear momentum {p0:?} -> {p1:?}");
 }
 

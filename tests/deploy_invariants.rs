@@ -5,7 +5,7 @@
 
 mod common;
 
-use tethernet::diagnostics::{energy, momentum};
+use tethernet::diagnostics::momentum;
 use tethernet::scene::Method;
 
 fn invariants(method: Method, until: f64, energy_tol: f64, rtol: Option<f64>) {
@@ -16,8 +16,8 @@ fn invariants(method: Method, until: f64, energy_tol: f64, rtol: Option<f64>) {
         ..Default::default()
     };
     let mut sim = tethernet::sim::Simulation::from_source("deploy", None, &ov).unwrap();
-    let (p0, _) = momentum(sim.model(), &sim.state().y);
-    let e0 = energy(sim.model(), sim.state());
+    let (p0, _) = momentum(sim.model(), &sim.rigging().masses, &sim.state().y);
+    let e0 = sim.energy();
     assert!(
         e0.elastic_j == 0.0 && e0.kinetic_j > 0.5,
         "folded net starts slack, bullets flying: {e0:?}"
@@ -27,12 +27,12 @@ fn invariants(method: Method, until: f64, energy_tol: f64, rtol: Option<f64>) {
     let steps = 20;
     for k in 1..=steps {
         sim.advance_to(until * k as f64 / steps as f64).unwrap();
-        let (p, _) = momentum(sim.model(), &sim.state().y);
+        let (p, _) = momentum(sim.model(), &sim.rigging().masses, &sim.state().y);
         max_p_err = max_p_err.max((p - p0).norm() / p0.norm());
-        let e = energy(sim.model(), sim.state());
+        let e = sim.energy();
         max_e_err = max_e_err.max((e.balance_j() - e0.balance_j()).abs() / e0.balance_j());
     }
-    let e = energy(sim.model(), sim.state());
+    let e = sim.energy();
     assert!(
         e.dissipated_j > 0.01 * e0.kinetic_j,
         "threads went taut and dissipated: {e:?}"

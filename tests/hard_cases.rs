@@ -320,9 +320,9 @@ fn tiny_friction_threshold_does_not_bound_the_verlet_substep() {
     let ratio = r_f.steps as f64 / r_0.steps as f64;
     // explicit friction would need h < 2 m v_s / (mu F_n): lightest knot, largest force seen
     let m_min = sim_f
-        .model()
-        .nodes
-        .mass_kg
+        .rigging()
+        .masses
+        .node_kg
         .iter()
         .copied()
         .fold(f64::INFINITY, f64::min);
@@ -462,17 +462,17 @@ fn rate(r: &Run, span_s: f64) -> f64 {
 /// and after the reeling.
 fn reel_in_contact() -> (Simulation, [Run; 3], f64, tethernet::math::Vec3) {
     let mut sim = build(&Case::default());
-    let m0 = sim.model().total_mass_kg();
-    let (p0, _) = momentum(sim.model(), &sim.state().y);
+    let m0 = sim.rigging().masses.total_kg();
+    let (p0, _) = momentum(sim.model(), &sim.rigging().masses, &sim.state().y);
     let before = run(&mut sim, 3.0, 60, |_, _| {});
     let s_end = 0.8 * 2.0;
     let during = run(&mut sim, 4.0, 100, |s, t| {
-        let mut i: Inputs = *s.inputs();
-        i.winch_reeled_m[..4].fill(s_end * (t + 0.01 - 3.0).clamp(0.0, 1.0));
+        let mut i: Inputs = s.inputs().clone();
+        i.winch_reeled_m = vec![s_end * (t + 0.01 - 3.0).clamp(0.0, 1.0); 4];
         s.set_inputs(i).unwrap();
     });
     let after = run(&mut sim, 5.0, 50, |_, _| {});
-    let (p1, _) = momentum(sim.model(), &sim.state().y);
+    let (p1, _) = momentum(sim.model(), &sim.rigging().masses, &sim.state().y);
     assert!(
         sim.take_warnings().is_empty(),
         "1.6 m is within the 1.9 m a span can reel"
@@ -491,7 +491,7 @@ fn reeling_the_ring_to_20_percent_during_contact_stays_finite_and_conserves_mass
         // gaps (0.16, 0.24 m), none below l_min = 0.1 m
         assert_eq!(ring.active_segments(k, 1.6), 2);
     }
-    let m1 = sim.model().total_mass_kg();
+    let m1 = sim.rigging().masses.total_kg();
     assert!(
         (m1 - m0).abs() <= 4.0 * f64::EPSILON * m0,
         "mass {m0} -> {m1}"
@@ -499,8 +499,7 @@ fn reeling_the_ring_to_20_percent_during_contact_stays_finite_and_conserves_mass
     // p0 = 0.497 kg m/s (the shot): free space, every force internal
     assert!(dp.norm() < 1e-10, "momentum changed by {dp:?}");
     assert!(before.max_count > 0 && during.max_count > 0);
-    let o = &sim.state();
-    let e = tethernet::diagnostics::energy(sim.model(), o);
+    let e = sim.energy();
     // reeling 1.6 m per span in 1 s squeezes the knots onto the box: the
     // winches do work on the ring (5.3 J measured; kJ before merges kept
     // the gaps' shares and nested levels). Each phase keeps the ledger

@@ -229,7 +229,7 @@ fn implicit_tracks_verlet_on_the_deploy_net_at_thirty_times_its_substep() {
         sc.integrator.method = method;
         sc.integrator.step_s = step_s;
         let mut sim = Simulation::new(&sc).expect("builds");
-        let e0 = tethernet::diagnostics::energy(sim.model(), sim.state()).mechanical_j();
+        let e0 = sim.energy().mechanical_j();
         for k in 1..=30 {
             sim.advance_to(0.01 * k as f64).expect("advance");
         }
@@ -241,7 +241,7 @@ fn implicit_tracks_verlet_on_the_deploy_net_at_thirty_times_its_substep() {
             .iter()
             .flat_map(|&b| sim.state().y[lay.body_r(b)..lay.body_r(b) + 3].to_vec())
             .collect();
-        let e = tethernet::diagnostics::energy(m, sim.state()).mechanical_j();
+        let e = sim.energy().mechanical_j();
         (bullets, e0, e, sim.state().work)
     };
     let (r_verlet, _, _, w_verlet) = run(Method::Verlet, None);

@@ -105,7 +105,7 @@ fn sample(s: &mut Simulation) -> Sample {
     }
     let h = Vec3::from(o.target_h_body_n_m_s);
     // tow line in target body axes
-    let c = tethernet::step::rotation_from(y, lay.body_q(t));
+    let c = tethernet::math::rotation_from(y, lay.body_q(t));
     let r_c = get3(y, lay.body_r(m.roles.chaser.unwrap()));
     let u = (c * (r_c - r_t)).normalize();
     let h_axial = h.dot(&u);
@@ -156,7 +156,10 @@ fn capture(preset: &str, reel_m: f64, tow_s: f64) -> Capture {
     let mut s = Simulation::from_source(preset, None, &ov).unwrap();
     let spans = s.model().closing.as_ref().map_or(0, |r| r.spans.len());
     let mut log = vec![sample(&mut s)];
-    let mut inputs = Inputs::default();
+    let mut inputs = Inputs {
+        winch_reeled_m: vec![0.0; spans],
+        ..Default::default()
+    };
     let mut t_impact = if spans == 0 { Some(0.0) } else { None };
     let mut t_tow = None;
     let (delay, speed, stall) = (
@@ -189,7 +192,7 @@ fn capture(preset: &str, reel_m: f64, tow_s: f64) -> Capture {
                 inputs.thrust_n = THRUST_N;
             }
         }
-        s.set_inputs(inputs).unwrap();
+        s.set_inputs(inputs.clone()).unwrap();
         s.advance_to(t).unwrap_or_else(|e| panic!("{preset}: {e}"));
         let smp = sample(&mut s);
         if t_impact.is_none() && s.outputs().contact_impact {
@@ -410,8 +413,8 @@ fn iod_closed_net_holds_the_cube_and_friction_damps_its_tumble() {
     // share of everything behind the chaser, F (M - m_c) / M
     let sim = Simulation::from_source("iod", None, &Default::default()).unwrap();
     let m = sim.model();
-    let m_c = m.bodies[m.roles.chaser.unwrap()].mass_kg;
-    let expected = THRUST_N * (m.total_mass_kg() - m_c) / m.total_mass_kg();
+    let m_c = m.rigging.masses.body_kg[m.roles.chaser.unwrap()];
+    let expected = THRUST_N * (m.rigging.masses.total_kg() - m_c) / m.rigging.masses.total_kg();
     let pulled = mean(&last100, |x| x.tether_chaser_n);
     println!("tether tension over the last 100 s {pulled:.3} N, two-body pull {expected:.3} N");
     assert!(

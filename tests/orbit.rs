@@ -12,10 +12,10 @@
 
 use std::f64::consts::PI;
 use tethernet::forces::gravity;
+use tethernet::math::rotation_from;
 use tethernet::math::{Mat3, Vec3};
 use tethernet::orbit::{J2_EARTH, MU_EARTH, R_EARTH, elements_to_eci, lvlh_axes, propagate_kepler};
 use tethernet::sim::Simulation;
-use tethernet::step::rotation_from;
 
 const MU: f64 = MU_EARTH;
 

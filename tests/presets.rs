@@ -21,7 +21,13 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
 }
 
 fn count(model: &Model, kind: SegmentKind) -> usize {
-    model.segments.kind.iter().filter(|k| **k == kind).count()
+    model
+        .rigging
+        .segments
+        .kind
+        .iter()
+        .filter(|k| **k == kind)
+        .count()
 }
 
 #[test]
@@ -49,7 +55,7 @@ fn deploy_has_121_knots_4_held_and_220_threads_by_role() {
     assert_eq!(m.n_nodes(), 117, "121 knots less the 4 the bullets hold");
     assert_eq!(m.roles.bullets.len(), 4);
     assert_eq!(m.bodies.len(), 4, "only bullets, no chaser or target");
-    assert_eq!(m.segments.len(), 220, "2 * 11 * 10 threads");
+    assert_eq!(m.rigging.segments.len(), 220, "2 * 11 * 10 threads");
     assert_eq!(count(&m, SegmentKind::NetPerimeter), 40, "4 sides of 10");
     assert_eq!(
         count(&m, SegmentKind::NetMedian),
@@ -58,14 +64,9 @@ fn deploy_has_121_knots_4_held_and_220_threads_by_role() {
     );
     assert_eq!(count(&m, SegmentKind::NetOther), 160);
     assert_eq!(count(&m, SegmentKind::Tether), 0);
+    assert!(m.node_label.iter().all(|l| matches!(l, NodeLabel::Net(..))));
     assert!(
-        m.nodes
-            .label
-            .iter()
-            .all(|l| matches!(l, NodeLabel::Net(..)))
-    );
-    assert!(
-        m.segments.l0_m.iter().all(|l| *l == 0.2),
+        m.rigging.segments.l0_m.iter().all(|l| *l == 0.2),
         "every thread is one 0.2 m mesh"
     );
 }
@@ -75,13 +76,13 @@ fn deploy_net_mass_is_the_scene_net_mass() {
     let (scene, m) = load("deploy");
     let net = scene.net.as_ref().unwrap();
     // free knots plus the knot share the bullets carry on top of their own mass
-    let free_kg: f64 = m.nodes.mass_kg.iter().sum();
+    let free_kg: f64 = m.rigging.masses.node_kg.iter().sum();
     let held_kg: f64 = m
         .roles
         .bullets
         .iter()
         .zip(&scene.bullet)
-        .map(|(&b, spec)| m.bodies[b].mass_kg - spec.mass_kg)
+        .map(|(&b, spec)| m.rigging.masses.body_kg[b] - spec.mass_kg)
         .sum();
     assert!(held_kg > 0.0, "bullets carry their knots' mass");
     assert!(
@@ -105,8 +106,8 @@ fn deploy_thread_stiffness_and_damping_follow_spec_3() {
     let (scene, m) = load("deploy");
     let net = scene.net.as_ref().unwrap();
     let xi = net.damping_ratio.unwrap();
-    for s in 0..m.segments.len() {
-        let d = match m.segments.kind[s] {
+    for s in 0..m.rigging.segments.len() {
+        let d = match m.rigging.segments.kind[s] {
             SegmentKind::NetPerimeter => net.threads.perimeter_diameter_m,
             SegmentKind::NetMedian => net.threads.median_diameter_m,
             _ => net.threads.other_diameter_m,
@@ -114,8 +115,14 @@ fn deploy_thread_stiffness_and_damping_follow_spec_3() {
         let k = net.youngs_modulus_pa * area(d) / net.mesh_m;
         // c = 2 xi sqrt(m_s k) = 2 xi sqrt(rho E) A
         let c = 2.0 * xi * (net.density_kg_m3 * net.youngs_modulus_pa).sqrt() * area(d);
-        assert!(close(m.segments.k_n_m[s], k, 1e-12), "segment {s}: k");
-        assert!(close(m.segments.c_n_s_m[s], c, 1e-12), "segment {s}: c");
+        assert!(
+            close(m.rigging.segments.k_n_m[s], k, 1e-12),
+            "segment {s}: k"
+        );
+        assert!(
+            close(m.rigging.segments.c_n_s_m[s], c, 1e-12),
+            "segment {s}: c"
+        );
     }
 }
 
@@ -124,21 +131,21 @@ fn tug_has_20_tether_segments_of_5_m_with_k_from_ea_over_l0() {
     let (scene, m) = load("tug");
     let t = scene.tether.as_ref().unwrap();
     assert_eq!(m.roles.tether.len(), 20);
-    assert_eq!(m.segments.len(), 20);
+    assert_eq!(m.rigging.segments.len(), 20);
     assert_eq!(m.n_nodes(), 19, "beads between the two attached ends");
     assert_eq!(m.attachments.len(), 2);
     let l0 = t.length_m / 20.0;
     assert_eq!(l0, 5.0);
     let k = t.youngs_modulus_pa * area(t.diameter_m) / l0;
     for s in m.roles.tether.clone() {
-        assert!(close(m.segments.l0_m[s], 5.0, 1e-15));
+        assert!(close(m.rigging.segments.l0_m[s], 5.0, 1e-15));
         assert!(
-            close(m.segments.k_n_m[s], k, 1e-12),
+            close(m.rigging.segments.k_n_m[s], k, 1e-12),
             "k = {} N/m, E A / l0 = {k}",
-            m.segments.k_n_m[s]
+            m.rigging.segments.k_n_m[s]
         );
         assert_eq!(
-            m.segments.c_n_s_m[s], 16.62,
+            m.rigging.segments.c_n_s_m[s], 16.62,
             "Table 2 damping on every segment"
         );
     }
@@ -149,14 +156,18 @@ fn tug_tether_mass_is_shared_between_beads_and_bodies() {
     let (scene, m) = load("tug");
     let t = scene.tether.as_ref().unwrap();
     let tether_kg = t.density_kg_m3 * area(t.diameter_m) * t.length_m;
-    let beads_kg: f64 = m.nodes.mass_kg.iter().sum();
-    let chaser = &m.bodies[m.roles.chaser.unwrap()];
-    let target = &m.bodies[m.roles.target.unwrap()];
+    let beads_kg: f64 = m.rigging.masses.node_kg.iter().sum();
+    let chaser_kg = m.rigging.masses.body_kg[m.roles.chaser.unwrap()];
+    let target_kg = m.rigging.masses.body_kg[m.roles.target.unwrap()];
     let half_segment = tether_kg / 20.0 / 2.0;
-    assert!(close(chaser.mass_kg, 1300.0 + half_segment, 1e-12));
-    assert!(close(target.mass_kg, 5000.0 + half_segment, 1e-12));
+    assert!(close(chaser_kg, 1300.0 + half_segment, 1e-12));
+    assert!(close(target_kg, 5000.0 + half_segment, 1e-12));
     assert!(close(beads_kg + 2.0 * half_segment, tether_kg, 1e-12));
-    assert!(close(m.total_mass_kg(), 6300.0 + tether_kg, 1e-12));
+    assert!(close(
+        m.rigging.masses.total_kg(),
+        6300.0 + tether_kg,
+        1e-12
+    ));
 }
 
 #[test]
@@ -174,8 +185,8 @@ fn iod_links_chaser_tether_and_net_centre() {
     // the tether's last segment ends at the net's centre knot (5, 5)
     let last = m.roles.tether.end - 1;
     let centre = m.roles.net_points[5 * 11 + 5] as usize;
-    assert_eq!(m.segments.j[last] as usize, centre);
-    assert_eq!(m.nodes.label[centre], NodeLabel::Net(5, 5));
+    assert_eq!(m.rigging.segments.j[last] as usize, centre);
+    assert_eq!(m.node_label[centre], NodeLabel::Net(5, 5));
 }
 
 #[test]
@@ -183,7 +194,12 @@ fn deorbit_has_a_100_m_tether_of_20_segments() {
     let (scene, m) = load("deorbit");
     let t = scene.tether.as_ref().unwrap();
     assert_eq!(m.roles.tether.len(), 20);
-    let total: f64 = m.roles.tether.clone().map(|s| m.segments.l0_m[s]).sum();
+    let total: f64 = m
+        .roles
+        .tether
+        .clone()
+        .map(|s| m.rigging.segments.l0_m[s])
+        .sum();
     assert!(close(total, 100.0, 1e-12));
     assert!(m.orbit.is_some());
     assert_eq!(t.damping_n_s_m, Some(16.62));

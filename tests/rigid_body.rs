@@ -13,10 +13,10 @@
 //! - the quaternion stays unit for every integrator.
 
 use std::f64::consts::PI;
+use tethernet::math::rotation_from;
 use tethernet::math::{Mat3, Vec3, quat_advance, quat_dot_xyzw, quat_from_xyzw, quat_to_xyzw};
 use tethernet::orbit::{MU_EARTH, lvlh_axes};
 use tethernet::sim::Simulation;
-use tethernet::step::rotation_from;
 
 fn sim(text: &str) -> Simulation {
     let scene = tethernet::scene::parse(text, "test").expect("scene parses");

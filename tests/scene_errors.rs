@@ -169,7 +169,7 @@ fn base_scene_builds_with_the_expected_counts() {
     let m = build(BASE).expect("BASE is valid");
     // 9 knots, 4 held by bullets; 3 tether beads; 12 net + 4 tether threads
     assert_eq!(m.n_nodes(), 5 + 3);
-    assert_eq!(m.segments.len(), 12 + 4);
+    assert_eq!(m.rigging.segments.len(), 12 + 4);
     assert_eq!(m.bodies.len(), 2 + 4);
 }
 

@@ -17,7 +17,8 @@ use tethernet::orbit::Reference;
 use tethernet::scene::{self, Overrides};
 use tethernet::sim::Simulation;
 use tethernet::state::State;
-use tethernet::step::{Dynamics, Workspace};
+use tethernet::step::Dynamics;
+use tethernet::workspace::Workspace;
 
 /// xorshift64*: reproducible perturbations in [-1, 1) without a crate.
 struct Rng(u64);
@@ -122,6 +123,7 @@ fn bound_at_start(model: &Model, reference: &Reference) -> f64 {
     let mut ws = Workspace::for_model(model);
     let mut d = Dynamics {
         model,
+        rigging: &model.rigging,
         inputs: &inputs,
         reference,
         ws: &mut ws,
@@ -133,7 +135,7 @@ fn bound_at_start(model: &Model, reference: &Reference) -> f64 {
 /// Energy balance (mechanical + dissipated) of `y` [J].
 fn balance(model: &Model, st: &mut State, y: &[f64]) -> f64 {
     st.y.copy_from_slice(y);
-    diagnostics::energy(model, st).balance_j()
+    diagnostics::energy(model, &model.rigging, st).balance_j()
 }
 
 /// Largest |E(t) - E(0)| / E(0) of the balance over `substeps` verlet
@@ -144,6 +146,7 @@ fn drift_with_fixed_step(model: &Model, reference: &Reference, h_s: f64, substep
     let mut sys = FixedStep {
         dynamics: Dynamics {
             model,
+            rigging: &model.rigging,
             inputs: &inputs,
             reference,
             ws: &mut ws,
@@ -202,7 +205,7 @@ fn stiff_taut_chain_keeps_its_energy_at_safety_095() {
     let (mut m, reference) = chain_model(0.0);
     m.integrator.safety = 0.95;
     let mut sim = Simulation::from_model(m, reference);
-    let e0 = diagnostics::energy(sim.model(), sim.state()).mechanical_j();
+    let e0 = sim.energy().mechanical_j();
     let mut worst: f64 = 0.0;
     for k in 1..=30 {
         sim.advance_to(0.1 * k as f64).expect("advance");
@@ -211,7 +214,7 @@ fn stiff_taut_chain_keeps_its_energy_at_safety_095() {
             "chain went slack by t = {} s",
             sim.time()
         );
-        let e = diagnostics::energy(sim.model(), sim.state()).mechanical_j();
+        let e = sim.energy().mechanical_j();
         worst = worst.max((e - e0).abs() / e0);
     }
     let steps = sim.state().work.steps;
@@ -225,11 +228,11 @@ fn deploy_like_net_keeps_its_energy_balance_at_safety_095() {
     let (mut m, reference) = net_model();
     m.integrator.safety = 0.95;
     let mut sim = Simulation::from_model(m, reference);
-    let e0 = diagnostics::energy(sim.model(), sim.state()).balance_j();
+    let e0 = sim.energy().balance_j();
     let mut worst: f64 = 0.0;
     for k in 1..=20 {
         sim.advance_to(0.005 * k as f64).expect("advance");
-        let e = diagnostics::energy(sim.model(), sim.state()).balance_j();
+        let e = sim.energy().balance_j();
         worst = worst.max((e - e0).abs() / e0);
     }
     let steps = sim.state().work.steps;

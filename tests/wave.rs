@@ -29,7 +29,7 @@ fn tension_front_arrives_after_length_over_wave_speed() {
     let last = sim.model().roles.tether.end - 1;
     let first = sim.model().roles.tether.start;
     assert!(
-        sim.model().segments.j[last] as usize >= sim.model().n_nodes(),
+        sim.model().rigging.segments.j[last] as usize >= sim.model().n_nodes(),
         "last segment ends on the target"
     );
     let dt = expected / 400.0;

@@ -1,12 +1,19 @@
 //! Net-target contact (paper sections 2.2-2.3, SPEC section 3): a node is a
 //! sphere of the scene's radius; bodies are compounds of oriented boxes.
-//! Broad phase (bounding-sphere tree), narrow phase per shape pair,
-//! Hunt-Crossley normal law, regularised Coulomb friction, and the stage
-//! that applies them inside the right-hand side.
+//! Kernels: the narrow phase per shape pair ([`box_point`], [`compound`]),
+//! the Hunt-Crossley normal law ([`hunt_crossley`]), regularised Coulomb
+//! friction ([`friction`]). Around them: the broad phase ([`broad`]), the
+//! stage in the right-hand side ([`stage`]) with its memory ([`scratch`]),
+//! the locally implicit friction kick ([`kick`]), and what the ledger and
+//! the step bound ask of a configuration ([`query`], [`estimate`]).
 
 pub mod box_point;
 pub mod broad;
 pub mod compound;
+pub mod estimate;
 pub mod friction;
 pub mod hunt_crossley;
+pub mod kick;
+pub mod query;
+pub mod scratch;
 pub mod stage;

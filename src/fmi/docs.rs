@@ -2,7 +2,7 @@
 //! `<!-- variables:begin -->` and `<!-- variables:end -->` markers; written
 //! by `examples/gen_model_description.rs` from the same table as the XML.
 
-use super::variables::{Causality, SOLVER_METHODS, VARIABLES};
+use super::variables::{Causality, VARIABLES, solver_methods};
 use super::xml::{start_text, type_name, variability};
 
 /// Markdown tables of parameters, inputs and outputs.
@@ -31,7 +31,7 @@ pub fn variables_markdown() -> String {
         }
     }
     s += "\n`solver.method`: ";
-    s += &SOLVER_METHODS
+    s += &solver_methods()
         .iter()
         .map(|(v, n, _)| format!("{v} = {n}"))
         .collect::<Vec<_>>()

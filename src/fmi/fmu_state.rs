@@ -9,10 +9,13 @@
 
 use super::hash::fnv1a64;
 use super::modes::Mode;
+use crate::codec::{Reader, Writer};
 use crate::state::State;
 
+/// The blob's first bytes.
 pub const MAGIC: &[u8; 8] = b"TNETFMU\0";
-pub const FORMAT_VERSION: u32 = 1;
+/// Version 2: winch commands are stored as a count and their values.
+pub const FORMAT_VERSION: u32 = 2;
 
 /// What `fmi2GetFMUstate` captures.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,29 +36,26 @@ pub struct FmuState {
 }
 
 impl FmuState {
+    /// The blob of `fmi2SerializeFMUstate` (module header).
     pub fn serialize(&self, guid: &str) -> Vec<u8> {
-        let mut b = Vec::new();
-        b.extend_from_slice(MAGIC);
-        b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-        b.extend_from_slice(&(guid.len() as u32).to_le_bytes());
-        b.extend_from_slice(guid.as_bytes());
-        b.extend_from_slice(&self.config_hash.to_le_bytes());
-        b.extend_from_slice(&self.mode.as_u32().to_le_bytes());
-        for x in [
-            self.t_host_s,
-            self.t_start_s,
-            self.t_stop_s.unwrap_or(f64::NAN),
-        ] {
-            b.extend_from_slice(&x.to_le_bytes());
-        }
-        b.push(self.winch_warned);
-        b.push(self.state.is_some() as u8);
+        let mut w = Writer::default();
+        w.put_bytes(MAGIC);
+        w.put_u32(FORMAT_VERSION);
+        w.put_u32(guid.len() as u32);
+        w.put_bytes(guid.as_bytes());
+        w.put_u64(self.config_hash);
+        w.put_u32(self.mode.as_u32());
+        w.put_f64(self.t_host_s);
+        w.put_f64(self.t_start_s);
+        w.put_f64(self.t_stop_s.unwrap_or(f64::NAN));
+        w.put_u8(self.winch_warned);
+        w.put_u8(self.state.is_some() as u8);
         let payload = self.state.as_ref().map(State::encode).unwrap_or_default();
-        b.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-        b.extend_from_slice(&payload);
-        let sum = fnv1a64(&b);
-        b.extend_from_slice(&sum.to_le_bytes());
-        b
+        w.put_u64(payload.len() as u64);
+        w.put_bytes(&payload);
+        let sum = fnv1a64(&w.bytes);
+        w.put_u64(sum);
+        w.bytes
     }
 
     /// Inverse of [`FmuState::serialize`]; refuses a foreign, truncated or corrupted blob.
@@ -74,14 +74,14 @@ impl FmuState {
                 bytes.len()
             ));
         }
-        let mut r = Reader { b: body, pos: 8 };
-        let version = r.u32()?;
+        let mut r = Reader::new(body, MAGIC.len(), "FMU state");
+        let version = r.get_u32()?;
         if version != FORMAT_VERSION {
             return Err(format!(
                 "FMU state format version {version}, expected {FORMAT_VERSION}"
             ));
         }
-        let n = r.u32()? as usize;
+        let n = r.get_u32()? as usize;
         let g = r.take(n)?;
         if g != guid.as_bytes() {
             return Err(format!(
@@ -89,32 +89,18 @@ impl FmuState {
                 String::from_utf8_lossy(g)
             ));
         }
-        let config_hash = r.u64()?;
-        let m = r.u32()?;
+        let config_hash = r.get_u64()?;
+        let m = r.get_u32()?;
         let mode = Mode::from_u32(m).ok_or_else(|| format!("FMU state mode {m} is not a mode"))?;
-        let (t_host_s, t_start_s, t_stop) = (r.f64()?, r.f64()?, r.f64()?);
-        let winch_warned = r.take(1)?[0];
-        let has_state = r.take(1)?[0];
-        let len = r.u64()? as usize;
+        let (t_host_s, t_start_s, t_stop) = (r.get_f64()?, r.get_f64()?, r.get_f64()?);
+        let winch_warned = r.get_u8()?;
+        let has_state = r.get_u8()?;
+        let len = usize::try_from(r.get_u64()?).unwrap_or(usize::MAX);
         let payload = r.take(len)?;
-        if r.pos != body.len() {
-            return Err(format!(
-                "FMU state has {} trailing bytes",
-                body.len() - r.pos
-            ));
-        }
+        r.finish()?;
         let state = match has_state {
             0 => None,
-            1 => {
-                // the vector length is the payload's second word; the simulation checks it fits
-                let n_y = payload
-                    .get(8..16)
-                    .map(|s| u64::from_le_bytes(s.try_into().expect("8 bytes")) as usize);
-                Some(State::decode(
-                    payload,
-                    n_y.ok_or("state payload truncated")?,
-                )?)
-            }
+            1 => Some(decode_payload(payload)?),
             v => return Err(format!("FMU state flag {v}, expected 0 or 1")),
         };
         Ok(FmuState {
@@ -129,39 +115,12 @@ impl FmuState {
     }
 }
 
-struct Reader<'a> {
-    b: &'a [u8],
-    pos: usize,
-}
-
-impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
-        let s = self
-            .b
-            .get(self.pos..self.pos.saturating_add(n))
-            .ok_or_else(|| {
-                format!(
-                    "FMU state truncated at byte {} of {}",
-                    self.pos,
-                    self.b.len()
-                )
-            })?;
-        self.pos += n;
-        Ok(s)
-    }
-    fn u32(&mut self) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(
-            self.take(4)?.try_into().expect("4 bytes"),
-        ))
-    }
-    fn u64(&mut self) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(
-            self.take(8)?.try_into().expect("8 bytes"),
-        ))
-    }
-    fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_le_bytes(
-            self.take(8)?.try_into().expect("8 bytes"),
-        ))
-    }
+/// The state in a payload; its vector length is the payload's second word
+/// (the simulation checks that it fits the model).
+fn decode_payload(payload: &[u8]) -> Result<State, String> {
+    let n_y = payload
+        .get(8..16)
+        .map(|s| u64::from_le_bytes(s.try_into().expect("8 bytes")) as usize)
+        .ok_or("state payload truncated")?;
+    State::decode(payload, n_y)
 }

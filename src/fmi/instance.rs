@@ -17,7 +17,7 @@ use super::variables::{
 };
 use crate::forces::external::Inputs;
 use crate::outputs::Outputs;
-use crate::scene::{Method, Overrides, SceneError};
+use crate::scene::{Overrides, SceneError};
 use crate::sim::Simulation;
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -132,20 +132,9 @@ impl Params {
     pub fn overrides(&self) -> Result<Overrides, SceneError> {
         let pos = |x: f64| (x != 0.0).then_some(x);
         let xi = |x: f64| (x != -1.0).then_some(x);
-        let method = match self.method {
-            1 => None,
-            2 => Some(Method::Verlet),
-            3 => Some(Method::Rk4),
-            4 => Some(Method::Dopri5),
-            5 => Some(Method::Implicit),
-            m => {
-                return Err(SceneError::value(
-                    "solver.method",
-                    m,
-                    "expected 1 (scene), 2 (verlet), 3 (rk4), 4 (dopri5) or 5 (implicit)",
-                ));
-            }
-        };
+        let method = variables::method_of(self.method).ok_or_else(|| {
+            SceneError::value("solver.method", self.method, variables::methods_expected())
+        })?;
         let segments = match self.tether_segments {
             0 => None,
             n if n > 0 => Some(n as usize),
@@ -178,7 +167,7 @@ impl Params {
 }
 
 /// Outputs cached at the last communication point.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 struct Snapshot {
     outputs: Outputs,
     rhs_evals: u64,
@@ -206,7 +195,16 @@ pub struct Instance {
     /// A warning was logged while applying inputs (a clamped winch): the
     /// step that applied them returns fmi2Warning.
     warned: bool,
+    /// Bit k: the absent-winch warning for winch k was given.
     winch_warned: u8,
+}
+
+/// The inputs at their start values: every winch input present, at 0.
+fn start_inputs() -> Inputs {
+    Inputs {
+        winch_reeled_m: vec![0.0; variables::WINCH_INPUTS],
+        ..Default::default()
+    }
 }
 
 impl Instance {
@@ -218,7 +216,7 @@ impl Instance {
             resource_dir,
             scene_c: CString::new(params.scene.clone()).unwrap_or_default(),
             params,
-            inputs: Inputs::default(),
+            inputs: start_inputs(),
             t_start_s: 0.0,
             t_stop_s: None,
             t_host_s: 0.0,
@@ -236,7 +234,7 @@ impl Instance {
         self.mode = Mode::Instantiated;
         self.scene_c = CString::new(params.scene.clone()).unwrap_or_default();
         self.params = params;
-        self.inputs = Inputs::default();
+        self.inputs = start_inputs();
         (self.t_start_s, self.t_stop_s, self.t_host_s) = (0.0, None, 0.0);
         self.invalidate();
         self.winch_warned = 0;
@@ -298,7 +296,7 @@ impl Instance {
             "scene `{}` built: {} nodes, {} segments, {} bodies, integrator {}; t = {} s",
             m.name,
             m.n_nodes(),
-            m.segments.len(),
+            m.rigging.segments.len(),
             m.bodies.len(),
             m.integrator.method.name(),
             self.t_host_s
@@ -320,11 +318,21 @@ impl Instance {
                 .overrides()
                 .and_then(|o| Simulation::from_source(scene, self.resource_dir.as_deref(), &o))
                 .map_err(|e| error(format!("cannot build scene \"{scene}\": {e}")))?;
+            let winches = built.model().winches();
+            if winches > variables::WINCH_INPUTS {
+                return Err(error(format!(
+                    "cannot build scene \"{scene}\": its closing ring has {winches} winches (one per bullet), \
+                     this FMU has inputs for {} (winch[1..{}].reeled)",
+                    variables::WINCH_INPUTS,
+                    variables::WINCH_INPUTS
+                )));
+            }
             self.sim = Some(built);
             self.cache = None;
         }
         let sim = self.sim.as_mut().expect("built above");
-        sim.set_inputs(self.inputs).map_err(|e| error(e.message))?;
+        sim.set_inputs(self.inputs.clone())
+            .map_err(|e| error(e.message))?;
         // clamped winch commands: the core clamps, the host hears of it here
         for w in sim.take_warnings() {
             self.log
@@ -480,10 +488,11 @@ impl Instance {
         let Slot::Param(p) = v.slot else {
             unreachable!("only parameters are settable integers")
         };
-        if p == Param::Method && !variables::SOLVER_METHODS.iter().any(|m| m.0 == x) {
+        if p == Param::Method && variables::method_of(x).is_none() {
             return Err(error(format!(
-                "{} = {x}: expected 1 (scene), 2 (verlet), 3 (rk4), 4 (dopri5) or 5 (implicit)",
-                v.name
+                "{} = {x}: {}",
+                v.name,
+                variables::methods_expected()
             )));
         }
         *self.params.int_mut(p).expect("integer parameter") = x;
@@ -580,7 +589,11 @@ impl Instance {
         }
         match &st.state {
             Some(s) => {
-                self.inputs = s.inputs;
+                // the host's view: every winch input, whatever the state holds
+                self.inputs = s.inputs.clone();
+                self.inputs
+                    .winch_reeled_m
+                    .resize(variables::WINCH_INPUTS, 0.0);
                 let sim = self.ensure_sim()?;
                 sim.set_state(s.clone()).map_err(|e| error(e.message))?;
             }
@@ -628,7 +641,7 @@ fn output_real(o: &Outputs, slot: Output) -> f64 {
         Output::TargetQ(k) => o.target_q_eci_to_body[k],
         Output::TargetOmega(k) => o.target_omega_body_rad_s[k],
         Output::TargetH(k) => o.target_h_body_n_m_s[k],
-        Output::Bullet(b, k) => o.bullet_r_lvlh_m[b][k],
+        Output::Bullet(b, k) => o.bullet_r_lvlh_m.get(b).map_or(0.0, |r| r[k]),
         Output::ContactForce(k) => o.contact_force_n[k],
         Output::ContactTorque(k) => o.contact_torque_n_m[k],
         Output::Energy(EnergyTerm::Kinetic) => e.kinetic_j,

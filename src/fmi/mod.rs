@@ -1,3 +1,4 @@
+#![allow(unsafe_code)]
 //! The FMI 2.0 Co-Simulation adapter: the only module with `unsafe`.
 //!
 //! - [`types`]: the C types of the standard;

@@ -214,24 +214,56 @@ const fn param(
     }
 }
 
+use crate::scene::{DEFAULT_PRESET, Method};
 use EnergyTerm as E;
 use Input as I;
 use Output as O;
 use Param as P;
 use VarType::{Boolean, Enumeration, Integer, Real, String as Str};
 
+/// Closing winches the FMU can command: inputs `winch[1..=WINCH_INPUTS].reeled`.
+/// A scene with more winches is refused when the instance builds it.
+pub const WINCH_INPUTS: usize = 8;
+
+/// Bullets the FMU reports: outputs `bullet[1..=BULLET_OUTPUTS].r_lvlh`
+/// (further bullets are simulated, not reported).
+pub const BULLET_OUTPUTS: usize = 8;
+
+/// `solver.method` value that keeps the scene's integrator; the schemes of
+/// [`Method::ALL`] follow it in order.
+pub const METHOD_SCENE: i32 = 1;
+
 /// Items of the `SolverMethod` enumeration (`solver.method`): (value, name, description).
-pub const SOLVER_METHODS: &[(i32, &str, &str)] = &[
-    (1, "scene", "the scene's own integrator"),
-    (
-        2,
-        "verlet",
-        "kick-drift-kick leapfrog, substeps from a stiffness bound",
-    ),
-    (3, "rk4", "classical Runge-Kutta, fixed step"),
-    (4, "dopri5", "Dormand-Prince 5(4), adaptive"),
-    (5, "implicit", "linearly implicit backward Euler"),
-];
+pub fn solver_methods() -> Vec<(i32, &'static str, &'static str)> {
+    let mut items = vec![(METHOD_SCENE, "scene", "the scene's own integrator")];
+    items.extend(
+        Method::ALL
+            .iter()
+            .zip(METHOD_SCENE + 1..)
+            .map(|(m, value)| (value, m.name(), m.description())),
+    );
+    items
+}
+
+/// The scheme of `solver.method` value `value`: `Some(None)` keeps the
+/// scene's, `None` is not a value of the enumeration.
+pub fn method_of(value: i32) -> Option<Option<Method>> {
+    if value == METHOD_SCENE {
+        return Some(None);
+    }
+    let k = usize::try_from(value.checked_sub(METHOD_SCENE + 1)?).ok()?;
+    Method::ALL.get(k).map(|m| Some(*m))
+}
+
+/// `expected 1 (scene), 2 (verlet), ... or 5 (implicit)`, for messages.
+pub fn methods_expected() -> String {
+    let items: Vec<String> = solver_methods()
+        .iter()
+        .map(|(v, name, _)| format!("{v} ({name})"))
+        .collect();
+    let (last, rest) = items.split_last().expect("at least one item");
+    format!("expected {} or {last}", rest.join(", "))
+}
 
 /// Unit definitions: (name, exponents of kg, m, s, rad).
 pub const UNITS: &[(&str, [i32; 4])] = &[
@@ -250,7 +282,7 @@ pub const UNITS: &[(&str, [i32; 4])] = &[
 #[rustfmt::skip]
 pub static VARIABLES: &[Var] = &[
     // parameters: set before or during initialization; 0 (or -1) keeps the scene's value
-    param("scene", 1, Str, Start::String("iod"), "", "scene: a preset (deploy, tug, iod, deorbit) or a .toml path, relative paths resolved in the FMU resources", P::Scene),
+    param("scene", 1, Str, Start::String(DEFAULT_PRESET), "", "scene: a preset (deploy, tug, iod, iod_fixed_point, deorbit) or a .toml path, relative paths resolved in the FMU resources", P::Scene),
     param("solver.method", 2, Enumeration, Start::Integer(1), "", "integrator (1 = the scene's own)", P::Method),
     param("solver.rtol", 3, Real, Start::Real(0.0), "", "dopri5 relative tolerance (0 = the scene's)", P::Rtol),
     param("solver.atol", 4, Real, Start::Real(0.0), "m", "dopri5 absolute tolerance (0 = the scene's)", P::Atol),
@@ -268,14 +300,14 @@ pub static VARIABLES: &[Var] = &[
     input("control.torque[1]", 104, "N.m", "attitude control torque, chaser body x", I::Torque(0)),
     input("control.torque[2]", 105, "N.m", "attitude control torque, chaser body y", I::Torque(1)),
     input("control.torque[3]", 106, "N.m", "attitude control torque, chaser body z", I::Torque(2)),
-    input("winch[1].reeled", 107, "m", "length reeled in by closing winch 1 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(0)),
-    input("winch[2].reeled", 108, "m", "length reeled in by closing winch 2 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(1)),
-    input("winch[3].reeled", 109, "m", "length reeled in by closing winch 3 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(2)),
-    input("winch[4].reeled", 110, "m", "length reeled in by closing winch 4 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(3)),
-    input("winch[5].reeled", 111, "m", "length reeled in by closing winch 5 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(4)),
-    input("winch[6].reeled", 112, "m", "length reeled in by closing winch 6 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(5)),
-    input("winch[7].reeled", 113, "m", "length reeled in by closing winch 7 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(6)),
-    input("winch[8].reeled", 114, "m", "length reeled in by closing winch 8 (span k of the closing ring), reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(7)),
+    input("winch[1].reeled", 107, "m", "length reeled in by closing winch 1, in bullet[1]: the ring span from bullet 1's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(0)),
+    input("winch[2].reeled", 108, "m", "length reeled in by closing winch 2, in bullet[2]: the ring span from bullet 2's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(1)),
+    input("winch[3].reeled", 109, "m", "length reeled in by closing winch 3, in bullet[3]: the ring span from bullet 3's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(2)),
+    input("winch[4].reeled", 110, "m", "length reeled in by closing winch 4, in bullet[4]: the ring span from bullet 4's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(3)),
+    input("winch[5].reeled", 111, "m", "length reeled in by closing winch 5, in bullet[5]: the ring span from bullet 5's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(4)),
+    input("winch[6].reeled", 112, "m", "length reeled in by closing winch 6, in bullet[6]: the ring span from bullet 6's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(5)),
+    input("winch[7].reeled", 113, "m", "length reeled in by closing winch 7, in bullet[7]: the ring span from bullet 7's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(6)),
+    input("winch[8].reeled", 114, "m", "length reeled in by closing winch 8, in bullet[8]: the ring span from bullet 8's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(7)),
     // outputs
     output("tether.tension", 200, "N", "tension of the tether segment at its first end (the chaser)", O::TetherTension),
     output("tether.tension_max", 201, "N", "largest tether segment tension", O::TetherTensionMax),

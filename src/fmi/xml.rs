@@ -5,7 +5,7 @@
 use super::hash::{fnv1a64, fnv1a64_from};
 use super::log::CATEGORIES;
 use super::variables::{
-    Causality, Initial, SOLVER_METHODS, Start, UNITS, VARIABLES, Var, VarType, Variability,
+    Causality, Initial, Start, UNITS, VARIABLES, Var, VarType, Variability, solver_methods,
 };
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
@@ -19,7 +19,7 @@ fn interface_text() -> String {
     for v in VARIABLES {
         s += &format!("{v:?}\n");
     }
-    s += &format!("{SOLVER_METHODS:?}\n{UNITS:?}\n");
+    s += &format!("{:?}\n{UNITS:?}\n", solver_methods());
     for c in CATEGORIES {
         s += c.1;
     }
@@ -206,7 +206,7 @@ pub fn model_description() -> String {
         ],
     );
     x.start("Enumeration", &[]);
-    for (value, name, description) in SOLVER_METHODS {
+    for (value, name, description) in solver_methods() {
         x.empty(
             "Item",
             &[
@@ -319,7 +319,7 @@ pub fn variables_html() -> String {
     }
     x.text_elem("h2", &[], "solver.method");
     x.start("ul", &[]);
-    for (value, name, description) in SOLVER_METHODS {
+    for (value, name, description) in solver_methods() {
         x.text_elem("li", &[], &format!("{value} = {name}: {description}"));
     }
     x.end("ul");

@@ -500,6 +500,7 @@ pub enum Method {
 }
 
 impl Method {
+    /// Every scheme, in the order the FMU's `solver.method` numbers them.
     pub const ALL: [Method; 4] = [
         Method::Verlet,
         Method::Rk4,
@@ -507,6 +508,7 @@ impl Method {
         Method::Implicit,
     ];
 
+    /// The name a scene file uses.
     pub fn name(self) -> &'static str {
         match self {
             Method::Verlet => "verlet",
@@ -514,6 +516,23 @@ impl Method {
             Method::Dopri5 => "dopri5",
             Method::Implicit => "implicit",
         }
+    }
+
+    /// One line for users.
+    pub fn description(self) -> &'static str {
+        match self {
+            Method::Verlet => "kick-drift-kick leapfrog, substeps from a stiffness bound",
+            Method::Rk4 => "classical Runge-Kutta, fixed step",
+            Method::Dopri5 => "Dormand-Prince 5(4), adaptive",
+            Method::Implicit => "linearly implicit backward Euler",
+        }
+    }
+
+    /// The names of [`Method::ALL`], joined as in a sentence: `a, b, c or d`.
+    pub fn names_listed() -> String {
+        let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
+        let (last, rest) = names.split_last().expect("at least one method");
+        format!("{} or {last}", rest.join(", "))
     }
 }
 

@@ -23,11 +23,12 @@
 //! terms coupling friction to the depth (through F_n) are dropped, as the
 //! non-symmetric thread term is. Clamped contacts (F_n = 0) add nothing.
 
+use super::Dynamics;
 use crate::contact::{friction, hunt_crossley};
 use crate::forces::tension;
 use crate::integrators::implicit::{ContactBlock, Jacobian};
 use crate::math::{Mat3, Vec3};
-use crate::step::Dynamics;
+use crate::model::ContactModel;
 
 /// Stiffness block d f_i/d x_j [N/m] and damping block d f_i/d v_j [N s/m]
 /// of one segment from its end separation `r_ij` [m] and relative velocity
@@ -47,28 +48,28 @@ pub fn segment_blocks(r_ij: Vec3, v_ij: Vec3, l0: f64, k: f64, c: f64) -> Option
 impl Dynamics<'_> {
     /// Fill `jac` at (t, y); always available for a model.
     pub fn jacobian(&mut self, _t: f64, y: &[f64], jac: &mut Jacobian) -> bool {
-        let m = self.model;
-        let n = m.n_nodes();
         self.kinematics(y);
-        // point -> translational particle: nodes are themselves, attachments their body
-        let particle = |p: usize| {
-            if p < n {
-                p
-            } else {
-                n + m.attachments[p - n].body
-            }
-        };
+        let masses = &self.rigging.masses;
         jac.mass_kg.clear();
-        jac.mass_kg.extend_from_slice(&m.nodes.mass_kg);
-        jac.mass_kg.extend(m.bodies.iter().map(|b| b.mass_kg));
-        let seg = &m.segments;
+        jac.mass_kg.extend_from_slice(&masses.node_kg);
+        jac.mass_kg.extend_from_slice(&masses.body_kg);
+        self.segment_jacobian(jac);
+        self.contact_jacobian(jac);
+        true
+    }
+
+    /// One pair of blocks per segment (zero when slack), in segment order.
+    fn segment_jacobian(&self, jac: &mut Jacobian) {
+        let m = self.model;
+        let seg = &self.rigging.segments;
         jac.pairs.clear();
         jac.stiffness.clear();
         jac.damping.clear();
         let ws = &*self.ws;
         for s in 0..seg.len() {
             let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
-            jac.pairs.push((particle(i) as u32, particle(j) as u32));
+            jac.pairs
+                .push((m.particle_of(i) as u32, m.particle_of(j) as u32));
             let blocks = segment_blocks(
                 ws.r[j] - ws.r[i],
                 ws.v[j] - ws.v[i],
@@ -80,6 +81,11 @@ impl Dynamics<'_> {
             jac.stiffness.push(ks);
             jac.damping.push(cs);
         }
+    }
+
+    /// The contacts of the last evaluation, on their particles' diagonals.
+    fn contact_jacobian(&self, jac: &mut Jacobian) {
+        let (m, ws) = (self.model, &*self.ws);
         jac.contacts.clear();
         if let Some(cm) = &m.contact {
             for rec in &ws.contact.records {
@@ -91,27 +97,20 @@ impl Dynamics<'_> {
                 let (stiffness, damping) =
                     contact_blocks(cm, rec.normal_eci, rec.depth_m, v_rel, rec.f_n);
                 jac.contacts.push(ContactBlock {
-                    particle: particle(p) as u32,
+                    particle: m.particle_of(p) as u32,
                     stiffness,
                     damping,
                     v_rel_m_s: v_rel,
                 });
             }
         }
-        true
     }
 }
 
 /// Stiffness -df/dx [N/m] and damping -df/dv [N s/m] of one point-body
 /// contact with outward normal `n`, depth `x_m`, point velocity relative to
 /// the surface `v_rel` and normal force `f_n` (> 0).
-pub fn contact_blocks(
-    cm: &crate::model::ContactModel,
-    n: Vec3,
-    x_m: f64,
-    v_rel: Vec3,
-    f_n: f64,
-) -> (Mat3, Mat3) {
+pub fn contact_blocks(cm: &ContactModel, n: Vec3, x_m: f64, v_rel: Vec3, f_n: f64) -> (Mat3, Mat3) {
     let nn = n * n.transpose();
     let x_dot = -n.dot(&v_rel);
     let (k_n, d_n) = hunt_crossley::tangent(x_m, x_dot.abs(), cm.k_c, cm.lambda);
@@ -192,8 +191,8 @@ mod tests {
         }
     }
 
-    fn contact_model(lambda: f64, mu: f64, v_s: f64) -> crate::model::ContactModel {
-        crate::model::ContactModel {
+    fn contact_model(lambda: f64, mu: f64, v_s: f64) -> ContactModel {
+        ContactModel {
             node_radius_m: 0.01,
             k_c: 500.0,
             lambda,
@@ -207,7 +206,7 @@ mod tests {
     }
 
     /// Contact force on the point at depth `x`, normal `n`, relative velocity `v`.
-    fn contact_force(cm: &crate::model::ContactModel, n: Vec3, x: f64, v: Vec3) -> Vec3 {
+    fn contact_force(cm: &ContactModel, n: Vec3, x: f64, v: Vec3) -> Vec3 {
         let (f_n, _) = hunt_crossley::normal_force(x, -n.dot(&v), cm.k_c, cm.lambda);
         let slip = v - n * n.dot(&v);
         let (f_t, _) = friction::force(&slip, cm.mu, f_n, cm.v_s_m_s);

@@ -2,11 +2,11 @@
 //! from elements or an ECI state.
 
 use super::R;
-use super::checks::*;
+use super::checks::{finite, finite3, positive};
 use crate::math::{Mat3, Quat, Vec3};
 use crate::model::OrbitModel;
 use crate::orbit::{MU_EARTH, R_EARTH, Reference, elements_to_eci, lvlh_axes, lvlh_omega_lvlh};
-use crate::scene::*;
+use crate::scene::{Frame, OrbitSpec, SceneError};
 
 /// Axes in which scene vectors are given.
 pub(super) struct Frames {

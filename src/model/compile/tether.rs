@@ -2,12 +2,12 @@
 //! tether points or the net's centre knot), velocities interpolated.
 
 use super::R;
-use super::checks::*;
+use super::checks::{MAX_TETHER_SEGMENTS, material, positive};
 use super::net::NetPart;
 use super::points::{Builder, Pt};
 use crate::math::Vec3;
-use crate::model::*;
-use crate::scene::*;
+use crate::model::{NodeLabel, Roles, SegmentKind};
+use crate::scene::{Scene, SceneError, TetherEnd};
 use std::ops::Range;
 
 /// Beads and segments of `scene.tether`; returns the tether's segments.

@@ -1,9 +1,9 @@
 //! Integrator settings and effect names.
 
 use super::R;
-use super::checks::*;
+use super::checks::finite;
 use crate::model::{Effects, IntegratorSettings};
-use crate::scene::*;
+use crate::scene::{Effect, IntegratorSpec, Scene, SceneError};
 
 pub(super) fn integrator(spec: &IntegratorSpec) -> R<IntegratorSettings> {
     // lower bounds keep a run finite: below them a step count or an error

@@ -3,7 +3,7 @@
 
 use super::R;
 use crate::math::{Mat3, Vec3, v3};
-use crate::scene::*;
+use crate::scene::{Inertia, Material, SceneError};
 
 pub(super) fn finite(path: &str, v: f64) -> R<f64> {
     if v.is_finite() {

@@ -2,9 +2,9 @@
 //! lumps thread mass onto them, and the bodies' initial states.
 
 use super::R;
-use crate::math::{Quat, Vec3};
-use crate::model::*;
-use crate::scene::*;
+use crate::math::{Quat, Vec3, quat_to_xyzw};
+use crate::model::{Attachment, Body, BodyRole, Layout, Masses, NodeLabel, SegmentKind, Segments};
+use crate::scene::{Material, SceneError};
 use std::ops::Range;
 
 /// Initial state of a body before it enters `y`.
@@ -30,20 +30,42 @@ pub(super) enum Pt {
     },
 }
 
+/// A segment before numbering: (end a, end b, l0 [m], k [N/m], c [N s/m], kind).
+pub(super) type SegPre = (usize, usize, f64, f64, f64, SegmentKind);
+
 #[derive(Default)]
 pub(super) struct Builder {
     pub(super) pts: Vec<Pt>,
-    /// (end a, end b, l0, k, c, kind)
-    pub(super) segs: Vec<(usize, usize, f64, f64, f64, SegmentKind)>,
+    pub(super) segs: Vec<SegPre>,
     pub(super) bodies: Vec<Body>,
+    /// Mass of each body so far, thread lumped on its attachments included [kg].
+    pub(super) body_mass_kg: Vec<f64>,
     pub(super) inits: Vec<BodyInit>,
 }
 
+/// c = 2 xi sqrt(m_s k) of a segment of mass `ms` [kg] and stiffness `k`
+/// [N/m], or the material's coefficient (SPEC section 3).
+pub(super) fn damping(mat: &Material, ms: f64, k: f64) -> f64 {
+    match (mat.damping_ratio, mat.damping_n_s_m) {
+        (Some(xi), _) => 2.0 * xi * (ms * k).sqrt(),
+        (None, Some(c)) => c,
+        (None, None) => 0.0,
+    }
+}
+
 impl Builder {
+    /// A body of `mass_kg` starting at `init`; returns its index.
+    pub(super) fn add_body(&mut self, body: Body, mass_kg: f64, init: BodyInit) -> usize {
+        self.bodies.push(body);
+        self.body_mass_kg.push(mass_kg);
+        self.inits.push(init);
+        self.bodies.len() - 1
+    }
+
     pub(super) fn add_mass(&mut self, p: usize, dm: f64) {
         match &mut self.pts[p] {
             Pt::Free { mass, .. } => *mass += dm,
-            Pt::Attached { body, .. } => self.bodies[*body].mass_kg += dm,
+            Pt::Attached { body, .. } => self.body_mass_kg[*body] += dm,
         }
     }
 
@@ -72,11 +94,7 @@ impl Builder {
         let area = std::f64::consts::PI * d * d / 4.0;
         let k = mat.youngs_modulus_pa * area / l0;
         let ms = mat.density_kg_m3 * area * l0;
-        let c = match (mat.damping_ratio, mat.damping_n_s_m) {
-            (Some(xi), _) => 2.0 * xi * (ms * k).sqrt(),
-            (None, Some(c)) => c,
-            (None, None) => 0.0,
-        };
+        let c = damping(mat, ms, k);
         self.add_mass(a, 0.5 * ms);
         self.add_mass(b, 0.5 * ms);
         self.segs.push((a, b, l0, k, c, kind));
@@ -88,7 +106,9 @@ impl Builder {
 pub(super) struct Numbered {
     /// Final point index of each provisional point.
     pub(super) index: Vec<u32>,
-    pub(super) nodes: Nodes,
+    pub(super) node_label: Vec<NodeLabel>,
+    /// Node and body masses (the ring's thread comes later).
+    pub(super) masses: Masses,
     /// Initial (r, v) of each free node.
     pub(super) node_state: Vec<(Vec3, Vec3)>,
     pub(super) attachments: Vec<Attachment>,
@@ -99,9 +119,35 @@ impl Builder {
     /// Number the points and check every derived value (lumped masses,
     /// k, c, body masses) is finite and positive.
     pub(super) fn number(&self, tether: &Range<usize>, closing: &Range<usize>) -> R<Numbered> {
-        let mut index = vec![0u32; self.pts.len()];
-        let mut nodes = Nodes::default();
-        let mut node_state = vec![];
+        let mut out = Numbered {
+            index: vec![0u32; self.pts.len()],
+            node_label: vec![],
+            masses: Masses {
+                body_kg: self.body_mass_kg.clone(),
+                ..Default::default()
+            },
+            node_state: vec![],
+            attachments: vec![],
+            segments: Segments::default(),
+        };
+        self.number_nodes(&mut out)?;
+        self.number_attachments(&mut out);
+        self.check_segments(tether, closing)?;
+        self.check_body_masses()?;
+        for &(a, b, l0, k, c, kind) in &self.segs {
+            let s = &mut out.segments;
+            s.i.push(out.index[a]);
+            s.j.push(out.index[b]);
+            s.l0_m.push(l0);
+            s.k_n_m.push(k);
+            s.c_n_s_m.push(c);
+            s.kind.push(kind);
+        }
+        Ok(out)
+    }
+
+    /// Free nodes get the first point indices, in provisional order.
+    fn number_nodes(&self, out: &mut Numbered) -> R<()> {
         for (p, pt) in self.pts.iter().enumerate() {
             if let Pt::Free { mass, r, v, label } = *pt {
                 if !(mass > 0.0 && mass.is_finite()) {
@@ -117,25 +163,32 @@ impl Builder {
                         ),
                     ));
                 }
-                index[p] = nodes.mass_kg.len() as u32;
-                nodes.mass_kg.push(mass);
-                nodes.inv_mass.push(1.0 / mass);
-                nodes.label.push(label);
-                node_state.push((r, v));
+                out.index[p] = out.node_label.len() as u32;
+                out.masses.node_kg.push(mass);
+                out.masses.node_inv_kg.push(1.0 / mass);
+                out.node_label.push(label);
+                out.node_state.push((r, v));
             }
         }
-        let n_nodes = nodes.mass_kg.len();
-        let mut attachments = vec![];
+        Ok(())
+    }
+
+    /// Attachments follow the free nodes.
+    fn number_attachments(&self, out: &mut Numbered) {
+        let n_nodes = out.node_label.len();
         for (p, pt) in self.pts.iter().enumerate() {
             if let Pt::Attached { body, p_body } = *pt {
-                index[p] = (n_nodes + attachments.len()) as u32;
-                attachments.push(Attachment {
+                out.index[p] = (n_nodes + out.attachments.len()) as u32;
+                out.attachments.push(Attachment {
                     body,
                     p_body_m: p_body,
                 });
             }
         }
-        // derived values overflow or underflow for extreme inputs that each passed alone
+    }
+
+    /// Derived segment values overflow or underflow for extreme inputs that each passed alone.
+    fn check_segments(&self, tether: &Range<usize>, closing: &Range<usize>) -> R<()> {
         for (s, &(_, _, l0, k, c, kind)) in self.segs.iter().enumerate() {
             if !(l0 > 0.0 && l0.is_finite() && k > 0.0 && k.is_finite() && c.is_finite()) {
                 let (part, first) = match kind {
@@ -153,8 +206,12 @@ impl Builder {
                 ));
             }
         }
-        for b in &self.bodies {
-            if !(b.mass_kg.is_finite()) {
+        Ok(())
+    }
+
+    fn check_body_masses(&self) -> R<()> {
+        for (b, m) in self.bodies.iter().zip(&self.body_mass_kg) {
+            if !m.is_finite() {
                 let path = match b.role {
                     BodyRole::Chaser => "chaser.mass_kg".to_string(),
                     BodyRole::Target => "target.mass_kg".to_string(),
@@ -162,27 +219,12 @@ impl Builder {
                 };
                 return Err(SceneError::value(
                     path,
-                    b.mass_kg,
+                    m,
                     "must be finite after lumping thread mass",
                 ));
             }
         }
-        let mut segments = Segments::default();
-        for &(a, b, l0, k, c, kind) in &self.segs {
-            segments.i.push(index[a]);
-            segments.j.push(index[b]);
-            segments.l0_m.push(l0);
-            segments.k_n_m.push(k);
-            segments.c_n_s_m.push(c);
-            segments.kind.push(kind);
-        }
-        Ok(Numbered {
-            index,
-            nodes,
-            node_state,
-            attachments,
-            segments,
-        })
+        Ok(())
     }
 }
 
@@ -200,7 +242,7 @@ pub(super) fn initial_state(
     for (b, init) in inits.iter().enumerate() {
         y0[layout.body_r(b)..layout.body_r(b) + 3].copy_from_slice(init.r.as_slice());
         y0[layout.body_v(b)..layout.body_v(b) + 3].copy_from_slice(init.v.as_slice());
-        let q = crate::math::quat_to_xyzw(&init.q);
+        let q = quat_to_xyzw(&init.q);
         y0[layout.body_q(b)..layout.body_q(b) + 4].copy_from_slice(&q);
         y0[layout.body_w(b)..layout.body_w(b) + 3].copy_from_slice(init.w.as_slice());
     }

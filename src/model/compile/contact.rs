@@ -1,13 +1,13 @@
 //! Contact settings and the bodies' contact shapes (compounds of boxes).
 
 use super::R;
-use super::checks::*;
+use super::checks::{finite, finite3, non_negative, positive};
 use super::settings::effect_name;
 use crate::contact::compound::{Compound, OrientedBox};
 use crate::contact::hunt_crossley::{hertz_stiffness, lambda};
 use crate::math::{quat_from_xyzw, v3};
-use crate::model::*;
-use crate::scene::*;
+use crate::model::{Attachment, Body, BodyRole, ContactModel, Effects, Roles};
+use crate::scene::{BodySpec, ContactBody, ContactSpec, Effect, Scene, SceneError};
 
 /// A body's contact shape from its `box` entries (default: one box of `size_m`).
 pub(super) fn shape(path: &str, spec: &BodySpec) -> R<Compound> {

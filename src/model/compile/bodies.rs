@@ -1,19 +1,19 @@
 //! Chaser and target: mass, inertia, box, initial state.
 
 use super::R;
-use super::checks::*;
+use super::checks::{finite, finite3, inertia, positive, unit3};
 use super::frames::Frames;
 use super::points::{BodyInit, Builder};
 use crate::math::{Vec3, quat_from_xyzw, v3};
-use crate::model::*;
-use crate::scene::*;
+use crate::model::{Body, BodyRole, Roles};
+use crate::scene::{BodySpec, Scene, SceneError};
 
 pub(super) fn body(
     path: &str,
     spec: &BodySpec,
     role: BodyRole,
     frames: &Frames,
-) -> R<(Body, BodyInit)> {
+) -> R<(Body, f64, BodyInit)> {
     let mass = positive(&format!("{path}.mass_kg"), spec.mass_kg, "kg")?;
     let (inertia_body, inv_inertia_body) =
         inertia(&format!("{path}.inertia_kg_m2"), &spec.inertia_kg_m2)?;
@@ -52,13 +52,12 @@ pub(super) fn body(
     let q = quat_from_xyzw(qa) * frames.q_eci_to(ini.frame);
     let b = Body {
         role,
-        mass_kg: mass,
         inv_inertia_body,
         inertia_body,
         size_m: v3(spec.size_m),
         thrust_axis_body,
     };
-    Ok((b, BodyInit { r, v, q, w }))
+    Ok((b, mass, BodyInit { r, v, q, w }))
 }
 
 /// Chaser and target as bodies; returns each one's tether point (body index, body axes [m]).
@@ -74,14 +73,13 @@ pub(super) fn add_chaser_and_target(
         ("target", &scene.target, BodyRole::Target),
     ] {
         if let Some(spec) = spec {
-            let (b, init) = body(path, spec, role, frames)?;
+            let (b, mass, init) = body(path, spec, role, frames)?;
+            let bi = bld.add_body(b, mass, init);
             match role {
-                BodyRole::Chaser => roles.chaser = Some(bld.bodies.len()),
-                _ => roles.target = Some(bld.bodies.len()),
+                BodyRole::Chaser => roles.chaser = Some(bi),
+                _ => roles.target = Some(bi),
             }
-            tether_points.push((bld.bodies.len(), v3(spec.tether_point_body_m)));
-            bld.bodies.push(b);
-            bld.inits.push(init);
+            tether_points.push((bi, v3(spec.tether_point_body_m)));
         }
     }
     if let Some(t) = &scene.target

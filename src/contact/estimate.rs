@@ -1,0 +1,82 @@
+//! The contact stiffness a point may meet within the coming macro step,
+//! for the verlet stability bound (docs/design.md, "Step bound").
+//!
+//! The depth is not known ahead, so it is estimated as 2 x the largest of:
+//! the current depth, the depth that stops the point's approach speed
+//! (k_c x^2.5 / 2.5 = m v^2 / 2, v = |v_p - v_b| + |w| min(|r_p - r_b|, reach)),
+//! and the depth that balances the thread tension on it ((T/k_c)^(2/3)).
+//! dF_n/dx = 1.5 x^0.5 (k_c + lambda v) grows only as the square root of
+//! that estimate, so the factor 2 costs 30% of the step. Half of each
+//! value is added: the bound's sums count a two-sided spring, a contact
+//! has one side. Pairs that cannot meet within the macro step are skipped.
+
+use super::hunt_crossley;
+use super::query::{each_contact, pose};
+use crate::model::{ContactModel, Model};
+use crate::workspace::{BoundScratch, Workspace};
+
+/// Add to `bs.ksum`/`bs.csum` the stiffness \[N/m\] and damping \[N s/m\] a
+/// contact may reach at each point within the next macro step
+/// (`ws.horizon_s`; 0: unknown, every pair counts). `bs.tsum` holds the
+/// thread tension on each point, `mass(p)` its effective mass \[kg\].
+pub fn stiffness_estimate(
+    model: &Model,
+    cm: &ContactModel,
+    y: &[f64],
+    ws: &Workspace,
+    mass: &dyn Fn(usize) -> f64,
+    bs: &mut BoundScratch,
+) {
+    // depth: zeros on entry, one per point
+    let depth = &mut bs.depth;
+    each_contact(
+        model,
+        cm,
+        y,
+        &ws.r,
+        &ws.body_c,
+        &mut bs.cand,
+        |p, _, k, _| {
+            depth[p] = f64::max(depth[p], k.depth_m);
+        },
+    );
+    let h = if ws.horizon_s > 0.0 {
+        ws.horizon_s
+    } else {
+        f64::INFINITY
+    };
+    for (b, shape) in &cm.shapes {
+        let (r_b, v_b, w_b) = pose(model, y, *b);
+        let reach = shape.bound_radius_m + cm.node_radius_m;
+        // no node centre gets deeper than its radius plus the thickest box's
+        // half extent: caps the estimate when a strong pull (a reeled ring)
+        // would give a static depth beyond the geometry
+        let x_max = cm.node_radius_m
+            + shape
+                .boxes
+                .iter()
+                .map(|bx| bx.half_m.min())
+                .fold(0.0, f64::max);
+        for &p in &cm.points {
+            let p = p as usize;
+            let m = mass(p);
+            let dist = (ws.r[p] - r_b).norm();
+            // the body's surface moves at most |w| x its bounding radius
+            let v = (ws.v[p] - v_b).norm() + w_b.norm() * dist.min(reach);
+            // a point that cannot reach the body's bounding sphere within
+            // the macro step (twice its reach at its speed and tension
+            // acceleration) adds nothing: a far net must not shrink the step
+            let gap = dist - reach;
+            let t_sum = bs.tsum[p];
+            if gap > 2.0 * (v * h + 0.5 * (t_sum / m) * h * h) {
+                continue;
+            }
+            let x_kin = (1.25 * m * v * v / cm.k_c).powf(0.4);
+            let x_static = (t_sum / cm.k_c).powf(2.0 / 3.0);
+            let x = (2.0 * bs.depth[p].max(x_kin).max(x_static)).min(2.0 * x_max);
+            let (k, c) = hunt_crossley::tangent(x, v, cm.k_c, cm.lambda);
+            bs.ksum[p] += 0.5 * k;
+            bs.csum[p] += 0.5 * c;
+        }
+    }
+}

@@ -1,0 +1,104 @@
+//! The scene's switches and settings after validation: effects, the force
+//! stages they put in the pipeline, contact, the reference orbit, the
+//! integrator.
+
+use crate::contact::compound::Compound;
+use crate::math::Vec3;
+use crate::scene::{IntegratorSpec, Method};
+
+/// Effects switched on by the scene (SPEC section 4).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Effects {
+    /// Point-mass Earth gravity.
+    pub gravity: bool,
+    /// The J2 zonal term.
+    pub j2: bool,
+    /// Gravity-gradient torque on rigid bodies.
+    pub gravity_gradient: bool,
+    /// Node-body contact.
+    pub contact: bool,
+    /// Coulomb friction on contacts.
+    pub friction: bool,
+}
+
+/// One stage of the right-hand side beyond tension; only the stages a scene
+/// asked for are in `Model::stages`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stage {
+    /// Point-mass gravity difference to the reference orbit (Battin).
+    Gravity,
+    /// J2 acceleration at every node and body.
+    J2,
+    /// Gravity-gradient torque on every rigid body.
+    GravityGradient,
+    /// Thrust, RCS and control torque on the chaser.
+    ChaserInputs,
+    /// Node-body (and node-node) contact with friction, [`crate::contact::stage`].
+    Contact,
+}
+
+/// Contact settings after validation (scene `[contact]`, SPEC section 3).
+#[derive(Debug, Clone)]
+pub struct ContactModel {
+    /// Radius of every node's contact sphere \[m\].
+    pub node_radius_m: f64,
+    /// Hertz stiffness k_c \[N/m^1.5\] (given, or from eq. 9-10).
+    pub k_c: f64,
+    /// Hysteresis factor lambda = 1.5 alpha k_c \[N s/m^2.5\].
+    pub lambda: f64,
+    /// alpha \[s/m\] (restitution e ~ 1 - alpha v).
+    pub alpha_s_m: f64,
+    /// Dynamic friction coefficient (0 when the friction effect is off).
+    pub mu: f64,
+    /// Friction velocity threshold v_s \[m/s\].
+    pub v_s_m_s: f64,
+    /// Node-node contact among free nodes.
+    pub self_contact: bool,
+    /// Bodies that collide with the points, each with its shape.
+    pub shapes: Vec<(usize, Compound)>,
+    /// Points that collide with the shapes: free nodes, then bullet attachments.
+    pub points: Vec<u32>,
+}
+
+/// Reference orbit at t = 0 (ECI) and its constants.
+#[derive(Debug, Clone, Copy)]
+pub struct OrbitModel {
+    /// Position \[m\].
+    pub r0_eci_m: Vec3,
+    /// Velocity \[m/s\].
+    pub v0_eci_m_s: Vec3,
+    /// Gravitational parameter \[m^3/s^2\].
+    pub mu_m3_s2: f64,
+    /// Re-centre threshold \[m\].
+    pub recenter_distance_m: f64,
+}
+
+/// Integrator settings after validation (scene `[integrator]`).
+#[derive(Debug, Clone, Copy)]
+pub struct IntegratorSettings {
+    /// The scheme.
+    pub method: Method,
+    /// Fixed step, first step or step bound \[s\]; `None`: the scheme's default.
+    pub step_s: Option<f64>,
+    /// Verlet: fraction of the stability bound used.
+    pub safety: f64,
+    /// Dopri5 relative tolerance.
+    pub rtol: f64,
+    /// Dopri5 absolute tolerance \[m\] (m/s for velocities).
+    pub atol_m: f64,
+    /// Dopri5 without error control, at `step_s`.
+    pub fixed_step: bool,
+}
+
+impl From<&IntegratorSpec> for IntegratorSettings {
+    fn from(s: &IntegratorSpec) -> Self {
+        Self {
+            method: s.method,
+            step_s: s.step_s,
+            safety: s.safety,
+            rtol: s.rtol,
+            atol_m: s.atol_m,
+            fixed_step: s.fixed_step,
+        }
+    }
+}
