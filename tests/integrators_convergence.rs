@@ -8,7 +8,7 @@
 //! rates at t = 0.2 s to adaptive dopri5 at rtol 1e-12; order from the
 //! error ratio of successive halvings of the step.
 
-use tethernet::integrators::implicit::Jacobian;
+use tethernet::integrators::Jacobian;
 use tethernet::model::{IntegratorSettings, Model};
 use tethernet::orbit::Reference;
 use tethernet::scene::{self, Method};

@@ -167,6 +167,37 @@ pub fn model_description() -> String {
             ("numberOfEventIndicators", "0"),
         ],
     );
+    co_simulation(&mut x);
+    unit_definitions(&mut x);
+    type_definitions(&mut x);
+    x.start("LogCategories", &[]);
+    for (_, name, description) in CATEGORIES {
+        x.empty("Category", &[("name", name), ("description", description)]);
+    }
+    x.end("LogCategories");
+    let (t0, t1, h) = DEFAULT_EXPERIMENT;
+    x.empty(
+        "DefaultExperiment",
+        &[
+            ("startTime", &num(t0)),
+            ("stopTime", &num(t1)),
+            ("stepSize", &num(h)),
+        ],
+    );
+    x.start("ModelVariables", &[]);
+    for v in VARIABLES {
+        variable(&mut x, v);
+    }
+    x.end("ModelVariables");
+    model_structure(&mut x);
+    x.end("fmiModelDescription");
+    let mut s = String::from_utf8(x.0.into_inner()).expect("UTF-8");
+    s.push('\n');
+    s
+}
+
+/// What the FMU can do as a Co-Simulation slave.
+fn co_simulation(x: &mut X) {
     x.empty(
         "CoSimulation",
         &[
@@ -183,6 +214,10 @@ pub fn model_description() -> String {
             ("providesDirectionalDerivative", "false"),
         ],
     );
+}
+
+/// Every unit of the table as SI base-unit exponents.
+fn unit_definitions(x: &mut X) {
     x.start("UnitDefinitions", &[]);
     for (name, [kg, m, s, rad]) in UNITS {
         x.start("Unit", &[("name", name)]);
@@ -197,6 +232,10 @@ pub fn model_description() -> String {
         x.end("Unit");
     }
     x.end("UnitDefinitions");
+}
+
+/// The `SolverMethod` enumeration of `solver.method`.
+fn type_definitions(x: &mut X) {
     x.start("TypeDefinitions", &[]);
     x.start(
         "SimpleType",
@@ -219,26 +258,11 @@ pub fn model_description() -> String {
     x.end("Enumeration");
     x.end("SimpleType");
     x.end("TypeDefinitions");
-    x.start("LogCategories", &[]);
-    for (_, name, description) in CATEGORIES {
-        x.empty("Category", &[("name", name), ("description", description)]);
-    }
-    x.end("LogCategories");
-    let (t0, t1, h) = DEFAULT_EXPERIMENT;
-    x.empty(
-        "DefaultExperiment",
-        &[
-            ("startTime", &num(t0)),
-            ("stopTime", &num(t1)),
-            ("stepSize", &num(h)),
-        ],
-    );
-    x.start("ModelVariables", &[]);
-    for v in VARIABLES {
-        variable(&mut x, v);
-    }
-    x.end("ModelVariables");
-    // 1-based indices of the outputs; all are calculated, so all are initial unknowns
+}
+
+/// Outputs and initial unknowns: every output (all are calculated), by
+/// 1-based index.
+fn model_structure(x: &mut X) {
     let outputs: Vec<String> = VARIABLES
         .iter()
         .enumerate()
@@ -254,10 +278,6 @@ pub fn model_description() -> String {
         x.end(list);
     }
     x.end("ModelStructure");
-    x.end("fmiModelDescription");
-    let mut s = String::from_utf8(x.0.into_inner()).expect("UTF-8");
-    s.push('\n');
-    s
 }
 
 /// A self-contained HTML page listing the variables and the shipped scenes.
@@ -285,37 +305,7 @@ pub fn variables_html() -> String {
         ("Outputs", Causality::Output),
     ] {
         x.text_elem("h2", &[], title);
-        x.start("table", &[("border", "1")]);
-        x.start("tr", &[]);
-        for h in [
-            "name",
-            "value reference",
-            "type",
-            "variability",
-            "start",
-            "unit",
-            "description",
-        ] {
-            x.text_elem("th", &[], h);
-        }
-        x.end("tr");
-        for v in VARIABLES.iter().filter(|v| v.causality == c) {
-            x.start("tr", &[]);
-            let cells = [
-                v.name.to_string(),
-                v.vr.to_string(),
-                type_name(v.ty).to_string(),
-                variability(v.variability).to_string(),
-                start_text(v.start).unwrap_or_default(),
-                v.unit.to_string(),
-                v.description.to_string(),
-            ];
-            for cell in &cells {
-                x.text_elem("td", &[], cell);
-            }
-            x.end("tr");
-        }
-        x.end("table");
+        variable_table(&mut x, c);
     }
     x.text_elem("h2", &[], "solver.method");
     x.start("ul", &[]);
@@ -341,4 +331,39 @@ pub fn variables_html() -> String {
     let mut s = String::from_utf8(x.0.into_inner()).expect("UTF-8");
     s.push('\n');
     s
+}
+
+/// The HTML table of the variables of causality `c`.
+fn variable_table(x: &mut X, c: Causality) {
+    x.start("table", &[("border", "1")]);
+    x.start("tr", &[]);
+    for h in [
+        "name",
+        "value reference",
+        "type",
+        "variability",
+        "start",
+        "unit",
+        "description",
+    ] {
+        x.text_elem("th", &[], h);
+    }
+    x.end("tr");
+    for v in VARIABLES.iter().filter(|v| v.causality == c) {
+        x.start("tr", &[]);
+        let cells = [
+            v.name.to_string(),
+            v.vr.to_string(),
+            type_name(v.ty).to_string(),
+            variability(v.variability).to_string(),
+            start_text(v.start).unwrap_or_default(),
+            v.unit.to_string(),
+            v.description.to_string(),
+        ];
+        for cell in &cells {
+            x.text_elem("td", &[], cell);
+        }
+        x.end("tr");
+    }
+    x.end("table");
 }

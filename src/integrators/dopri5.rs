@@ -6,7 +6,9 @@
 //! spoil the dissipated energy by 1e-3 on the deploy net). `fixed_step`
 //! runs the 5th-order solution at a fixed step.
 
-use super::{IntegrationError, Integrator, SolverState, System, Work, normalize_quats, substeps};
+use super::common::{
+    IntegrationError, Integrator, SolverState, System, Work, normalize_quats, substeps,
+};
 
 pub struct Dopri5 {
     pub rtol: f64,
@@ -105,6 +107,35 @@ impl Dopri5 {
     }
 }
 
+/// Step-size controller constants (Hairer, Norsett & Wanner II.4): the
+/// safety factor, the PI exponents (alpha = 0.7/5, beta = 0.4/5, i.e.
+/// beta = 0.04 of the 5th-order method), and the bounds on the growth
+/// factor after an accepted and a rejected step.
+const SAFETY: f64 = 0.9;
+const PI_ALPHA: f64 = 0.7 / 5.0;
+const PI_BETA: f64 = 0.4 / 5.0;
+const GROW_MIN: f64 = 0.2;
+const GROW_MAX: f64 = 10.0;
+const SHRINK_MIN: f64 = 0.1;
+const SHRINK_MAX: f64 = 0.9;
+/// Error norm remembered for the next PI step at least this (and taken as
+/// the previous one before the first step): keeps a near-zero error from
+/// making the next step explode.
+const ERR_FLOOR: f64 = 1e-4;
+/// Smallest error norm the growth formula sees.
+const ERR_TINY: f64 = 1e-10;
+/// Step floor relative to max(|t_end|, 1 s): a thread snapping taut makes
+/// the right-hand side jump and no step straddling the jump meets a tight
+/// tolerance. At the floor a step is accepted anyway (its error, ~ jump x
+/// 1e-14 s, is far below any physical scale); only a non-finite error stops.
+const H_FLOOR_REL: f64 = 1e-14;
+/// A proposed step within this relative margin of the remaining span ends it.
+const LAST_STEP_REL: f64 = 1e-12;
+/// A step within this relative margin of the floor counts as at the floor.
+const AT_FLOOR_REL: f64 = 1e-9;
+/// Fixed-step mode without a given step \[s\].
+const DEFAULT_FIXED_STEP_S: f64 = super::common::DEFAULT_STEP_S;
+
 impl Integrator for Dopri5 {
     fn advance(
         &self,
@@ -115,9 +146,7 @@ impl Integrator for Dopri5 {
         solver: &mut SolverState,
         work: &mut Work,
     ) -> Result<(), IntegrationError> {
-        let lay = sys.layout();
         let n = y.len();
-        let ctrl_len = n;
         let mut st = Stages {
             k: std::array::from_fn(|_| vec![0.0; n]),
             tmp: vec![0.0; n],
@@ -125,72 +154,33 @@ impl Integrator for Dopri5 {
         let mut out = vec![0.0; n];
         sys.rhs(*t, y, &mut st.k[0]);
         work.rhs_evals += 1;
-
         if self.fixed_step {
-            let t0 = *t;
-            let steps = substeps(t_end - t0, self.first_step_s.unwrap_or(1e-4));
-            let h = (t_end - t0) / steps as f64;
-            for s in 0..steps {
-                let ts = t0 + s as f64 * h;
-                self.step(sys, ts, y, h, &mut st, &mut out, ctrl_len);
-                y.copy_from_slice(&out);
-                normalize_quats(&lay, y);
-                sys.rhs(ts + h, y, &mut st.k[0]);
-                work.rhs_evals += 7;
-                work.steps += 1;
-            }
-            *t = t_end;
+            self.advance_fixed(sys, t, y, t_end, &mut st, &mut out, work);
             return Ok(());
         }
-
         let mut h = if solver.h_next_s > 0.0 {
             solver.h_next_s
         } else if let Some(h0) = self.first_step_s {
             h0
         } else {
-            initial_step(sys, *t, y, &st.k[0], self.rtol, self.atol, ctrl_len, work)
+            initial_step(sys, *t, y, &st.k[0], self.rtol, self.atol, n, work)
         };
-        // A thread snapping taut makes the right-hand side jump: no step
-        // straddling the jump meets a tight tolerance. At this floor a step
-        // is accepted anyway (its error, ~ jump x 1e-14 s, is far below any
-        // physical scale); only a non-finite error stops the integration.
-        let h_floor = 1e-14 * t_end.abs().max(1.0);
+        let h_floor = H_FLOOR_REL * t_end.abs().max(1.0);
         while *t < t_end {
             let remaining = t_end - *t;
-            let last = h >= remaining * (1.0 - 1e-12);
+            let last = h >= remaining * (1.0 - LAST_STEP_REL);
             let h_try = if last { remaining } else { h };
-            let err = self.step(sys, *t, y, h_try, &mut st, &mut out, ctrl_len);
+            let err = self.step(sys, *t, y, h_try, &mut st, &mut out, n);
             work.rhs_evals += 6;
-            let at_floor = h_try <= h_floor * (1.0 + 1e-9);
+            let at_floor = h_try <= h_floor * (1.0 + AT_FLOOR_REL);
             if err.is_finite() && (err <= 1.0 || at_floor) {
-                // PI controller (Hairer II.4, beta = 0.04)
-                let prev = if solver.err_prev > 0.0 {
-                    solver.err_prev
-                } else {
-                    1e-4
-                };
-                let fac =
-                    (0.9 * err.max(1e-10).powf(-0.7 / 5.0) * prev.powf(0.4 / 5.0)).clamp(0.2, 10.0);
-                solver.err_prev = err.max(1e-4);
+                let fac = accepted_growth(err, solver);
                 *t = if last { t_end } else { *t + h_try };
-                y.copy_from_slice(&out);
-                normalize_quats(&lay, y);
-                st.k.swap(0, 6);
-                if lay.n_bodies > 0 {
-                    // renormalised quaternions: refresh the FSAL derivative
-                    sys.rhs(*t, y, &mut st.k[0]);
-                    work.rhs_evals += 1;
-                }
-                work.steps += 1;
+                accept(sys, *t, y, &out, &mut st, work);
                 let proposal = (h_try * fac).max(h_floor);
                 h = if last { proposal.max(h) } else { proposal };
             } else {
                 work.rejected += 1;
-                let fac = if err.is_finite() {
-                    (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
-                } else {
-                    0.1
-                };
                 if at_floor {
                     return Err(IntegrationError {
                         t_s: *t,
@@ -199,11 +189,86 @@ impl Integrator for Dopri5 {
                         ),
                     });
                 }
-                h = (h_try * fac).max(h_floor);
+                h = (h_try * rejected_shrink(err)).max(h_floor);
             }
         }
         solver.h_next_s = h;
         Ok(())
+    }
+}
+
+impl Dopri5 {
+    /// The 5th-order solution at a fixed step, no error control.
+    #[allow(clippy::too_many_arguments)] // scratch buffers passed in to stay allocation-free
+    fn advance_fixed(
+        &self,
+        sys: &mut dyn System,
+        t: &mut f64,
+        y: &mut [f64],
+        t_end: f64,
+        st: &mut Stages,
+        out: &mut [f64],
+        work: &mut Work,
+    ) {
+        let lay = sys.layout();
+        let t0 = *t;
+        let steps = substeps(
+            t_end - t0,
+            self.first_step_s.unwrap_or(DEFAULT_FIXED_STEP_S),
+        );
+        let h = (t_end - t0) / steps as f64;
+        for s in 0..steps {
+            let ts = t0 + s as f64 * h;
+            self.step(sys, ts, y, h, st, out, y.len());
+            y.copy_from_slice(out);
+            normalize_quats(&lay, y);
+            sys.rhs(ts + h, y, &mut st.k[0]);
+            work.rhs_evals += 7;
+            work.steps += 1;
+        }
+        *t = t_end;
+    }
+}
+
+/// Take `out` as the new state at `t`; FSAL, unless renormalised
+/// quaternions ask for a fresh derivative.
+fn accept(
+    sys: &mut dyn System,
+    t: f64,
+    y: &mut [f64],
+    out: &[f64],
+    st: &mut Stages,
+    work: &mut Work,
+) {
+    let lay = sys.layout();
+    y.copy_from_slice(out);
+    normalize_quats(&lay, y);
+    st.k.swap(0, 6);
+    if lay.n_bodies > 0 {
+        sys.rhs(t, y, &mut st.k[0]);
+        work.rhs_evals += 1;
+    }
+    work.steps += 1;
+}
+
+/// Growth factor of the PI controller after an accepted step of error `err`.
+fn accepted_growth(err: f64, solver: &mut SolverState) -> f64 {
+    let prev = if solver.err_prev > 0.0 {
+        solver.err_prev
+    } else {
+        ERR_FLOOR
+    };
+    let fac = SAFETY * err.max(ERR_TINY).powf(-PI_ALPHA) * prev.powf(PI_BETA);
+    solver.err_prev = err.max(ERR_FLOOR);
+    fac.clamp(GROW_MIN, GROW_MAX)
+}
+
+/// Shrink factor after a rejected step (0.1 when the error is not finite).
+fn rejected_shrink(err: f64) -> f64 {
+    if err.is_finite() {
+        (SAFETY * err.powf(-0.2)).clamp(SHRINK_MIN, SHRINK_MAX)
+    } else {
+        SHRINK_MIN
     }
 }
 

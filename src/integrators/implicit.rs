@@ -19,47 +19,14 @@
 //! within a large step). One force evaluation per step plus one per call.
 //! The step is the largest <= `step_s` that divides the span.
 
+use super::common::{IntegrationError, Integrator, SolverState, System, Work, substeps};
+use super::jacobian::Jacobian;
 use super::sparse::BlockEnvelope;
-use super::{IntegrationError, Integrator, SolverState, System, Work, substeps};
-use crate::math::{Mat3, Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
+use crate::math::{Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
+use crate::model::Layout;
 use std::sync::Mutex;
 
-/// Translational stiffness and damping of the system, filled by
-/// [`System::jacobian`], in the particle numbering of [`crate::model::Layout`]
-/// (nodes, then bodies). For pair s between particles a and b:
-/// df_a/dx_b = `stiffness[s]`, df_a/dx_a = -`stiffness[s]` (likewise for b,
-/// and for `damping` with velocities).
-#[derive(Debug, Clone, Default)]
-pub struct Jacobian {
-    /// Mass of each particle [kg].
-    pub mass_kg: Vec<f64>,
-    /// Particle pairs coupled by a thread, one entry per segment (fixed
-    /// topology; slack segments keep their entry with zero blocks).
-    pub pairs: Vec<(u32, u32)>,
-    /// Symmetric PSD stiffness block of each pair [N/m].
-    pub stiffness: Vec<Mat3>,
-    /// Symmetric PSD damping block of each pair [N s/m].
-    pub damping: Vec<Mat3>,
-    /// Point-body contacts: blocks on the particle's diagonal only (the
-    /// body, heavy and rigid, moves explicitly), changing every step
-    /// without touching the matrix pattern.
-    pub contacts: Vec<ContactBlock>,
-}
-
-/// One contact's linearisation on its particle: df/dx = -`stiffness`,
-/// df/dv = -`damping` (both symmetric PSD), about the body surface moving
-/// at the particle's velocity minus `v_rel_m_s`.
-#[derive(Debug, Clone, Copy)]
-pub struct ContactBlock {
-    pub particle: u32,
-    /// [N/m]
-    pub stiffness: Mat3,
-    /// [N s/m]
-    pub damping: Mat3,
-    /// Particle velocity relative to the body's surface point [m/s].
-    pub v_rel_m_s: Vec3,
-}
-
+/// The linearly implicit scheme, with its matrix pattern cached.
 pub struct Implicit {
     /// Largest step [s].
     pub step_s: f64,
@@ -112,15 +79,12 @@ impl Integrator for Implicit {
         work: &mut Work,
     ) -> Result<(), IntegrationError> {
         let lay = sys.layout();
-        let n = y.len();
-        let np = lay.n_particles();
         let t0 = *t;
         let steps = substeps(t_end - t0, self.step_s);
         let h = (t_end - t0) / steps as f64;
-        let (vel, omega, ledger) = (lay.vel(), lay.omega(), lay.ledger());
-        let mut dy = vec![0.0; n];
+        let mut dy = vec![0.0; y.len()];
         let mut jac = Jacobian::default();
-        let mut rhs = vec![0.0; 3 * np];
+        let mut dv = vec![0.0; 3 * lay.n_particles()];
         let mut guard = self.pattern.lock().unwrap_or_else(|e| e.into_inner());
         sys.rhs(t0, y, &mut dy);
         work.rhs_evals += 1;
@@ -136,71 +100,14 @@ impl Integrator for Implicit {
                 *guard = Some(Pattern::for_jacobian(&jac));
             }
             let a = &mut guard.as_mut().expect("pattern just set").matrix;
-
-            // A = M - h D - h^2 K; b = h (f0 + h K v0)
-            a.clear();
-            let v0 = |p: usize| {
-                Vec3::new(
-                    y[vel.start + 3 * p],
-                    y[vel.start + 3 * p + 1],
-                    y[vel.start + 3 * p + 2],
-                )
-            };
-            for p in 0..np {
-                let m = jac.mass_kg[p];
-                a.add_diagonal(p, m);
-                for k in 0..3 {
-                    rhs[3 * p + k] = h * m * dy[vel.start + 3 * p + k];
-                }
-            }
-            for (e, &(pa, pb)) in jac.pairs.iter().enumerate() {
-                let (pa, pb) = (pa as usize, pb as usize);
-                if pa == pb {
-                    continue;
-                }
-                let blk = h * h * jac.stiffness[e] + h * jac.damping[e];
-                a.add_diagonal_block(pa, &blk);
-                a.add_diagonal_block(pb, &blk);
-                a.add_off_diagonal_block(pa, pb, &(-blk));
-                // (K v0)_a = S (v_b - v_a), (K v0)_b = -that
-                let kv = jac.stiffness[e] * (v0(pb) - v0(pa)) * (h * h);
-                for k in 0..3 {
-                    rhs[3 * pa + k] += kv[k];
-                    rhs[3 * pb + k] -= kv[k];
-                }
-            }
-            // contacts: -K v0 is -S v_rel on the particle alone
-            for c in &jac.contacts {
-                let p = c.particle as usize;
-                a.add_diagonal_block(p, &(h * h * c.stiffness + h * c.damping));
-                let kv = c.stiffness * c.v_rel_m_s * (h * h);
-                for k in 0..3 {
-                    rhs[3 * p + k] -= kv[k];
-                }
-            }
+            assemble(a, &mut dv, &jac, &lay, y, &dy, h);
             a.factor().map_err(|row| IntegrationError {
                 t_s: ts,
                 message: format!("implicit: system matrix not positive definite at row {row} (non-finite state or zero mass?)"),
             })?;
             work.factorizations += 1;
-            a.solve(&mut rhs);
-
-            // translation: v1 = v0 + dv, x1 = x0 + h v1
-            for i in 0..3 * np {
-                y[vel.start + i] += rhs[i];
-                y[i] += h * y[vel.start + i];
-            }
-            // rotation: semi-implicit Euler
-            for i in omega.clone() {
-                y[i] += h * dy[i];
-            }
-            for b in 0..lay.n_bodies {
-                let o = lay.body_q(b);
-                let w = lay.body_w(b);
-                let q = quat_from_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]]);
-                let q = quat_advance(&q, Vec3::new(y[w], y[w + 1], y[w + 2]), h);
-                y[o..o + 4].copy_from_slice(&quat_to_xyzw(&q));
-            }
+            a.solve(&mut dv);
+            advance_explicit_parts(&lay, y, &dy, &dv, h);
             // ledger with the rates at the end of the step, where backward
             // Euler evaluates the damping; they are also the next step's f0
             let t1 = if s + 1 == steps {
@@ -210,7 +117,7 @@ impl Integrator for Implicit {
             };
             sys.rhs(t1, y, &mut dy);
             work.rhs_evals += 1;
-            for i in ledger.clone() {
+            for i in lay.ledger() {
                 y[i] += h * dy[i];
             }
             work.steps += 1;
@@ -218,5 +125,79 @@ impl Integrator for Implicit {
         }
         *t = t_end;
         Ok(())
+    }
+}
+
+/// A = M - h D - h^2 K into `a`, b = h (f0 + h K v0) into `b`.
+fn assemble(
+    a: &mut BlockEnvelope,
+    b: &mut [f64],
+    jac: &Jacobian,
+    lay: &Layout,
+    y: &[f64],
+    dy: &[f64],
+    h: f64,
+) {
+    let vel = lay.vel();
+    a.clear();
+    let v0 = |p: usize| {
+        Vec3::new(
+            y[vel.start + 3 * p],
+            y[vel.start + 3 * p + 1],
+            y[vel.start + 3 * p + 2],
+        )
+    };
+    for p in 0..lay.n_particles() {
+        let m = jac.mass_kg[p];
+        a.add_diagonal(p, m);
+        for k in 0..3 {
+            b[3 * p + k] = h * m * dy[vel.start + 3 * p + k];
+        }
+    }
+    for (e, &(pa, pb)) in jac.pairs.iter().enumerate() {
+        let (pa, pb) = (pa as usize, pb as usize);
+        if pa == pb {
+            continue;
+        }
+        let blk = h * h * jac.stiffness[e] + h * jac.damping[e];
+        a.add_diagonal_block(pa, &blk);
+        a.add_diagonal_block(pb, &blk);
+        a.add_off_diagonal_block(pa, pb, &(-blk));
+        // (K v0)_a = S (v_b - v_a), (K v0)_b = -that
+        let kv = jac.stiffness[e] * (v0(pb) - v0(pa)) * (h * h);
+        for k in 0..3 {
+            b[3 * pa + k] += kv[k];
+            b[3 * pb + k] -= kv[k];
+        }
+    }
+    // contacts: -K v0 is -S v_rel on the particle alone
+    for c in &jac.contacts {
+        let p = c.particle as usize;
+        a.add_diagonal_block(p, &(h * h * c.stiffness + h * c.damping));
+        let kv = c.stiffness * c.v_rel_m_s * (h * h);
+        for k in 0..3 {
+            b[3 * p + k] -= kv[k];
+        }
+    }
+}
+
+/// Translation from the solved `dv` (v1 = v0 + dv, x1 = x0 + h v1), then
+/// rotation by semi-implicit Euler (rates from `dy` at the step's start,
+/// the quaternion turned exactly by the new rates).
+fn advance_explicit_parts(lay: &Layout, y: &mut [f64], dy: &[f64], dv: &[f64], h: f64) {
+    let vel = lay.vel();
+    for i in 0..3 * lay.n_particles() {
+        y[vel.start + i] += dv[i];
+        y[i] += h * y[vel.start + i];
+    }
+    for i in lay.omega() {
+        y[i] += h * dy[i];
+    }
+    for b in 0..lay.n_bodies {
+        let o = lay.body_q(b);
+        let w = lay.body_w(b);
+        let q = quat_from_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]]);
+        let q = quat_advance(&q, Vec3::new(y[w], y[w + 1], y[w + 2]), h);
+        y[o..o + 4].copy_from_slice(&quat_to_xyzw(&q));
     }
 }

@@ -1,7 +1,9 @@
 //! Classical fourth-order Runge-Kutta with a fixed step (the largest step
 //! <= `step_s` that divides the span), quaternions renormalised after each step.
 
-use super::{IntegrationError, Integrator, SolverState, System, Work, normalize_quats, substeps};
+use super::common::{
+    IntegrationError, Integrator, SolverState, System, Work, normalize_quats, substeps,
+};
 
 pub struct Rk4 {
     /// Largest step [s].

@@ -16,8 +16,9 @@
 //! ([`System::kick_implicit`]), so a tiny friction threshold v_s does not
 //! bound the step.
 
-use super::{IntegrationError, Integrator, SolverState, System, Work, substeps};
+use super::common::{IntegrationError, Integrator, SolverState, System, Work, substeps};
 use crate::math::{Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
+use crate::model::Layout;
 
 pub struct Verlet {
     /// Fraction of the stability bound used (0, 1].
@@ -25,6 +26,11 @@ pub struct Verlet {
     /// Optional upper bound on the substep [s].
     pub max_step_s: Option<f64>,
 }
+
+/// Most substeps one macro step may take: beyond, the scene is too stiff
+/// for an explicit scheme (a 2e9-substep step is hours of wall time) and
+/// the error says to use the implicit one.
+const MAX_SUBSTEPS: usize = 2_000_000_000;
 
 impl Integrator for Verlet {
     fn advance(
@@ -36,32 +42,14 @@ impl Integrator for Verlet {
         _solver: &mut SolverState,
         work: &mut Work,
     ) -> Result<(), IntegrationError> {
-        let lay = sys.layout();
         let t0 = *t;
-        let bound = sys.stable_step(t0, y) * self.safety;
-        let h_max = self.max_step_s.map_or(bound, |m| m.min(bound));
-        if h_max.is_nan() || h_max <= 0.0 {
-            return Err(IntegrationError {
-                t_s: t0,
-                message: format!("verlet: stability bound is {h_max} s (non-finite state?)"),
-            });
-        }
-        let steps = substeps(t_end - t0, h_max);
-        if steps > 2_000_000_000 {
-            return Err(IntegrationError {
-                t_s: t0,
-                message: format!(
-                    "verlet: {steps} substeps of {h_max:e} s needed for this step; the scene is too stiff for verlet (try implicit)"
-                ),
-            });
-        }
+        let steps = self.substeps(sys, t0, y, t_end)?;
         let h = (t_end - t0) / steps as f64;
-        let n = y.len();
-        let (pos, vel, quat, omega) = (lay.pos(), lay.vel(), lay.quat(), lay.omega());
-        let mut dy = vec![0.0; n];
+        let lay = sys.layout();
+        let (vel, omega, ledger) = (lay.vel(), lay.omega(), lay.ledger());
+        let mut dy = vec![0.0; y.len()];
         sys.rhs(t0, y, &mut dy);
         work.rhs_evals += 1;
-        let ledger = lay.ledger();
         // positions and ledger kicks of consecutive substeps are fused (one
         // full kick between drifts); the body rates keep two half kicks
         // because the closing one is implicit in w x I w
@@ -81,21 +69,7 @@ impl Integrator for Verlet {
         sys.kick_implicit(y, 0.5 * h);
         open_rates(y, &dy);
         for s in 0..steps {
-            let (x, rest) = y.split_at_mut(vel.start);
-            for (xi, vi) in x[pos.clone()].iter_mut().zip(&rest[..pos.len()]) {
-                *xi += h * vi;
-            }
-            for b in 0..lay.n_bodies {
-                let o = quat.start + 4 * b;
-                let w = omega.start + 3 * b;
-                let w = Vec3::new(y[w], y[w + 1], y[w + 2]);
-                if w == Vec3::zeros() {
-                    continue;
-                }
-                let q = quat_from_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]]);
-                let q = quat_advance(&q, w, h);
-                y[o..o + 4].copy_from_slice(&quat_to_xyzw(&q));
-            }
+            drift(&lay, y, h);
             let last = s + 1 == steps;
             let ts = if last { t_end } else { t0 + (s + 1) as f64 * h };
             sys.rhs(ts, y, &mut dy);
@@ -111,5 +85,56 @@ impl Integrator for Verlet {
         work.steps += steps as u64;
         *t = t_end;
         Ok(())
+    }
+}
+
+impl Verlet {
+    /// Equal substeps from `t0` to `t_end` within safety x the bound.
+    fn substeps(
+        &self,
+        sys: &mut dyn System,
+        t0: f64,
+        y: &[f64],
+        t_end: f64,
+    ) -> Result<usize, IntegrationError> {
+        let bound = sys.stable_step(t0, y) * self.safety;
+        let h_max = self.max_step_s.map_or(bound, |m| m.min(bound));
+        if h_max.is_nan() || h_max <= 0.0 {
+            return Err(IntegrationError {
+                t_s: t0,
+                message: format!("verlet: stability bound is {h_max} s (non-finite state?)"),
+            });
+        }
+        let steps = substeps(t_end - t0, h_max);
+        if steps > MAX_SUBSTEPS {
+            return Err(IntegrationError {
+                t_s: t0,
+                message: format!(
+                    "verlet: {steps} substeps of {h_max:e} s needed for this step; the scene is too stiff for verlet (try implicit)"
+                ),
+            });
+        }
+        Ok(steps)
+    }
+}
+
+/// Positions drift by h v (v at the half step); each body turns exactly by
+/// its half-step rates.
+fn drift(lay: &Layout, y: &mut [f64], h: f64) {
+    let (pos, vel, quat, omega) = (lay.pos(), lay.vel(), lay.quat(), lay.omega());
+    let (x, rest) = y.split_at_mut(vel.start);
+    for (xi, vi) in x[pos.clone()].iter_mut().zip(&rest[..pos.len()]) {
+        *xi += h * vi;
+    }
+    for b in 0..lay.n_bodies {
+        let o = quat.start + 4 * b;
+        let w = omega.start + 3 * b;
+        let w = Vec3::new(y[w], y[w + 1], y[w + 2]);
+        if w == Vec3::zeros() {
+            continue;
+        }
+        let q = quat_from_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]]);
+        let q = quat_advance(&q, w, h);
+        y[o..o + 4].copy_from_slice(&quat_to_xyzw(&q));
     }
 }

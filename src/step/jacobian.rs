@@ -26,7 +26,7 @@
 use super::Dynamics;
 use crate::contact::{friction, hunt_crossley};
 use crate::forces::tension;
-use crate::integrators::implicit::{ContactBlock, Jacobian};
+use crate::integrators::{ContactBlock, Jacobian};
 use crate::math::{Mat3, Vec3};
 use crate::model::ContactModel;
 

@@ -2,7 +2,7 @@
 //! stability bound, the Jacobian and the two kicks verlet applies.
 
 use super::Dynamics;
-use crate::integrators::{System, implicit::Jacobian};
+use crate::integrators::{Jacobian, System};
 use crate::math::Vec3;
 use crate::model::Layout;
 use crate::profile::Lap;

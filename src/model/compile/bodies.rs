@@ -1,7 +1,6 @@
 //! Chaser and target: mass, inertia, box, initial state.
 
-use super::R;
-use super::checks::{finite, finite3, inertia, positive, unit3};
+use super::checks::{R, finite, finite3, inertia, positive, unit3};
 use super::frames::Frames;
 use super::points::{BodyInit, Builder};
 use crate::math::{Vec3, quat_from_xyzw, v3};

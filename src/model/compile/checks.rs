@@ -1,9 +1,11 @@
 //! Value checks shared by the build phases: finite, positive, unit
 //! vectors, inertia, thread material; each error names the key.
 
-use super::R;
 use crate::math::{Mat3, Vec3, v3};
 use crate::scene::{Inertia, Material, SceneError};
+
+/// Every phase's result: a value or the error naming the key.
+pub(super) type R<T> = Result<T, SceneError>;
 
 pub(super) fn finite(path: &str, v: f64) -> R<f64> {
     if v.is_finite() {

@@ -1,7 +1,6 @@
 //! The closing ring along the planar net's mouth, through the bullets' knots.
 
-use super::R;
-use super::checks::{material, positive};
+use super::checks::{R, material, positive};
 use super::points::{Builder, damping};
 use crate::model::{ClosingRing, Model, SegmentKind, Span};
 use crate::scene::{ClosingSpec, Material, SceneError};

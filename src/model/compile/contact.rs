@@ -1,7 +1,6 @@
 //! Contact settings and the bodies' contact shapes (compounds of boxes).
 
-use super::R;
-use super::checks::{finite, finite3, non_negative, positive};
+use super::checks::{R, finite, finite3, non_negative, positive};
 use super::settings::effect_name;
 use crate::contact::compound::{Compound, OrientedBox};
 use crate::contact::hunt_crossley::{hertz_stiffness, lambda};
@@ -45,50 +44,7 @@ pub(super) fn shape(path: &str, spec: &BodySpec) -> R<Compound> {
 /// The `[contact]` table, validated (shapes and points are filled by the caller).
 pub(super) fn contact(spec: &ContactSpec, effects: &Effects) -> R<ContactModel> {
     let r = positive("contact.node_radius_m", spec.node_radius_m, "m")?;
-    let k_c = match (spec.stiffness_n_m1_5, &spec.hertz) {
-        (Some(_), Some(_)) => {
-            return Err(SceneError::new(
-                "contact",
-                "give either stiffness_n_m1_5 or hertz, not both",
-            ));
-        }
-        (None, None) => {
-            return Err(SceneError::new(
-                "contact",
-                "missing stiffness: give stiffness_n_m1_5 or a hertz table",
-            ));
-        }
-        (Some(k), None) => positive("contact.stiffness_n_m1_5", k, "N/m^1.5")?,
-        (None, Some(h)) => {
-            let e1 = positive(
-                "contact.hertz.node_youngs_modulus_pa",
-                h.node_youngs_modulus_pa,
-                "Pa",
-            )?;
-            let e2 = positive(
-                "contact.hertz.body_youngs_modulus_pa",
-                h.body_youngs_modulus_pa,
-                "Pa",
-            )?;
-            for (p, nu) in [
-                ("contact.hertz.node_poisson", h.node_poisson),
-                ("contact.hertz.body_poisson", h.body_poisson),
-            ] {
-                if !(0.0..0.5).contains(&finite(p, nu)?) {
-                    return Err(SceneError::value(p, nu, "must be in [0, 0.5)"));
-                }
-            }
-            let k = hertz_stiffness(r, e1, h.node_poisson, e2, h.body_poisson);
-            if !(k.is_finite() && k > 0.0) {
-                return Err(SceneError::value(
-                    "contact.hertz",
-                    k,
-                    "gives a non-finite contact stiffness: moduli out of range",
-                ));
-            }
-            k
-        }
-    };
+    let k_c = stiffness(spec, r)?;
     let alpha = non_negative(
         "contact.hysteresis_alpha_s_m",
         spec.hysteresis_alpha_s_m,
@@ -110,6 +66,69 @@ pub(super) fn contact(spec: &ContactSpec, effects: &Effects) -> R<ContactModel> 
             "needs \"friction\" in effects",
         ));
     }
+    check_bodies(spec)?;
+    Ok(ContactModel {
+        node_radius_m: r,
+        k_c,
+        lambda: lambda(alpha, k_c),
+        alpha_s_m: alpha,
+        mu,
+        v_s_m_s: v_s,
+        self_contact: spec.self_contact,
+        shapes: vec![],
+        points: vec![],
+    })
+}
+
+/// k_c [N/m^1.5]: given, or from the Hertz materials with node radius `r` [m].
+fn stiffness(spec: &ContactSpec, r: f64) -> R<f64> {
+    let h = match (spec.stiffness_n_m1_5, &spec.hertz) {
+        (Some(_), Some(_)) => {
+            return Err(SceneError::new(
+                "contact",
+                "give either stiffness_n_m1_5 or hertz, not both",
+            ));
+        }
+        (None, None) => {
+            return Err(SceneError::new(
+                "contact",
+                "missing stiffness: give stiffness_n_m1_5 or a hertz table",
+            ));
+        }
+        (Some(k), None) => return positive("contact.stiffness_n_m1_5", k, "N/m^1.5"),
+        (None, Some(h)) => h,
+    };
+    let e1 = positive(
+        "contact.hertz.node_youngs_modulus_pa",
+        h.node_youngs_modulus_pa,
+        "Pa",
+    )?;
+    let e2 = positive(
+        "contact.hertz.body_youngs_modulus_pa",
+        h.body_youngs_modulus_pa,
+        "Pa",
+    )?;
+    for (p, nu) in [
+        ("contact.hertz.node_poisson", h.node_poisson),
+        ("contact.hertz.body_poisson", h.body_poisson),
+    ] {
+        if !(0.0..0.5).contains(&finite(p, nu)?) {
+            return Err(SceneError::value(p, nu, "must be in [0, 0.5)"));
+        }
+    }
+    let k = hertz_stiffness(r, e1, h.node_poisson, e2, h.body_poisson);
+    if !(k.is_finite() && k > 0.0) {
+        return Err(SceneError::value(
+            "contact.hertz",
+            k,
+            "gives a non-finite contact stiffness: moduli out of range",
+        ));
+    }
+    Ok(k)
+}
+
+/// `contact.bodies`: each named once, and something to collide.
+fn check_bodies(spec: &ContactSpec) -> R<()> {
     for (k, b) in spec.bodies.iter().enumerate() {
         if spec.bodies[..k].contains(b) {
             return Err(SceneError::value(
@@ -125,17 +144,7 @@ pub(super) fn contact(spec: &ContactSpec, effects: &Effects) -> R<ContactModel> 
             "no body collides and self_contact is off: nothing to contact",
         ));
     }
-    Ok(ContactModel {
-        node_radius_m: r,
-        k_c,
-        lambda: lambda(alpha, k_c),
-        alpha_s_m: alpha,
-        mu,
-        v_s_m_s: v_s,
-        self_contact: spec.self_contact,
-        shapes: vec![],
-        points: vec![],
-    })
+    Ok(())
 }
 
 /// The contact model when the scene enables contact (shapes and points come later).

@@ -1,12 +1,11 @@
 //! Axes of scene vectors (LVLH at t = 0 or ECI) and the reference orbit
 //! from elements or an ECI state.
 
-use super::R;
-use super::checks::{finite, finite3, positive};
+use super::checks::{R, finite, finite3, positive};
 use crate::math::{Mat3, Quat, Vec3};
 use crate::model::OrbitModel;
 use crate::orbit::{MU_EARTH, R_EARTH, Reference, elements_to_eci, lvlh_axes, lvlh_omega_lvlh};
-use crate::scene::{Frame, OrbitSpec, SceneError};
+use crate::scene::{EciState, Elements, Frame, OrbitSpec, SceneError};
 
 /// Axes in which scene vectors are given.
 pub(super) struct Frames {
@@ -37,6 +36,7 @@ impl Frames {
     }
 }
 
+/// The reference orbit's initial ECI state \[m, m/s\] from elements or a state.
 pub(super) fn orbit(spec: &OrbitSpec) -> R<(Vec3, Vec3)> {
     positive("orbit.recenter_distance_m", spec.recenter_distance_m, "m")?;
     match (&spec.elements, &spec.state_eci) {
@@ -45,81 +45,88 @@ pub(super) fn orbit(spec: &OrbitSpec) -> R<(Vec3, Vec3)> {
             "give either elements or state_eci, not both",
         )),
         (None, None) => Err(SceneError::new("orbit", "missing elements or state_eci")),
-        (Some(e), None) => {
-            let a = positive("orbit.elements.a_m", e.a_m, "m")?;
-            let ecc = finite("orbit.elements.e", e.e)?;
-            if !(0.0..1.0).contains(&ecc) {
-                return Err(SceneError::value(
-                    "orbit.elements.e",
-                    ecc,
-                    "must be in [0, 1) (closed orbit)",
-                ));
-            }
-            if a * (1.0 - ecc) <= R_EARTH {
-                return Err(SceneError::value(
-                    "orbit.elements.a_m",
-                    a,
-                    format!(
-                        "perigee radius {} m is inside the Earth (R_E = {R_EARTH} m)",
-                        a * (1.0 - ecc)
-                    ),
-                ));
-            }
-            let d = std::f64::consts::PI / 180.0;
-            let ang = |p: &str, x: f64| finite(&format!("orbit.elements.{p}"), x).map(|x| x * d);
-            Ok(elements_to_eci(
-                a,
-                ecc,
-                ang("i_deg", e.i_deg)?,
-                ang("raan_deg", e.raan_deg)?,
-                ang("argp_deg", e.argp_deg)?,
-                ang("nu_deg", e.nu_deg)?,
-                MU_EARTH,
-            ))
-        }
-        (None, Some(s)) => {
-            let r = finite3("orbit.state_eci.r_m", s.r_m)?;
-            let v = finite3("orbit.state_eci.v_m_s", s.v_m_s)?;
-            if r.norm() <= R_EARTH {
-                return Err(SceneError::value(
-                    "orbit.state_eci.r_m",
-                    format!("{:?}", s.r_m),
-                    "must be outside the Earth",
-                ));
-            }
-            let h = r.cross(&v).norm();
-            if h == 0.0 {
-                return Err(SceneError::value(
-                    "orbit.state_eci.v_m_s",
-                    format!("{:?}", s.v_m_s),
-                    "must not be parallel to r_m",
-                ));
-            }
-            // vis-viva: the reference orbit is propagated as an ellipse
-            let energy = 0.5 * v.norm_squared() - MU_EARTH / r.norm();
-            if energy.is_nan() || energy >= 0.0 {
-                return Err(SceneError::value(
-                    "orbit.state_eci.v_m_s",
-                    format!("{:?}", s.v_m_s),
-                    format!(
-                        "gives an open orbit (speed >= escape speed {} m/s)",
-                        (2.0 * MU_EARTH / r.norm()).sqrt()
-                    ),
-                ));
-            }
-            let a = -MU_EARTH / (2.0 * energy);
-            let ecc = (1.0 - h * h / (MU_EARTH * a)).max(0.0).sqrt();
-            let perigee = a * (1.0 - ecc);
-            if perigee.is_nan() || perigee <= R_EARTH {
-                return Err(SceneError::value(
-                    "orbit.state_eci",
-                    format!("r_m = {:?}, v_m_s = {:?}", s.r_m, s.v_m_s),
-                    format!("perigee radius {perigee} m is inside the Earth (R_E = {R_EARTH} m)"),
-                ));
-            }
-            Ok((r, v))
-        }
+        (Some(e), None) => from_elements(e),
+        (None, Some(s)) => from_state(s),
     }
+}
+
+/// A closed orbit whose perigee clears the Earth, from its elements.
+fn from_elements(e: &Elements) -> R<(Vec3, Vec3)> {
+    let a = positive("orbit.elements.a_m", e.a_m, "m")?;
+    let ecc = finite("orbit.elements.e", e.e)?;
+    if !(0.0..1.0).contains(&ecc) {
+        return Err(SceneError::value(
+            "orbit.elements.e",
+            ecc,
+            "must be in [0, 1) (closed orbit)",
+        ));
+    }
+    if a * (1.0 - ecc) <= R_EARTH {
+        return Err(SceneError::value(
+            "orbit.elements.a_m",
+            a,
+            format!(
+                "perigee radius {} m is inside the Earth (R_E = {R_EARTH} m)",
+                a * (1.0 - ecc)
+            ),
+        ));
+    }
+    let d = std::f64::consts::PI / 180.0;
+    let ang = |p: &str, x: f64| finite(&format!("orbit.elements.{p}"), x).map(|x| x * d);
+    Ok(elements_to_eci(
+        a,
+        ecc,
+        ang("i_deg", e.i_deg)?,
+        ang("raan_deg", e.raan_deg)?,
+        ang("argp_deg", e.argp_deg)?,
+        ang("nu_deg", e.nu_deg)?,
+        MU_EARTH,
+    ))
+}
+
+/// An ECI state outside the Earth on a closed orbit whose perigee clears it
+/// (the reference orbit is propagated as an ellipse).
+fn from_state(s: &EciState) -> R<(Vec3, Vec3)> {
+    let r = finite3("orbit.state_eci.r_m", s.r_m)?;
+    let v = finite3("orbit.state_eci.v_m_s", s.v_m_s)?;
+    if r.norm() <= R_EARTH {
+        return Err(SceneError::value(
+            "orbit.state_eci.r_m",
+            format!("{:?}", s.r_m),
+            "must be outside the Earth",
+        ));
+    }
+    let h = r.cross(&v).norm();
+    if h == 0.0 {
+        return Err(SceneError::value(
+            "orbit.state_eci.v_m_s",
+            format!("{:?}", s.v_m_s),
+            "must not be parallel to r_m",
+        ));
+    }
+    // vis-viva
+    let energy = 0.5 * v.norm_squared() - MU_EARTH / r.norm();
+    if energy.is_nan() || energy >= 0.0 {
+        return Err(SceneError::value(
+            "orbit.state_eci.v_m_s",
+            format!("{:?}", s.v_m_s),
+            format!(
+                "gives an open orbit (speed >= escape speed {} m/s)",
+                (2.0 * MU_EARTH / r.norm()).sqrt()
+            ),
+        ));
+    }
+    let a = -MU_EARTH / (2.0 * energy);
+    let ecc = (1.0 - h * h / (MU_EARTH * a)).max(0.0).sqrt();
+    let perigee = a * (1.0 - ecc);
+    if perigee.is_nan() || perigee <= R_EARTH {
+        return Err(SceneError::value(
+            "orbit.state_eci",
+            format!("r_m = {:?}, v_m_s = {:?}", s.r_m, s.v_m_s),
+            format!("perigee radius {perigee} m is inside the Earth (R_E = {R_EARTH} m)"),
+        ));
+    }
+    Ok((r, v))
 }
 
 impl Frames {

@@ -36,12 +36,11 @@ mod tether;
 use super::{Effects, Layout, Model, Rigging, Roles, Stage};
 use crate::orbit::Reference;
 use crate::scene::{Scene, SceneError};
+use checks::R;
 use frames::Frames;
 use net::NetPart;
 use points::{Builder, Numbered};
 use std::ops::Range;
-
-type R<T> = Result<T, SceneError>;
 
 /// The parts laid out before numbering.
 struct Parts {

@@ -1,9 +1,8 @@
 //! The net (knots, threads by role, knot mass) and the bullets that take
 //! over their knots; the closing ring is laid out here too (segments later).
 
-use super::R;
 use super::checks::{
-    MAX_NET_CELLS, finite, finite3, inertia, material, non_negative, positive, unit3,
+    MAX_NET_CELLS, R, finite, finite3, inertia, material, non_negative, positive, unit3,
 };
 use super::closing::{Mouth, RingPre, closing_ring};
 use super::frames::Frames;

@@ -1,7 +1,7 @@
 //! Points before numbering: free nodes and attachments, the builder that
 //! lumps thread mass onto them, and the bodies' initial states.
 
-use super::R;
+use super::checks::R;
 use crate::math::{Quat, Vec3, quat_to_xyzw};
 use crate::model::{Attachment, Body, BodyRole, Layout, Masses, NodeLabel, SegmentKind, Segments};
 use crate::scene::{Material, SceneError};

@@ -1,7 +1,6 @@
 //! Integrator settings and effect names.
 
-use super::R;
-use super::checks::finite;
+use super::checks::{R, finite};
 use crate::model::{Effects, IntegratorSettings};
 use crate::scene::{Effect, IntegratorSpec, Scene, SceneError};
 

@@ -1,0 +1,100 @@
+//! What every scheme shares: the [`System`] it advances, the
+//! [`Integrator`] trait, work counters, persistent solver state, and the
+//! substep count.
+
+use super::jacobian::Jacobian;
+use crate::model::Layout;
+
+/// What an integrator needs from the model in motion.
+pub trait System {
+    fn layout(&self) -> Layout;
+    /// `dy = f(t, y)`.
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]);
+    /// Largest stable explicit (leapfrog) step at this state [s].
+    fn stable_step(&mut self, t: f64, y: &[f64]) -> f64;
+    /// Translational stiffness and damping blocks for linearly implicit
+    /// schemes, see [`Jacobian`]; `None` when the system has none.
+    fn jacobian(&mut self, _t: f64, _y: &[f64], _jac: &mut Jacobian) -> bool {
+        false
+    }
+    /// Locally implicit velocity corrections right after a verlet velocity
+    /// kick of length `c` [s] (contact friction, see
+    /// [`crate::contact::friction`]); default none.
+    fn kick_implicit(&mut self, _y: &mut [f64], _c: f64) {}
+    /// Closing half kick of the body rates after `rhs` over `half_h` [s]; it
+    /// may leave in `dy` the rate derivative at the kicked rates. Default explicit.
+    fn kick_rates(&mut self, y: &mut [f64], dy: &mut [f64], half_h: f64) {
+        for i in self.layout().omega() {
+            y[i] += half_h * dy[i];
+        }
+    }
+}
+
+/// Work counters (cumulative since the scene started).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Work {
+    /// Right-hand-side (force) evaluations.
+    pub rhs_evals: u64,
+    /// Accepted steps (substeps).
+    pub steps: u64,
+    /// Rejected steps (dopri5).
+    pub rejected: u64,
+    /// Matrix factorizations (implicit).
+    pub factorizations: u64,
+}
+
+/// Persistent integrator state.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SolverState {
+    /// Dopri5: step size proposed for the next step [s] (0: not yet known).
+    pub h_next_s: f64,
+    /// Dopri5 PI controller: previous error norm.
+    pub err_prev: f64,
+}
+
+/// A failure inside an integrator.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IntegrationError {
+    /// Time reached [s].
+    pub t_s: f64,
+    pub message: String,
+}
+
+/// Advance `(t, y)` to `t_end`.
+pub trait Integrator {
+    fn advance(
+        &self,
+        sys: &mut dyn System,
+        t: &mut f64,
+        y: &mut [f64],
+        t_end: f64,
+        solver: &mut SolverState,
+        work: &mut Work,
+    ) -> Result<(), IntegrationError>;
+}
+
+/// Step of the fixed-step schemes (rk4, implicit, dopri5 without error
+/// control) when the scene gives none \[s\]: a few substeps of the stiff
+/// IOD threads' bound, so a scene runs before anyone tunes it.
+pub const DEFAULT_STEP_S: f64 = 1e-4;
+
+/// Relative round-off ignored when counting substeps: 0.05 / 1e-4 is
+/// 500.00000000000006 and must be 500 steps, not 501.
+const SUBSTEP_ROUNDING: f64 = 1e-12;
+
+/// Number of equal substeps of at most `h_max` that cover `span` exactly.
+pub fn substeps(span: f64, h_max: f64) -> usize {
+    ((span / h_max) * (1.0 - SUBSTEP_ROUNDING)).ceil().max(1.0) as usize
+}
+
+/// Renormalise every body quaternion in `y`.
+pub fn normalize_quats(lay: &Layout, y: &mut [f64]) {
+    for b in 0..lay.n_bodies {
+        let o = lay.body_q(b);
+        let n =
+            (y[o] * y[o] + y[o + 1] * y[o + 1] + y[o + 2] * y[o + 2] + y[o + 3] * y[o + 3]).sqrt();
+        for k in 0..4 {
+            y[o + k] /= n;
+        }
+    }
+}
