@@ -275,7 +275,7 @@ impl Crate {
         }
         let k = (0..=path.len())
             .rev()
-            .find(|&k| self.files.contains_key(&path[..k].to_vec()))?;
+            .find(|&k| self.files.contains_key(&path[..k]))?;
         let m = path[..k].to_vec();
         let Some(item) = path.get(k) else {
             return Some(m);
