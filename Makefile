@@ -31,6 +31,7 @@ demo: fmu venv
 rust-test:
 	cargo fmt --check
 	cargo clippy --all-targets -- -D warnings
+	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --quiet
 	cargo test --release
 
 python-test: fmu venv

@@ -1,7 +1,29 @@
 //! tethernet: tethered-net capture of space debris (Benvenuto, Lavagna &
 //! Salvi 2016) as a library and an FMI 2.0 Co-Simulation FMU.
+//!
+//! From data to time steps, each layer importing only the ones above it in
+//! this list (tests/architecture.rs checks that no file imports a file
+//! that imports it):
+//!
+//! | layer | modules |
+//! |---|---|
+//! | kernels and data | [`math`], [`codec`], [`orbit`] (Kepler, frames, reference orbit), [`scene`] (TOML as data, presets, overrides), [`contact`]'s pure kernels ([`contact::box_point`], [`contact::compound`], [`contact::hunt_crossley`], [`contact::friction`], [`contact::broad`]) |
+//! | compiled model | [`model`]: flat arrays for nodes and segments, small body structs, the closing ring's rule ([`model::ring`]), the force stages the scene asked for; built once by `Model::build` (`model/compile/`, one file per phase), never written after |
+//! | force laws | [`forces`]: tension, gravity and J2, gravity gradient, host inputs (one file each) |
+//! | run-time data | [`state`] (what advances and what a restored run needs), [`workspace`] (scratch and caches), [`profile`] (opt-in stage timing), [`contact::scratch`] |
+//! | the step | [`step`]: one right-hand side as ordered stages (kinematics, tension, the scene's stages, attachments, derivatives); the stability bound, the Jacobian, [`contact::stage`] and the other contact passes; [`integrators`] (verlet, rk4, dopri5, implicit) behind one trait |
+//! | bookkeeping | [`diagnostics`] (energy ledger, momenta, non-finite check), [`winch`] (commands, ramp, reeling), [`outputs`] |
+//! | safe API | [`sim`]: what hosts drive (CLI, FMU adapter, tests) |
+//! | C ABI | `fmi`: the FMI 2.0 adapter, the only module with `unsafe` |
+//!
+//! Where each law lives: tension `forces/tension.rs` (paper eq. 1-3),
+//! gravity `forces/gravity.rs`, gravity gradient `forces/gravity_gradient.rs`
+//! (eq. 18), contact `contact/hunt_crossley.rs` (eq. 6-10) and
+//! `contact/friction.rs` (eq. 12), the closing ring `model/ring.rs` and
+//! `winch.rs`. Design notes: docs/design.md.
 
 #![deny(unsafe_code)]
+#![warn(missing_docs)]
 
 pub mod codec;
 pub mod contact;

@@ -4,8 +4,11 @@
 //! order) and rotate ECI (or the scene's inertial axes) to BODY:
 //! `v_body = q_eci_to_body * v_eci` (i.e. `q v q*`).
 
+/// A 3-vector of f64 (positions \[m\], velocities [m/s], forces \[N\], ...).
 pub type Vec3 = nalgebra::Vector3<f64>;
+/// A 3 x 3 matrix of f64 (rotations, inertia [kg m^2], Jacobian blocks).
 pub type Mat3 = nalgebra::Matrix3<f64>;
+/// A unit quaternion, scalar-last storage, rotating ECI to body.
 pub type Quat = nalgebra::UnitQuaternion<f64>;
 
 /// `[x, y, z]` array to vector.
@@ -43,7 +46,7 @@ pub fn quat_dot_xyzw(q: [f64; 4], w: Vec3) -> [f64; 4] {
     ]
 }
 
-/// Exact rotation of `q_eci_to_body` by constant body rates `omega_body` over `dt` [s].
+/// Exact rotation of `q_eci_to_body` by constant body rates `omega_body` over `dt` \[s\].
 pub fn quat_advance(q: &Quat, omega_body: Vec3, dt: f64) -> Quat {
     // body turns by +omega dt, so ECI->BODY composes with the inverse turn
     let turn = Quat::from_scaled_axis(-omega_body * dt);

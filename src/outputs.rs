@@ -15,21 +15,21 @@ use crate::state::State;
 /// Everything a host reads at a communication point.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Outputs {
-    /// Tension of the tether segment at its `from` end (the chaser) [N].
+    /// Tension of the tether segment at its `from` end (the chaser) \[N\].
     pub tether_tension_n: f64,
-    /// Largest tether segment tension [N].
+    /// Largest tether segment tension \[N\].
     pub tether_tension_max_n: f64,
-    /// Largest net thread tension [N].
+    /// Largest net thread tension \[N\].
     pub net_tension_max_n: f64,
-    /// Largest closing-ring segment tension [N] (0 without a ring).
+    /// Largest closing-ring segment tension \[N\] (0 without a ring).
     pub closing_tension_max_n: f64,
-    /// Target relative to chaser, chaser LVLH [m].
+    /// Target relative to chaser, chaser LVLH \[m\].
     pub rel_r_lvlh_m: [f64; 3],
     /// [m/s]
     pub rel_v_lvlh_m_s: [f64; 3],
-    /// [m]
+    /// \[m\]
     pub rel_distance_m: f64,
-    /// Chaser absolute position, ECI [m] (scene axes in free space).
+    /// Chaser absolute position, ECI \[m\] (scene axes in free space).
     pub chaser_r_eci_m: [f64; 3],
     /// [m/s]
     pub chaser_v_eci_m_s: [f64; 3],
@@ -37,6 +37,7 @@ pub struct Outputs {
     pub chaser_q_eci_to_body: [f64; 4],
     /// [rad/s]
     pub chaser_omega_body_rad_s: [f64; 3],
+    /// Target attitude, ECI -> body, `[x, y, z, w]`.
     pub target_q_eci_to_body: [f64; 4],
     /// [rad/s]
     pub target_omega_body_rad_s: [f64; 3],
@@ -49,9 +50,9 @@ pub struct Outputs {
     /// The magnitude of its part across the tow line [N m s]: the tumble and
     /// tail wagging that net friction can damp.
     pub target_h_tow_cross_n_m_s: f64,
-    /// Each bullet relative to the chaser, chaser LVLH [m], in scene order.
+    /// Each bullet relative to the chaser, chaser LVLH \[m\], in scene order.
     pub bullet_r_lvlh_m: Vec<[f64; 3]>,
-    /// Contact force of the nodes on the target, chaser LVLH axes [N].
+    /// Contact force of the nodes on the target, chaser LVLH axes \[N\].
     pub contact_force_n: [f64; 3],
     /// Contact torque on the target about its centre of mass, target body axes [N m].
     pub contact_torque_n_m: [f64; 3],

@@ -10,23 +10,23 @@ use std::time::Instant;
 pub struct StageProfile {
     /// Right-hand-side evaluations timed.
     pub rhs_calls: u64,
-    /// Stage 1, point kinematics [s].
+    /// Stage 1, point kinematics \[s\].
     pub kinematics_s: f64,
-    /// Stage 2, thread tensions [s].
+    /// Stage 2, thread tensions \[s\].
     pub tension_s: f64,
-    /// Stage 3 without contact: gravity, J2, gradient, chaser inputs [s].
+    /// Stage 3 without contact: gravity, J2, gradient, chaser inputs \[s\].
     pub other_stages_s: f64,
-    /// Contact broad phase: drift bound, tree queries, refits [s].
+    /// Contact broad phase: drift bound, tree queries, refits \[s\].
     pub broad_s: f64,
-    /// Contact narrow phase, normal law and friction, self contact [s].
+    /// Contact narrow phase, normal law and friction, self contact \[s\].
     pub narrow_s: f64,
-    /// Stages 4-5: attachments onto bodies, derivatives [s].
+    /// Stages 4-5: attachments onto bodies, derivatives \[s\].
     pub derivatives_s: f64,
-    /// Stability bound of verlet, once per macro step [s].
+    /// Stability bound of verlet, once per macro step \[s\].
     pub stable_step_s: f64,
-    /// Locally implicit friction kicks and body-rate kicks [s].
+    /// Locally implicit friction kicks and body-rate kicks \[s\].
     pub kicks_s: f64,
-    /// Everything inside `Simulation::advance_to` [s].
+    /// Everything inside `Simulation::advance_to` \[s\].
     pub advance_s: f64,
     /// Broad-phase tree queries (a shape body re-queries when its candidate cache expires).
     pub broad_queries: u64,
@@ -39,7 +39,7 @@ pub struct StageProfile {
 }
 
 impl StageProfile {
-    /// Sum of the timed stages, without `advance_s` [s].
+    /// Sum of the timed stages, without `advance_s` \[s\].
     pub fn total_s(&self) -> f64 {
         self.kinematics_s
             + self.tension_s

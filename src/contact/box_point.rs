@@ -16,8 +16,11 @@ use crate::math::Vec3;
 /// Which part of the box the sphere touches.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Feature {
+    /// The sphere's centre is outside one face's slab only.
     Face,
+    /// Outside two slabs: the closest point is on an edge.
     Edge,
+    /// Outside all three: the closest point is a corner.
     Corner,
     /// Centre inside the box: pushed out through the nearest face.
     Inside,
@@ -28,15 +31,16 @@ pub enum Feature {
 pub struct BoxContact {
     /// Outward unit normal at the contact, pointing from the box to the sphere.
     pub normal: Vec3,
-    /// Closest point of the box surface [m].
+    /// Closest point of the box surface \[m\].
     pub point_m: Vec3,
-    /// Penetration depth x > 0 [m].
+    /// Penetration depth x > 0 \[m\].
     pub depth_m: f64,
+    /// Which part of the box is touched.
     pub feature: Feature,
 }
 
-/// Contact of a sphere at `p` [m] of radius `radius_m` with the box of half
-/// extents `half_m` [m]; `None` when they do not overlap (x <= 0).
+/// Contact of a sphere at `p` \[m\] of radius `radius_m` with the box of half
+/// extents `half_m` \[m\]; `None` when they do not overlap (x <= 0).
 #[inline]
 pub fn sphere_box(p: &Vec3, radius_m: f64, half_m: &Vec3) -> Option<BoxContact> {
     let mut q = *p;

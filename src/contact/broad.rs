@@ -1,50 +1,15 @@
 //! Broad phase: a bounding-sphere hierarchy over the net and tether points
 //! (paper section 2.2, "minimum spherical bounding boxes" after Zachmann
-//! 2000; SPEC section 3).
+//! 2000; SPEC section 3). Built once by median split (topology fixed: only
+//! the spheres move); every radius carries a rounding margin and points are
+//! tested exactly, so every query equals a brute-force test.
+//! - eager: [`SphereTree::refit`] O(N), then [`SphereTree::query_sphere`];
+//! - lazy: [`SphereTree::inflate`] adds a drift bound in O(1);
+//!   [`SphereTree::query_sphere_lazy`] costs O(1) when the fat root misses
+//!   and refits only when the slack exceeds the refit margin;
+//! - [`SphereTree::self_pairs`]: a dual traversal for self contact.
 //!
-//! Tree: built once by recursive median split along the longest axis of the
-//! points' bounding box down to buckets of at most `LEAF_SIZE` points, nodes
-//! in preorder (left child of `i` is `i + 1`, so every child has a larger
-//! index than its parent and a reverse sweep is bottom-up); the points are
-//! permuted so each bucket is contiguous, and refit gathers their current
-//! positions into that order (queries then read memory in sequence).
-//! Topology is fixed afterwards: the net's connectivity keeps neighbours
-//! neighbours, so only the spheres move.
-//!
-//! Bounds: a point's sphere has radius `radius_m`. A bucket's sphere is
-//! centred on the middle of the points' box with radius max |p - c| +
-//! `radius_m`. An internal node is the smallest sphere around its two
-//! children's spheres, exact for two spheres (c_a, r_a), (c_b, r_b) at
-//! distance d: the larger one if d + r_small <= r_large, else
-//! r = (d + r_a + r_b)/2 with the centre on c_a c_b at r - r_a from c_a. A
-//! node thus bounds all its points' spheres (not minimally, but cheaply).
-//! Every radius gets a rounding margin `1e-14 (|c|_inf + r)` so pruning
-//! never cuts a true overlap, and points are tested exactly (touching
-//! counts), so results equal a brute-force test.
-//!
-//! Two ways to keep the bounds current:
-//! - eager: [`SphereTree::refit`] sweeps every node bottom-up, O(N); then
-//!   [`SphereTree::query_sphere`] is exact and costs O(1) when the query
-//!   misses the root (target far) and O(k log N) for k hits near it;
-//! - lazy (fat bounds): [`SphereTree::inflate`] adds, in O(1), the caller's
-//!   bound on how far any point moved since the last call (e.g. max point
-//!   speed x dt, taken from the O(N) pass the integrator already makes) to a
-//!   slack that every node's radius carries; bounds stay conservative, never
-//!   tight. [`SphereTree::query_sphere_lazy`] tests the fat root: if it
-//!   misses, that is the whole cost, O(1), no refit. If it hits, it refits
-//!   first (O(N), slack back to 0) only when the slack exceeds the refit
-//!   margin m ([`SphereTree::set_refit_margin`], default 0), then descends
-//!   with the fat bounds and tests the reached points exactly at their
-//!   current positions, O(k log N) for k candidates. With drift d per step
-//!   and the target at gap g from the net's root sphere: far, O(1) per step
-//!   and one O(N) refit each time the drift eats the gap (every g/d steps);
-//!   near, O(k log N) per step plus one O(N) refit every m/d steps (m = 0:
-//!   every step, the eager cost). It never misses a contact while the drift
-//!   bounds hold, and its results equal brute force.
-//!
-//! [`SphereTree::self_pairs`] is a dual traversal of the tree against
-//! itself (node-node self contact), O(N log N) for a net whose spheres
-//! overlap only near neighbours.
+//! Costs and the bounds' construction: docs/design.md, "Broad phase".
 
 use crate::math::Vec3;
 
@@ -57,9 +22,9 @@ const ROUND_REL: f64 = 1e-14;
 /// Bounding-sphere hierarchy over a fixed set of points (net knots, tether beads).
 #[derive(Clone, Debug, Default)]
 pub struct SphereTree {
-    /// Sphere centre per node [m], same frame as the positions passed in.
+    /// Sphere centre per node \[m\], same frame as the positions passed in.
     centre: Vec<Vec3>,
-    /// Sphere radius per node at the last refit [m]; bounds add `slack_m`.
+    /// Sphere radius per node at the last refit \[m\]; bounds add `slack_m`.
     radius_m: Vec<f64>,
     /// Per node: right child (internal) or first slot in `order` (leaf).
     link: Vec<u32>,
@@ -67,15 +32,15 @@ pub struct SphereTree {
     count: Vec<u32>,
     /// Point indices, permuted so each leaf's points are contiguous.
     order: Vec<u32>,
-    /// Positions of `order` at the last refit [m].
+    /// Positions of `order` at the last refit \[m\].
     pos: Vec<Vec3>,
-    /// Point radius of the last refit [m].
+    /// Point radius of the last refit \[m\].
     leaf_radius_m: f64,
-    /// Sum of the drift bounds passed to `inflate` since the last refit [m].
+    /// Sum of the drift bounds passed to `inflate` since the last refit \[m\].
     slack_m: f64,
     /// Number of refits so far (eager and lazy).
     refits: u64,
-    /// Lazy mode: slack above which a hit triggers a refit [m]; default 0.
+    /// Lazy mode: slack above which a hit triggers a refit \[m\]; default 0.
     refit_margin_m: f64,
 }
 
@@ -187,7 +152,7 @@ impl SphereTree {
         self.refits
     }
 
-    /// Conservative radius of node `i` [m].
+    /// Conservative radius of node `i` \[m\].
     #[inline]
     fn eff_radius(&self, i: usize) -> f64 {
         self.radius_m[i] + self.slack_m
@@ -200,7 +165,7 @@ impl SphereTree {
         first..first + self.count[i] as usize
     }
 
-    /// Refit every node's sphere bottom-up to the current positions, leaves of radius `radius_m` [m]. O(N).
+    /// Refit every node's sphere bottom-up to the current positions, leaves of radius `radius_m` \[m\]. O(N).
     pub fn refit(&mut self, r: &[Vec3], radius_m: f64) {
         self.leaf_radius_m = radius_m;
         for (slot, &p) in self.pos.iter_mut().zip(&self.order) {
@@ -283,7 +248,7 @@ impl SphereTree {
         tested
     }
 
-    /// Lazy-mode drift: grow every bound by `drift_m` [m], an upper bound on
+    /// Lazy-mode drift: grow every bound by `drift_m` \[m\], an upper bound on
     /// how far any point moved since the previous `inflate` or refit (e.g.
     /// max point speed x dt). O(1).
     pub fn inflate(&mut self, drift_m: f64) {
@@ -291,7 +256,7 @@ impl SphereTree {
         self.slack_m += drift_m.max(0.0);
     }
 
-    /// Lazy mode: the slack [m] above which a lazy query that reaches the
+    /// Lazy mode: the slack \[m\] above which a lazy query that reaches the
     /// tree refits it first (default 0: refit on every hit). A margin of a
     /// fraction of the mesh keeps the fat bounds useful near the target
     /// while refitting once per `margin / drift` steps.
@@ -310,12 +275,12 @@ impl SphereTree {
         }
     }
 
-    /// Accumulated drift slack since the last refit [m].
+    /// Accumulated drift slack since the last refit \[m\].
     pub fn slack(&self) -> f64 {
         self.slack_m
     }
 
-    /// Lazy query: the points whose sphere of radius `radius_m` [m] at the
+    /// Lazy query: the points whose sphere of radius `radius_m` \[m\] at the
     /// current positions `r` overlaps the sphere (centre, query_radius_m);
     /// appends to `out` and returns the number of nodes tested. O(1) when
     /// the fat root misses. Otherwise refits first if the slack exceeds the

@@ -10,11 +10,11 @@ use crate::math::{Mat3, Vec3};
 /// One box of a compound.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OrientedBox {
-    /// Box centre from the body's centre of mass, body axes [m]; default 0.
+    /// Box centre from the body's centre of mass, body axes \[m\]; default 0.
     pub center_body_m: Vec3,
     /// Rotation body axes -> box axes; default identity.
     pub c_body_to_box: Mat3,
-    /// Half edge lengths along the box axes [m], > 0.
+    /// Half edge lengths along the box axes \[m\], > 0.
     pub half_m: Vec3,
 }
 
@@ -23,9 +23,9 @@ pub struct OrientedBox {
 pub struct BodyContact {
     /// Outward unit normal, body axes.
     pub normal_body: Vec3,
-    /// Surface point from the centre of mass, body axes [m].
+    /// Surface point from the centre of mass, body axes \[m\].
     pub point_body_m: Vec3,
-    /// Penetration depth > 0 [m].
+    /// Penetration depth > 0 \[m\].
     pub depth_m: f64,
     /// Index of the box in the compound.
     pub box_index: usize,
@@ -36,7 +36,7 @@ pub struct BodyContact {
 pub struct Compound {
     /// The boxes; fixed once built ([`Compound::new`] derives the rest).
     pub boxes: Vec<OrientedBox>,
-    /// Radius of a sphere about the centre of mass enclosing every box [m].
+    /// Radius of a sphere about the centre of mass enclosing every box \[m\].
     pub bound_radius_m: f64,
     /// Per box: centred and aligned with the body (a plain cube), so the
     /// transforms are the identity; set once, not tested per point.
@@ -44,6 +44,7 @@ pub struct Compound {
 }
 
 impl Compound {
+    /// A compound of `boxes`, with its bounding radius and plain-box flags.
     pub fn new(boxes: Vec<OrientedBox>) -> Self {
         let bound_radius_m = boxes
             .iter()
@@ -70,7 +71,7 @@ impl Compound {
     }
 
     /// Every contact of a sphere at `p_body` (body axes, from the centre of
-    /// mass) [m] of radius `radius_m`, passed to `out`.
+    /// mass) \[m\] of radius `radius_m`, passed to `out`.
     #[inline]
     pub fn contacts(&self, p_body: &Vec3, radius_m: f64, mut out: impl FnMut(BodyContact)) {
         for (k, (b, &plain)) in self.boxes.iter().zip(&self.plain).enumerate() {

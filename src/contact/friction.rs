@@ -4,25 +4,12 @@
 //!   F_t = mu F_n (v_t/v_s)(2 - v_t/v_s)    when v_t <  v_s,
 //! opposite to the slip. It dissipates F_t v_t >= 0.
 //!
-//! Stiffness and the integrators. Below v_s the law is a viscous damper of
-//! slope 2 mu F_n / v_s; an explicit kick of a node of mass m is stable only
-//! for h < 2 m v_s / (2 mu F_n), which for v_s = 1e-5 m/s is microseconds.
-//! Choice: verlet treats each contact's friction *locally implicitly*
-//! ([`implicit_slip`]): with F_n and the surface velocity frozen over the
-//! kick of length c, the node's tangential slip after the kick solves
-//!   s1 + (c/m) F_t(|s1|) s1/|s1| = s0,
-//! s0 the slip the kick gives without friction. s1 stays parallel to s0, so
-//! it is one scalar equation sigma1 + beta g(sigma1) = sigma0 with
-//! beta = c mu F_n / m and g the bracket of eq. 12: monotone, with a closed
-//! form (a quadratic below v_s, sigma0 - beta above). This is backward Euler
-//! in the friction term: unconditionally stable, never reverses the slip,
-//! and a creeping node settles exactly where mu F_n g = pull. The opposite
-//! impulse goes to the body at the contact point. rk4 and dopri5 see the
-//! explicit law and accept the stiffness (dopri5 shrinks its step; use a
-//! v_s around 1e-3 m/s with them). The implicit integrator carries the
-//! friction's derivative (and the normal law's) in its matrix, on the
-//! node's diagonal ([`crate::jacobian::contact_blocks`]): backward Euler in
-//! the friction term as well, at any step.
+//! Below v_s the law is stiff (slope 2 mu F_n / v_s), so verlet applies it
+//! locally implicitly after each kick ([`implicit_slip`], backward Euler in
+//! the friction term: the root of sigma1 + beta g(sigma1) = sigma0,
+//! beta = c mu F_n / m); the implicit integrator carries its derivative
+//! ([`crate::step::jacobian::contact_blocks`]). Why: docs/design.md,
+//! "Friction and the integrators".
 
 use crate::math::Vec3;
 
@@ -37,8 +24,8 @@ pub fn fade(v_t_m_s: f64, v_s_m_s: f64) -> f64 {
     }
 }
 
-/// Friction force on the node [N] from its slip `slip_m_s` (node velocity
-/// minus surface velocity, tangential part) [m/s], and the dissipated power [W].
+/// Friction force on the node \[N\] from its slip `slip_m_s` (node velocity
+/// minus surface velocity, tangential part) [m/s], and the dissipated power \[W\].
 #[inline]
 pub fn force(slip_m_s: &Vec3, mu: f64, f_n: f64, v_s_m_s: f64) -> (Vec3, f64) {
     let v_t = slip_m_s.norm();

@@ -26,7 +26,7 @@ pub fn hertz_stiffness(r_m: f64, e1_pa: f64, nu1: f64, e2_pa: f64, nu2: f64) -> 
     4.0 / (3.0 * pi) * r_m.sqrt() / (h(e1_pa, nu1) + h(e2_pa, nu2))
 }
 
-/// Normal force magnitude F_n >= 0 [N] and dissipated power [W] at depth
+/// Normal force magnitude F_n >= 0 \[N\] and dissipated power \[W\] at depth
 /// `x_m` and rate `x_dot_m_s`; zero for x <= 0 (checked before the power).
 #[inline]
 pub fn normal_force(x_m: f64, x_dot_m_s: f64, k_c: f64, lambda: f64) -> (f64, f64) {
@@ -39,7 +39,7 @@ pub fn normal_force(x_m: f64, x_dot_m_s: f64, k_c: f64, lambda: f64) -> (f64, f6
     (f, (f - elastic) * x_dot_m_s)
 }
 
-/// Elastic energy k_c x^2.5 / 2.5 [J] stored at depth `x_m` (0 when x <= 0).
+/// Elastic energy k_c x^2.5 / 2.5 \[J\] stored at depth `x_m` (0 when x <= 0).
 #[inline]
 pub fn elastic_energy(x_m: f64, k_c: f64) -> f64 {
     if x_m <= 0.0 {

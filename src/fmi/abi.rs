@@ -139,16 +139,19 @@ fn worst(a: fmi2Status, b: fmi2Status) -> fmi2Status {
 // ---- common functions ----
 
 #[unsafe(no_mangle)]
+/// `"default"`: the standard's platform types.
 pub extern "C" fn fmi2GetTypesPlatform() -> *const fmi2Char {
     c"default".as_ptr()
 }
 
 #[unsafe(no_mangle)]
+/// `"2.0"`.
 pub extern "C" fn fmi2GetVersion() -> *const fmi2Char {
     c"2.0".as_ptr()
 }
 
 #[unsafe(no_mangle)]
+/// Switch log categories on or off (all of them when `nCategories` is 0); errors and warnings are on until switched off.
 pub unsafe extern "C" fn fmi2SetDebugLogging(
     c: fmi2Component,
     loggingOn: fmi2Boolean,
@@ -184,6 +187,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 }
 
 #[unsafe(no_mangle)]
+/// A new Co-Simulation instance, or NULL with a logged reason (wrong GUID, type or resource URI).
 pub unsafe extern "C" fn fmi2Instantiate(
     instanceName: fmi2String,
     fmuType: c_int,
@@ -285,6 +289,7 @@ unsafe fn instantiate(
 }
 
 #[unsafe(no_mangle)]
+/// Free the instance; NULL is ignored.
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     if c.is_null() {
         return;
@@ -294,6 +299,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
 }
 
 #[unsafe(no_mangle)]
+/// Start and stop time of the experiment; a tolerance is logged and ignored (set `solver.rtol`).
 pub unsafe extern "C" fn fmi2SetupExperiment(
     c: fmi2Component,
     toleranceDefined: fmi2Boolean,
@@ -312,6 +318,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 }
 
 #[unsafe(no_mangle)]
+/// Enter initialization mode: parameters and inputs may be set.
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     unsafe {
         with(
@@ -323,6 +330,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 }
 
 #[unsafe(no_mangle)]
+/// Build the scene from the parameters; on a scene error the instance stays in initialization mode.
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     unsafe {
         with(
@@ -334,11 +342,13 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 }
 
 #[unsafe(no_mangle)]
+/// Stop stepping; outputs stay readable.
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
     unsafe { with(c, Func::Terminate, Instance::terminate) }
 }
 
 #[unsafe(no_mangle)]
+/// Back to the just-instantiated state (logger settings kept).
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     unsafe { with(c, Func::Reset, Instance::reset) }
 }
@@ -346,6 +356,7 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 // ---- getters and setters ----
 
 #[unsafe(no_mangle)]
+/// Real parameters, inputs and outputs (outputs at the last communication point).
 pub unsafe extern "C" fn fmi2GetReal(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -364,6 +375,7 @@ pub unsafe extern "C" fn fmi2GetReal(
 }
 
 #[unsafe(no_mangle)]
+/// Integer and Enumeration parameters and outputs.
 pub unsafe extern "C" fn fmi2GetInteger(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -382,6 +394,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
 }
 
 #[unsafe(no_mangle)]
+/// Boolean outputs (`contact.impact`).
 pub unsafe extern "C" fn fmi2GetBoolean(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -404,6 +417,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 }
 
 #[unsafe(no_mangle)]
+/// The `scene` parameter; the strings live until the next call on the instance.
 pub unsafe extern "C" fn fmi2GetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -422,6 +436,7 @@ pub unsafe extern "C" fn fmi2GetString(
 }
 
 #[unsafe(no_mangle)]
+/// Real parameters (before initialization ends) and inputs; non-finite values are refused.
 pub unsafe extern "C" fn fmi2SetReal(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -439,6 +454,7 @@ pub unsafe extern "C" fn fmi2SetReal(
 }
 
 #[unsafe(no_mangle)]
+/// Integer and Enumeration parameters.
 pub unsafe extern "C" fn fmi2SetInteger(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -456,6 +472,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
 }
 
 #[unsafe(no_mangle)]
+/// No Boolean variable is settable: always an error naming it.
 pub unsafe extern "C" fn fmi2SetBoolean(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -473,6 +490,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
 }
 
 #[unsafe(no_mangle)]
+/// The `scene` parameter.
 pub unsafe extern "C" fn fmi2SetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -503,6 +521,7 @@ pub unsafe extern "C" fn fmi2SetString(
 // ---- FMU state ----
 
 #[unsafe(no_mangle)]
+/// Capture the whole instance state (reusing `*FMUstate` when it holds one).
 pub unsafe extern "C" fn fmi2GetFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
@@ -515,6 +534,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 }
 
 #[unsafe(no_mangle)]
+/// Restore a captured state; a state of other parameter values is refused.
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     unsafe {
         with(c, Func::SetFmuState, |inst| {
@@ -524,6 +544,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 }
 
 #[unsafe(no_mangle)]
+/// Free a captured state; NULL is ignored.
 pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
@@ -542,6 +563,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 }
 
 #[unsafe(no_mangle)]
+/// Bytes of the serialized state.
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
@@ -556,6 +578,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 }
 
 #[unsafe(no_mangle)]
+/// Serialize a captured state into `serializedState` (at least the size above).
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
@@ -579,6 +602,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 }
 
 #[unsafe(no_mangle)]
+/// A captured state from serialized bytes; a foreign, truncated or corrupted blob is refused.
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: fmi2Component,
     serializedState: *const fmi2Byte,
@@ -597,6 +621,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 // ---- not provided (declared so in modelDescription.xml) ----
 
 #[unsafe(no_mangle)]
+/// Not provided (`providesDirectionalDerivative = false`): an error.
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
     _vUnknown_ref: *const fmi2ValueReference,
@@ -616,6 +641,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 }
 
 #[unsafe(no_mangle)]
+/// Not provided (`canInterpolateInputs = false`): an error.
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
@@ -633,6 +659,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 }
 
 #[unsafe(no_mangle)]
+/// Not provided (`maxOutputDerivativeOrder = 0`): an error.
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
@@ -650,6 +677,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 // ---- stepping and status ----
 
 #[unsafe(no_mangle)]
+/// Advance from `currentCommunicationPoint` by `communicationStepSize`; a failed step leaves the instance in Error at the last good state.
 pub unsafe extern "C" fn fmi2DoStep(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
@@ -664,6 +692,7 @@ pub unsafe extern "C" fn fmi2DoStep(
 }
 
 #[unsafe(no_mangle)]
+/// Steps run synchronously: nothing to cancel, an error.
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     unsafe {
         with(c, Func::CancelStep, |_| {
@@ -684,6 +713,7 @@ fn discard(what: &str, kind: c_int) -> FmiError {
 }
 
 #[unsafe(no_mangle)]
+/// Steps are synchronous: no asynchronous status to report, Discard.
 pub unsafe extern "C" fn fmi2GetStatus(
     c: fmi2Component,
     s: c_int,
@@ -708,6 +738,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
 }
 
 #[unsafe(no_mangle)]
+/// `fmi2LastSuccessfulTime`: the host time reached; other kinds Discard.
 pub unsafe extern "C" fn fmi2GetRealStatus(
     c: fmi2Component,
     s: c_int,
@@ -728,6 +759,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
 }
 
 #[unsafe(no_mangle)]
+/// No integer status: Discard.
 pub unsafe extern "C" fn fmi2GetIntegerStatus(
     c: fmi2Component,
     s: c_int,
@@ -742,6 +774,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 }
 
 #[unsafe(no_mangle)]
+/// `fmi2Terminated`: false (the FMU never asks to stop); other kinds Discard.
 pub unsafe extern "C" fn fmi2GetBooleanStatus(
     c: fmi2Component,
     s: c_int,
@@ -763,6 +796,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 }
 
 #[unsafe(no_mangle)]
+/// No string status: Discard.
 pub unsafe extern "C" fn fmi2GetStringStatus(
     c: fmi2Component,
     s: c_int,

@@ -22,12 +22,13 @@ pub const FORMAT_VERSION: u32 = 2;
 pub struct FmuState {
     /// FNV-1a of the parameter values: a state only fits the same configuration.
     pub config_hash: u64,
+    /// Mode of the instance when captured.
     pub mode: Mode,
-    /// Host communication time [s].
+    /// Host communication time \[s\].
     pub t_host_s: f64,
-    /// `fmi2SetupExperiment` start time [s].
+    /// `fmi2SetupExperiment` start time \[s\].
     pub t_start_s: f64,
-    /// Declared stop time [s].
+    /// Declared stop time \[s\].
     pub t_stop_s: Option<f64>,
     /// Bit k: the absent-winch warning for winch k was given.
     pub winch_warned: u8,

@@ -11,6 +11,7 @@ pub fn fnv1a64_from(seed: u64, bytes: &[u8]) -> u64 {
         .fold(seed, |h, &b| (h ^ b as u64).wrapping_mul(PRIME))
 }
 
+/// FNV-1a 64 of `bytes`.
 pub fn fnv1a64(bytes: &[u8]) -> u64 {
     fnv1a64_from(OFFSET, bytes)
 }

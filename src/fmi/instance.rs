@@ -22,15 +22,23 @@ use crate::sim::Simulation;
 use std::ffi::CString;
 use std::path::PathBuf;
 
+/// Host times within this relative margin (of max(|t|, 1 s)) are the same
+/// communication point: hosts add step sizes in floating point.
+const TIME_TOLERANCE_REL: f64 = 1e-9;
+
 /// A failed call: the status to return and the sentence to log.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FmiError {
+    /// The status to return.
     pub status: fmi2Status,
+    /// The sentence to log, naming the argument, the value and what was expected.
     pub message: String,
 }
 
+/// What every safe instance method returns.
 pub type FmiResult = Result<fmi2Status, FmiError>;
 
+/// An fmi2Error with `message`.
 pub fn error(message: impl Into<String>) -> FmiError {
     FmiError {
         status: fmi2Status::Error,
@@ -41,20 +49,25 @@ pub fn error(message: impl Into<String>) -> FmiError {
 /// Parameter values as the host set them (sentinels: 0 or -1 = the scene's).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Params {
+    /// `scene`: a preset name or a .toml path.
     pub scene: String,
     /// `SolverMethod` enumeration value, 1..=5.
     pub method: i32,
+    /// `solver.rtol` (0: the scene's).
     pub rtol: f64,
-    /// [m]
+    /// \[m\]
     pub atol_m: f64,
-    /// [s]
+    /// \[s\]
     pub step_s: f64,
-    /// [Pa]
+    /// \[Pa\]
     pub tether_youngs_pa: f64,
+    /// `tether.damping_ratio` (-1: the scene's).
     pub tether_damping_ratio: f64,
+    /// `tether.segments` (0: the scene's).
     pub tether_segments: i32,
-    /// [Pa]
+    /// \[Pa\]
     pub net_youngs_pa: f64,
+    /// `net.damping_ratio` (-1: the scene's).
     pub net_damping_ratio: f64,
 }
 
@@ -179,8 +192,11 @@ fn winches_present(sim: Option<&Simulation>) -> usize {
     sim.map_or(0, |s| s.model().winches())
 }
 
+/// One FMU instance: parameters, inputs, the simulation once built, the output cache.
 pub struct Instance {
+    /// The host's logger and the categories switched on.
     pub log: Logger,
+    /// Where the instance is in the FMI state machine.
     pub mode: Mode,
     resource_dir: Option<PathBuf>,
     params: Params,
@@ -208,6 +224,7 @@ fn start_inputs() -> Inputs {
 }
 
 impl Instance {
+    /// A new instance logging through `log`, its resources at `resource_dir`.
     pub fn new(log: Logger, resource_dir: Option<PathBuf>) -> Self {
         let params = Params::start();
         Self {
@@ -246,6 +263,7 @@ impl Instance {
         self.log.log(fmi2Status::OK, Category::Events, msg);
     }
 
+    /// `fmi2SetupExperiment`: the experiment's start and optional stop time \[s\].
     pub fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
@@ -275,6 +293,7 @@ impl Instance {
         Ok(fmi2Status::OK)
     }
 
+    /// `fmi2EnterInitializationMode`.
     pub fn enter_initialization(&mut self) -> FmiResult {
         self.mode = Mode::InitializationMode;
         self.event("entered initialization mode");
@@ -304,6 +323,7 @@ impl Instance {
         Ok(fmi2Status::OK)
     }
 
+    /// `fmi2Terminate`.
     pub fn terminate(&mut self) -> FmiResult {
         self.mode = Mode::Terminated;
         self.event("terminated");
@@ -371,6 +391,7 @@ impl Instance {
             })
     }
 
+    /// The Real variable `vr`.
     pub fn get_real(&mut self, vr: u32) -> Result<f64, FmiError> {
         let v = Self::var(vr, &[VarType::Real], "a Real")?;
         Ok(match v.slot {
@@ -380,6 +401,7 @@ impl Instance {
         })
     }
 
+    /// The Integer or Enumeration variable `vr`.
     pub fn get_integer(&mut self, vr: u32) -> Result<i32, FmiError> {
         let v = Self::var(
             vr,
@@ -396,6 +418,7 @@ impl Instance {
         })
     }
 
+    /// The Boolean variable `vr`.
     pub fn get_boolean(&mut self, vr: u32) -> Result<bool, FmiError> {
         let v = Self::var(vr, &[VarType::Boolean], "a Boolean")?;
         match v.slot {
@@ -404,6 +427,7 @@ impl Instance {
         }
     }
 
+    /// The String variable `vr`, valid until the next call on the instance.
     pub fn get_string(&mut self, vr: u32) -> Result<*const std::ffi::c_char, FmiError> {
         Self::var(vr, &[VarType::String], "a String")?;
         Ok(self.scene_c.as_ptr())
@@ -450,6 +474,7 @@ impl Instance {
         self.cache = None;
     }
 
+    /// Set the Real variable `vr` to `x`.
     pub fn set_real(&mut self, vr: u32, x: f64) -> FmiResult {
         let v = Self::var(vr, &[VarType::Real], "a Real")?;
         self.check_settable(v)?;
@@ -478,6 +503,7 @@ impl Instance {
         }
     }
 
+    /// Set the Integer or Enumeration variable `vr` to `x`.
     pub fn set_integer(&mut self, vr: u32, x: i32) -> FmiResult {
         let v = Self::var(
             vr,
@@ -500,12 +526,14 @@ impl Instance {
         Ok(fmi2Status::OK)
     }
 
+    /// Set the Boolean variable `vr`: none is settable.
     pub fn set_boolean(&mut self, vr: u32, _x: bool) -> FmiResult {
         let v = Self::var(vr, &[VarType::Boolean], "a Boolean")?;
         self.check_settable(v)?;
         unreachable!("no settable Boolean variable")
     }
 
+    /// Set the String variable `vr` to `s`.
     pub fn set_string(&mut self, vr: u32, s: &str) -> FmiResult {
         let v = Self::var(vr, &[VarType::String], "a String")?;
         self.check_settable(v)?;
@@ -523,7 +551,7 @@ impl Instance {
                 "communicationStepSize = {h_s} s: expected a finite value > 0"
             )));
         }
-        let tol = 1e-9 * self.t_host_s.abs().max(1.0);
+        let tol = TIME_TOLERANCE_REL * self.t_host_s.abs().max(1.0);
         if !current_s.is_finite() || (current_s - self.t_host_s).abs() > tol {
             return Err(error(format!(
                 "currentCommunicationPoint = {current_s} s: expected the FMU time {} s (tolerance {tol:e} s)",
@@ -532,7 +560,7 @@ impl Instance {
         }
         let t_end = current_s + h_s;
         if let Some(stop) = self.t_stop_s
-            && t_end > stop + 1e-9 * stop.abs().max(1.0)
+            && t_end > stop + TIME_TOLERANCE_REL * stop.abs().max(1.0)
         {
             return Err(error(format!(
                 "currentCommunicationPoint + communicationStepSize = {t_end} s: expected <= the stop time {stop} s of fmi2SetupExperiment"
@@ -563,10 +591,12 @@ impl Instance {
         })
     }
 
+    /// Host time reached by the last successful step \[s\].
     pub fn last_successful_time(&self) -> f64 {
         self.t_host_s
     }
 
+    /// The whole instance as a value (`fmi2GetFMUstate`).
     pub fn get_fmu_state(&self) -> FmuState {
         FmuState {
             config_hash: self.params.hash(),
@@ -579,6 +609,7 @@ impl Instance {
         }
     }
 
+    /// Restore `st` (`fmi2SetFMUstate`); a state of other parameter values is refused.
     pub fn set_fmu_state(&mut self, st: &FmuState) -> FmiResult {
         if st.config_hash != self.params.hash() {
             return Err(error(format!(

@@ -7,10 +7,15 @@ use std::ffi::CString;
 /// Declared log categories (also written to `LogCategories`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Category {
+    /// Errors: the function, the variable, the expected and the actual value.
     StatusError,
+    /// Warnings, e.g. an input without effect in this scene.
     StatusWarning,
+    /// Mode changes.
     Events,
+    /// Per step: force evaluations and steps.
     Solver,
+    /// Every category.
     All,
 }
 
@@ -40,9 +45,11 @@ pub const CATEGORIES: &[(Category, &str, &str)] = &[
 ];
 
 impl Category {
+    /// The name declared in `LogCategories`.
     pub fn name(self) -> &'static str {
         CATEGORIES[self as usize].1
     }
+    /// The category of a declared name.
     pub fn from_name(name: &str) -> Option<Category> {
         CATEGORIES.iter().find(|c| c.1 == name).map(|c| c.0)
     }
@@ -70,10 +77,12 @@ impl Logger {
         l
     }
 
+    /// Every category on or off.
     pub fn set_all(&mut self, on: bool) {
         self.enabled = [on; 5];
     }
 
+    /// One category on or off (`All`: every one).
     pub fn set(&mut self, c: Category, on: bool) {
         if c == Category::All {
             self.set_all(on);
@@ -82,10 +91,12 @@ impl Logger {
         }
     }
 
+    /// Whether messages of category `c` reach the host.
     pub fn is_on(&self, c: Category) -> bool {
         self.enabled[c as usize] || self.enabled[Category::All as usize]
     }
 
+    /// The host's name for this instance.
     pub fn instance_name(&self) -> &str {
         self.instance_name.to_str().unwrap_or("?")
     }

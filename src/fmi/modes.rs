@@ -6,12 +6,17 @@
 /// Mode of an instance.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
+    /// After `fmi2Instantiate` or `fmi2Reset`.
     Instantiated,
+    /// Between `fmi2EnterInitializationMode` and `fmi2ExitInitializationMode`.
     InitializationMode,
     /// After initialization and after every successful step ("continue").
     StepComplete,
+    /// After `fmi2Terminate`.
     Terminated,
+    /// After a failed step: outputs readable, reset or free.
     Error,
+    /// After an internal error: only free.
     Fatal,
 }
 
@@ -19,9 +24,11 @@ impl Mode {
     const fn bit(self) -> u8 {
         1 << self as u8
     }
+    /// The mode's number in a serialized state.
     pub fn as_u32(self) -> u32 {
         self as u32
     }
+    /// The mode of a serialized number.
     pub fn from_u32(v: u32) -> Option<Mode> {
         [
             Mode::Instantiated,
@@ -36,7 +43,8 @@ impl Mode {
     }
 }
 
-/// Entry points that take an instance.
+/// Entry points that take an instance, one variant per FMI function.
+#[allow(missing_docs)] // each variant is the FMI function of its name
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Func {
     SetDebugLogging,
@@ -120,6 +128,7 @@ impl Func {
         }
     }
 
+    /// The C name of the function.
     pub const fn name(self) -> &'static str {
         self.spec().0
     }
@@ -132,6 +141,7 @@ impl Func {
             .collect()
     }
 
+    /// Whether the function may be called in `mode`.
     pub const fn allowed_in(self, mode: Mode) -> bool {
         self.spec().1 & mode.bit() != 0
     }

@@ -1,7 +1,8 @@
 //! FMI 2.0 C types, exactly as `fmi2TypesPlatform.h` and
 //! `fmi2FunctionTypes.h` declare them (x86_64 Linux, "default" platform).
 
-#![allow(non_camel_case_types)]
+// the C types exactly as the standard's headers declare and document them
+#![allow(non_camel_case_types, missing_docs)]
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 

@@ -9,128 +9,199 @@
 /// FMI 2.0 base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VarType {
+    /// `fmi2Real`.
     Real,
+    /// `fmi2Integer`.
     Integer,
+    /// `fmi2Boolean`.
     Boolean,
+    /// `fmi2String`.
     String,
     /// Read and written with `fmi2GetInteger`/`fmi2SetInteger`.
     Enumeration,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// FMI causality.
 pub enum Causality {
+    /// Set by the host before the run.
     Parameter,
+    /// Set by the host between steps.
     Input,
+    /// Computed by the FMU.
     Output,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// FMI variability.
 pub enum Variability {
+    /// Fixed after initialization.
     Fixed,
+    /// Changes only at communication points (Integer and Boolean outputs).
     Discrete,
+    /// A continuous-time quantity.
     Continuous,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// FMI `initial` attribute.
 pub enum Initial {
+    /// The start value is the value.
     Exact,
+    /// Computed from other values.
     Calculated,
 }
 
 /// Start value (only inputs and parameters have one).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Start {
+    /// No start value.
     None,
+    /// A Real start value.
     Real(f64),
+    /// An Integer or Enumeration start value.
     Integer(i32),
+    /// A String start value.
     String(&'static str),
 }
 
 /// Parameters (causality parameter, variability fixed).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Param {
+    /// `scene`.
     Scene,
+    /// `solver.method`.
     Method,
+    /// `solver.rtol`.
     Rtol,
+    /// `solver.atol`.
     Atol,
+    /// `solver.step`.
     Step,
+    /// `tether.youngs_modulus`.
     TetherYoungs,
+    /// `tether.damping_ratio`.
     TetherDamping,
+    /// `tether.segments`.
     TetherSegments,
+    /// `net.youngs_modulus`.
     NetYoungs,
+    /// `net.damping_ratio`.
     NetDamping,
 }
 
 /// Inputs; the index is 0-based.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Input {
+    /// `thrust`.
     Thrust,
+    /// `rcs.force[k + 1]`.
     Rcs(usize),
+    /// `control.torque[k + 1]`.
     Torque(usize),
+    /// `winch[k + 1].reeled`.
     Winch(usize),
 }
 
 /// Energy ledger terms.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum EnergyTerm {
+    /// `energy.kinetic`.
     Kinetic,
+    /// `energy.elastic`.
     Elastic,
+    /// `energy.potential`.
     Potential,
+    /// `energy.dissipated`.
     Dissipated,
+    /// `energy.external_work`.
     ExternalWork,
 }
 
 /// Outputs; indices are 0-based.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Output {
+    /// `tether.tension`.
     TetherTension,
+    /// `tether.tension_max`.
     TetherTensionMax,
+    /// `net.tension_max`.
     NetTensionMax,
+    /// `net.closing_tension_max`.
     ClosingTensionMax,
+    /// `target.h_tow_axial`.
     TargetHTowAxial,
+    /// `target.h_tow_cross`.
     TargetHTowCross,
+    /// `rel.r_lvlh[k + 1]`.
     RelR(usize),
+    /// `rel.v_lvlh[k + 1]`.
     RelV(usize),
+    /// `rel.distance`.
     RelDistance,
+    /// `chaser.r_eci[k + 1]`.
     ChaserR(usize),
+    /// `chaser.v_eci[k + 1]`.
     ChaserV(usize),
+    /// `chaser.q.{x, y, z, w}` by k.
     ChaserQ(usize),
+    /// `chaser.omega_body[k + 1]`.
     ChaserOmega(usize),
+    /// `target.q.{x, y, z, w}` by k.
     TargetQ(usize),
+    /// `target.omega_body[k + 1]`.
     TargetOmega(usize),
+    /// `target.h_body[k + 1]`.
     TargetH(usize),
     /// (bullet, axis)
     Bullet(usize, usize),
+    /// `contact.force[k + 1]`.
     ContactForce(usize),
+    /// `contact.torque[k + 1]`.
     ContactTorque(usize),
+    /// `contact.count`.
     ContactCount,
+    /// `contact.impact`.
     ContactImpact,
+    /// `energy.*`.
     Energy(EnergyTerm),
+    /// `work.rhs_evals`.
     RhsEvals,
 }
 
 /// Where a variable's value lives.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Slot {
+    /// A parameter.
     Param(Param),
+    /// An input.
     Input(Input),
+    /// An output.
     Output(Output),
 }
 
 /// One row of the table.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Var {
+    /// The variable's name (structured naming convention).
     pub name: &'static str,
+    /// Value reference, unique over all types.
     pub vr: u32,
+    /// Base type.
     pub ty: VarType,
+    /// Causality.
     pub causality: Causality,
+    /// Variability.
     pub variability: Variability,
     /// `None` for inputs (the standard forbids `initial` there).
     pub initial: Option<Initial>,
+    /// Start value.
     pub start: Start,
     /// Unit name from [`UNITS`], or "" when dimensionless.
     pub unit: &'static str,
+    /// What the variable is, for the XML and the docs.
     pub description: &'static str,
+    /// Where its value lives.
     pub slot: Slot,
 }
 

@@ -10,7 +10,7 @@ use super::variables::{
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
 
-/// Default experiment: start, stop and communication step [s].
+/// Default experiment: start, stop and communication step \[s\].
 pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 10.0, 0.01);
 
 /// The interface as text: what the GUID hashes.

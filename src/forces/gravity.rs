@@ -27,6 +27,7 @@ pub struct PointMassField {
 }
 
 impl PointMassField {
+    /// The field about the reference position `r_ref` \[m\] for gravitational parameter `mu` [m^3/s^2].
     pub fn new(r_ref: &Vec3, mu: f64) -> Self {
         let rr2 = r_ref.norm_squared();
         Self {

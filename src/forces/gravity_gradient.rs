@@ -4,7 +4,7 @@
 
 use crate::math::{Mat3, Vec3};
 
-/// Torque in body axes [N m] for absolute position `r_eci` [m] rotated to
+/// Torque in body axes [N m] for absolute position `r_eci` \[m\] rotated to
 /// body axes by `c_eci_to_body`.
 #[inline]
 pub fn torque_body(r_eci: &Vec3, c_eci_to_body: &Mat3, inertia_body: &Mat3, mu: f64) -> Vec3 {

@@ -12,8 +12,8 @@
 use crate::math::Vec3;
 use crate::model::Segments;
 
-/// Tension of one segment [N] and its dissipated power [W], from the end
-/// separation `r_ij` [m] and relative velocity `v_ij` [m/s]; returns
+/// Tension of one segment \[N\] and its dissipated power \[W\], from the end
+/// separation `r_ij` \[m\] and relative velocity `v_ij` [m/s]; returns
 /// `(T, u, power)` with `u` the unit vector from i to j (zero when slack).
 #[inline]
 pub fn kelvin_voigt(r_ij: Vec3, v_ij: Vec3, l0: f64, k: f64, c: f64) -> (f64, Vec3, f64) {
@@ -30,7 +30,7 @@ pub fn kelvin_voigt(r_ij: Vec3, v_ij: Vec3, l0: f64, k: f64, c: f64) -> (f64, Ve
     (t, u, (t - elastic) * x_dot)
 }
 
-/// Elastic energy of one segment [J].
+/// Elastic energy of one segment \[J\].
 #[inline]
 pub fn elastic_energy(r_ij: Vec3, l0: f64, k: f64) -> f64 {
     let x = r_ij.norm() - l0;
@@ -38,7 +38,7 @@ pub fn elastic_energy(r_ij: Vec3, l0: f64, k: f64) -> f64 {
 }
 
 /// Add every segment's tension force to `f` (per point), store each
-/// tension in `tension`, return the total dissipated power [W].
+/// tension in `tension`, return the total dissipated power \[W\].
 pub fn apply(seg: &Segments, r: &[Vec3], v: &[Vec3], f: &mut [Vec3], tension: &mut [f64]) -> f64 {
     let mut power = 0.0;
     let ends = seg.i.iter().zip(&seg.j);

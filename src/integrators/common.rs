@@ -7,10 +7,11 @@ use crate::model::Layout;
 
 /// What an integrator needs from the model in motion.
 pub trait System {
+    /// Where each quantity sits in `y`.
     fn layout(&self) -> Layout;
     /// `dy = f(t, y)`.
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]);
-    /// Largest stable explicit (leapfrog) step at this state [s].
+    /// Largest stable explicit (leapfrog) step at this state \[s\].
     fn stable_step(&mut self, t: f64, y: &[f64]) -> f64;
     /// Translational stiffness and damping blocks for linearly implicit
     /// schemes, see [`Jacobian`]; `None` when the system has none.
@@ -18,10 +19,10 @@ pub trait System {
         false
     }
     /// Locally implicit velocity corrections right after a verlet velocity
-    /// kick of length `c` [s] (contact friction, see
+    /// kick of length `c` \[s\] (contact friction, see
     /// [`crate::contact::friction`]); default none.
     fn kick_implicit(&mut self, _y: &mut [f64], _c: f64) {}
-    /// Closing half kick of the body rates after `rhs` over `half_h` [s]; it
+    /// Closing half kick of the body rates after `rhs` over `half_h` \[s\]; it
     /// may leave in `dy` the rate derivative at the kicked rates. Default explicit.
     fn kick_rates(&mut self, y: &mut [f64], dy: &mut [f64], half_h: f64) {
         for i in self.layout().omega() {
@@ -46,7 +47,7 @@ pub struct Work {
 /// Persistent integrator state.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct SolverState {
-    /// Dopri5: step size proposed for the next step [s] (0: not yet known).
+    /// Dopri5: step size proposed for the next step \[s\] (0: not yet known).
     pub h_next_s: f64,
     /// Dopri5 PI controller: previous error norm.
     pub err_prev: f64,
@@ -55,13 +56,15 @@ pub struct SolverState {
 /// A failure inside an integrator.
 #[derive(Debug, Clone, PartialEq)]
 pub struct IntegrationError {
-    /// Time reached [s].
+    /// Time reached \[s\].
     pub t_s: f64,
+    /// What went wrong, naming the value.
     pub message: String,
 }
 
 /// Advance `(t, y)` to `t_end`.
 pub trait Integrator {
+    /// Advance `(t, y)` to exactly `t_end`, counting the work; `solver` carries what the scheme keeps between calls.
     fn advance(
         &self,
         sys: &mut dyn System,

@@ -1,7 +1,7 @@
 //! Dormand-Prince 5(4) (Hairer, Norsett & Wanner, DOPRI5) with PI step
 //! control, FSAL within a macro step. The error norm is the RMS of
-//! e_i / (atol + rtol max(|y_i|, |y_new_i|)) over positions [m], velocities
-//! [m/s], quaternions, rates and the energy ledger [J] (the ledger is an
+//! e_i / (atol + rtol max(|y_i|, |y_new_i|)) over positions \[m\], velocities
+//! [m/s], quaternions, rates and the energy ledger \[J\] (the ledger is an
 //! output: leaving it uncontrolled let thread snaps at slack/taut switches
 //! spoil the dissipated energy by 1e-3 on the deploy net). `fixed_step`
 //! runs the 5th-order solution at a fixed step.
@@ -10,11 +10,15 @@ use super::common::{
     IntegrationError, Integrator, SolverState, System, Work, normalize_quats, substeps,
 };
 
+/// Dormand-Prince 5(4) with PI step control.
 pub struct Dopri5 {
+    /// Relative tolerance.
     pub rtol: f64,
+    /// Absolute tolerance \[m\] (m/s for velocities).
     pub atol: f64,
-    /// First trial step [s]; automatic when `None`.
+    /// First trial step \[s\]; automatic when `None`.
     pub first_step_s: Option<f64>,
+    /// Run the 5th-order solution at the fixed `first_step_s`, without error control.
     pub fixed_step: bool,
 }
 

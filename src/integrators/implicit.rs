@@ -28,13 +28,14 @@ use std::sync::Mutex;
 
 /// The linearly implicit scheme, with its matrix pattern cached.
 pub struct Implicit {
-    /// Largest step [s].
+    /// Largest step \[s\].
     pub step_s: f64,
     /// Matrix pattern and RCM ordering of the last topology seen.
     pattern: Mutex<Option<Pattern>>,
 }
 
 impl Implicit {
+    /// The scheme at steps of at most `step_s` \[s\].
     pub fn new(step_s: f64) -> Self {
         Self {
             step_s,

@@ -5,13 +5,13 @@
 use crate::math::{Mat3, Vec3};
 
 /// Translational stiffness and damping of the system, filled by
-/// [`System::jacobian`], in the particle numbering of [`crate::model::Layout`]
+/// [`super::System::jacobian`], in the particle numbering of [`crate::model::Layout`]
 /// (nodes, then bodies). For pair s between particles a and b:
-/// df_a/dx_b = `stiffness[s]`, df_a/dx_a = -`stiffness[s]` (likewise for b,
+/// df_a/dx_b = `stiffness\[s\]`, df_a/dx_a = -`stiffness\[s\]` (likewise for b,
 /// and for `damping` with velocities).
 #[derive(Debug, Clone, Default)]
 pub struct Jacobian {
-    /// Mass of each particle [kg].
+    /// Mass of each particle \[kg\].
     pub mass_kg: Vec<f64>,
     /// Particle pairs coupled by a thread, one entry per segment (fixed
     /// topology; slack segments keep their entry with zero blocks).
@@ -31,6 +31,7 @@ pub struct Jacobian {
 /// at the particle's velocity minus `v_rel_m_s`.
 #[derive(Debug, Clone, Copy)]
 pub struct ContactBlock {
+    /// Layout particle (node, then body) the contact acts on.
     pub particle: u32,
     /// [N/m]
     pub stiffness: Mat3,

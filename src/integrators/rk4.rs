@@ -5,8 +5,9 @@ use super::common::{
     IntegrationError, Integrator, SolverState, System, Work, normalize_quats, substeps,
 };
 
+/// Classical Runge-Kutta at a fixed step.
 pub struct Rk4 {
-    /// Largest step [s].
+    /// Largest step \[s\].
     pub step_s: f64,
 }
 

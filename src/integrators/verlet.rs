@@ -20,10 +20,11 @@ use super::common::{IntegrationError, Integrator, SolverState, System, Work, sub
 use crate::math::{Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
 use crate::model::Layout;
 
+/// Kick-drift-kick leapfrog with substeps from the stability bound.
 pub struct Verlet {
     /// Fraction of the stability bound used (0, 1].
     pub safety: f64,
-    /// Optional upper bound on the substep [s].
+    /// Optional upper bound on the substep \[s\].
     pub max_step_s: Option<f64>,
 }
 

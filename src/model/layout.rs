@@ -10,12 +10,16 @@
 use std::ops::Range;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// The shape of `y`: how many free nodes and bodies it holds.
 pub struct Layout {
+    /// Free nodes (translational particles with their own DOF).
     pub n_nodes: usize,
+    /// Rigid bodies (translation, quaternion, body rates).
     pub n_bodies: usize,
 }
 
 impl Layout {
+    /// The layout of `n_nodes` free nodes and `n_bodies` bodies.
     pub fn new(n_nodes: usize, n_bodies: usize) -> Self {
         Self { n_nodes, n_bodies }
     }
@@ -23,9 +27,11 @@ impl Layout {
     pub fn n_particles(&self) -> usize {
         self.n_nodes + self.n_bodies
     }
+    /// Length of `y`.
     pub fn len(&self) -> usize {
         6 * self.n_particles() + 7 * self.n_bodies + 2
     }
+    /// Never: `y` always holds the energy ledger.
     pub fn is_empty(&self) -> bool {
         false
     }
@@ -37,14 +43,17 @@ impl Layout {
     pub fn vel(&self) -> Range<usize> {
         3 * self.n_particles()..6 * self.n_particles()
     }
+    /// All body quaternions.
     pub fn quat(&self) -> Range<usize> {
         let s = 6 * self.n_particles();
         s..s + 4 * self.n_bodies
     }
+    /// All body rates.
     pub fn omega(&self) -> Range<usize> {
         let s = 6 * self.n_particles() + 4 * self.n_bodies;
         s..s + 3 * self.n_bodies
     }
+    /// The energy ledger: dissipated energy and external work \[J\].
     pub fn ledger(&self) -> Range<usize> {
         let s = 6 * self.n_particles() + 7 * self.n_bodies;
         s..s + 2
@@ -53,18 +62,23 @@ impl Layout {
     pub fn node_r(&self, i: usize) -> usize {
         3 * i
     }
+    /// Offset of node `i`'s velocity.
     pub fn node_v(&self, i: usize) -> usize {
         3 * (self.n_particles() + i)
     }
+    /// Offset of body `b`'s position.
     pub fn body_r(&self, b: usize) -> usize {
         3 * (self.n_nodes + b)
     }
+    /// Offset of body `b`'s velocity.
     pub fn body_v(&self, b: usize) -> usize {
         3 * (self.n_particles() + self.n_nodes + b)
     }
+    /// Offset of body `b`'s quaternion (ECI to body, scalar last).
     pub fn body_q(&self, b: usize) -> usize {
         6 * self.n_particles() + 4 * b
     }
+    /// Offset of body `b`'s rates (body axes).
     pub fn body_w(&self, b: usize) -> usize {
         6 * self.n_particles() + 4 * self.n_bodies + 3 * b
     }

@@ -1,7 +1,7 @@
 //! The compiled, immutable model: flat arrays for the many nodes and
 //! segments, small structs for the few rigid bodies, and the pipeline of
 //! force stages the scene asked for. Built once by [`Model::build`]
-//! ([`compile`]); nothing writes it afterwards.
+//! (`compile/`); nothing writes it afterwards.
 //!
 //! Points: every segment end is a *point*. Points `0..n_nodes` are the free
 //! nodes (lumped masses with their own DOF); points `n_nodes..` are

@@ -10,7 +10,7 @@ use crate::model::SegmentKind;
 pub struct NetGeometry {
     /// Knots per side.
     pub side: usize,
-    /// Knot position relative to the net centre, deployed, in (e1, e2, axis) coordinates [m].
+    /// Knot position relative to the net centre, deployed, in (e1, e2, axis) coordinates \[m\].
     pub knots: Vec<Vec3>,
     /// Threads as (knot a, knot b, role).
     pub threads: Vec<(usize, usize, SegmentKind)>,

@@ -2,7 +2,7 @@
 
 use crate::math::Vec3;
 
-/// ECI position [m] and velocity [m/s] from elements (angles in radians).
+/// ECI position \[m\] and velocity [m/s] from elements (angles in radians).
 pub fn elements_to_eci(
     a_m: f64,
     e: f64,

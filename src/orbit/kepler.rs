@@ -6,12 +6,21 @@
 
 use crate::math::Vec3;
 
+/// Below this |psi| the Stumpff functions use their series (0/0 otherwise).
+const STUMPFF_SERIES_BELOW: f64 = 1e-6;
+/// 1/a above -this is treated as parabolic: no hyperbolic starting value.
+const PARABOLIC_ALPHA: f64 = 1e-12;
+/// Newton on the universal anomaly stops at this relative change.
+const CHI_TOLERANCE: f64 = 1e-15;
+/// Newton iterations at most (it converges in a handful).
+const MAX_NEWTON: usize = 100;
+
 /// Stumpff functions c2(psi), c3(psi).
 fn stumpff(psi: f64) -> (f64, f64) {
-    if psi > 1e-6 {
+    if psi > STUMPFF_SERIES_BELOW {
         let s = psi.sqrt();
         ((1.0 - s.cos()) / psi, (s - s.sin()) / (s * psi))
-    } else if psi < -1e-6 {
+    } else if psi < -STUMPFF_SERIES_BELOW {
         let s = (-psi).sqrt();
         ((1.0 - s.cosh()) / psi, (s.sinh() - s) / (s * -psi))
     } else {
@@ -29,7 +38,7 @@ fn stumpff(psi: f64) -> (f64, f64) {
 /// Newton on cosh diverges. `None` near the parabola or when the log's
 /// argument is not positive.
 fn hyperbolic_guess(r0: f64, r_dot_v: f64, dt: f64, alpha: f64, mu: f64) -> Option<f64> {
-    if alpha > -1e-12 {
+    if alpha > -PARABOLIC_ALPHA {
         return None;
     }
     let a = 1.0 / alpha;
@@ -39,7 +48,7 @@ fn hyperbolic_guess(r0: f64, r_dot_v: f64, dt: f64, alpha: f64, mu: f64) -> Opti
     (arg > 0.0 && chi.is_finite()).then_some(chi)
 }
 
-/// State after `dt` [s] on the Kepler orbit through (`r0_m`, `v0_m_s`).
+/// State after `dt` \[s\] on the Kepler orbit through (`r0_m`, `v0_m_s`).
 pub fn propagate_kepler(r0_m: Vec3, v0_m_s: Vec3, dt_s: f64, mu: f64) -> (Vec3, Vec3) {
     KeplerOrbit::new(r0_m, v0_m_s, mu).state_after(dt_s)
 }
@@ -57,11 +66,12 @@ pub struct KeplerOrbit {
     /// 1/a [1/m].
     alpha: f64,
     rv: f64,
-    /// Orbital period [s] (elliptic only).
+    /// Orbital period \[s\] (elliptic only).
     period: f64,
 }
 
 impl KeplerOrbit {
+    /// The orbit through (`r0_m` \[m\], `v0_m_s` [m/s]) for gravitational parameter `mu` [m^3/s^2].
     pub fn new(r0_m: Vec3, v0_m_s: Vec3, mu: f64) -> Self {
         let r0 = r0_m.norm();
         let sqmu = mu.sqrt();
@@ -83,7 +93,7 @@ impl KeplerOrbit {
         }
     }
 
-    /// State after `dt_s` [s].
+    /// State after `dt_s` \[s\].
     pub fn state_after(&self, dt_s: f64) -> (Vec3, Vec3) {
         let (r0_m, v0_m_s, mu) = (self.r0_m, self.v0_m_s, self.mu);
         if dt_s == 0.0 {
@@ -103,7 +113,7 @@ impl KeplerOrbit {
         };
         let mut r = r0;
         let (mut c2, mut c3) = (0.5, 1.0 / 6.0);
-        for _ in 0..100 {
+        for _ in 0..MAX_NEWTON {
             let psi = chi * chi * alpha;
             (c2, c3) = stumpff(psi);
             r = chi * chi * c2 + rv * chi * (1.0 - psi * c3) + r0 * (1.0 - psi * c2);
@@ -113,7 +123,7 @@ impl KeplerOrbit {
                 - r0 * chi * (1.0 - psi * c3);
             let d = f / r;
             chi += d;
-            if d.abs() <= 1e-15 * chi.abs().max(1.0) {
+            if d.abs() <= CHI_TOLERANCE * chi.abs().max(1.0) {
                 let psi = chi * chi * alpha;
                 (c2, c3) = stumpff(psi);
                 r = chi * chi * c2 + rv * chi * (1.0 - psi * c3) + r0 * (1.0 - psi * c2);

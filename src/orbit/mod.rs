@@ -13,7 +13,7 @@ pub use reference::{Reference, ReferenceCache};
 
 /// Earth gravitational parameter [m^3/s^2].
 pub const MU_EARTH: f64 = 3.986004418e14;
-/// Earth equatorial radius [m].
+/// Earth equatorial radius \[m\].
 pub const R_EARTH: f64 = 6_378_137.0;
 /// J2 zonal coefficient [-].
 pub const J2_EARTH: f64 = 1.08262668e-3;

@@ -8,10 +8,11 @@ use super::propagate_kepler;
 use crate::math::Vec3;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
+/// The reference orbit: an anchor state at a time and the field it moves in.
 pub struct Reference {
     /// Time of the anchor state [s from scene start].
     pub t_anchor_s: f64,
-    /// Anchor position, ECI [m].
+    /// Anchor position, ECI \[m\].
     pub r_eci_m: Vec3,
     /// Anchor velocity, ECI [m/s].
     pub v_eci_m_s: Vec3,
@@ -42,6 +43,7 @@ pub struct ReferenceCache {
 }
 
 impl ReferenceCache {
+    /// Absolute ECI state at `t_s` \[s\] of `reference`, as [`Reference::state_at`].
     pub fn state_at(&mut self, reference: &Reference, t_s: f64) -> (Vec3, Vec3) {
         if reference.mu_m3_s2 <= 0.0 {
             return reference.state_at(t_s);

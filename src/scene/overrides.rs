@@ -6,22 +6,23 @@ use super::{Method, Scene, SceneError};
 /// happens when the scene is compiled, so an override gets the same messages.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Overrides {
+    /// Integrator scheme.
     pub method: Option<Method>,
     /// [-]
     pub rtol: Option<f64>,
-    /// [m]
+    /// \[m\]
     pub atol_m: Option<f64>,
-    /// [s]
+    /// \[s\]
     pub step_s: Option<f64>,
     /// Verlet fraction of its stability bound [-].
     pub safety: Option<f64>,
-    /// Tether Young's modulus [Pa].
+    /// Tether Young's modulus \[Pa\].
     pub tether_youngs_modulus_pa: Option<f64>,
     /// Tether damping ratio [-] (replaces any damping coefficient).
     pub tether_damping_ratio: Option<f64>,
     /// Tether segment count.
     pub tether_segments: Option<usize>,
-    /// Net Young's modulus [Pa].
+    /// Net Young's modulus \[Pa\].
     pub net_youngs_modulus_pa: Option<f64>,
     /// Net damping ratio [-].
     pub net_damping_ratio: Option<f64>,

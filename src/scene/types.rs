@@ -23,14 +23,19 @@ pub struct Scene {
     /// The effects that are on; anything not listed costs nothing.
     #[serde(default)]
     pub effects: Vec<Effect>,
+    /// The chaser spacecraft; absent in net-only scenes.
     pub chaser: Option<BodySpec>,
+    /// The debris.
     pub target: Option<BodySpec>,
+    /// The tether.
     pub tether: Option<TetherSpec>,
+    /// The net.
     pub net: Option<NetSpec>,
     /// Bullets, each holding one net node.
     #[serde(default)]
     pub bullet: Vec<BulletSpec>,
     #[serde(default)]
+    /// Integrator settings; default verlet.
     pub integrator: IntegratorSpec,
     /// Contact settings, needed by the `contact` effect.
     pub contact: Option<ContactSpec>,
@@ -56,7 +61,9 @@ pub enum Effect {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ContactBody {
+    /// The target collides (the default).
     Target,
+    /// The chaser collides.
     Chaser,
 }
 
@@ -71,11 +78,11 @@ fn default_v_s() -> f64 {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct HertzSpec {
-    /// Node (thread) Young's modulus [Pa], > 0.
+    /// Node (thread) Young's modulus \[Pa\], > 0.
     pub node_youngs_modulus_pa: f64,
     /// Node Poisson ratio [-], in [0, 0.5).
     pub node_poisson: f64,
-    /// Body surface Young's modulus [Pa], > 0.
+    /// Body surface Young's modulus \[Pa\], > 0.
     pub body_youngs_modulus_pa: f64,
     /// Body surface Poisson ratio [-], in [0, 0.5).
     pub body_poisson: f64,
@@ -85,7 +92,7 @@ pub struct HertzSpec {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ContactSpec {
-    /// Radius of each node's contact sphere [m], > 0.
+    /// Radius of each node's contact sphere \[m\], > 0.
     pub node_radius_m: f64,
     /// Contact stiffness k_c [N/m^1.5], > 0; give this or `hertz`.
     #[serde(default)]
@@ -114,9 +121,9 @@ pub struct ContactSpec {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BoxSpec {
-    /// Edge lengths along the box axes [m], > 0.
+    /// Edge lengths along the box axes \[m\], > 0.
     pub size_m: [f64; 3],
-    /// Box centre from the centre of mass, body axes [m]; default 0.
+    /// Box centre from the centre of mass, body axes \[m\]; default 0.
     #[serde(default)]
     pub center_body_m: [f64; 3],
     /// Rotation body -> box, scalar last `[x, y, z, w]`; default identity.
@@ -131,10 +138,12 @@ pub struct OrbitSpec {
     /// UTC epoch of t = 0, ISO 8601 (`2022-03-20T15:33:00Z`); informative until SRP needs it.
     #[serde(default)]
     pub epoch: Option<String>,
+    /// Keplerian elements; give these or `state_eci`.
     pub elements: Option<Elements>,
+    /// An ECI position and velocity; give this or `elements`.
     pub state_eci: Option<EciState>,
     /// Re-centre the reference orbit when the system's centre of mass is
-    /// farther than this from it [m]; default 10 km.
+    /// farther than this from it \[m\]; default 10 km.
     #[serde(default = "default_recenter_m")]
     pub recenter_distance_m: f64,
 }
@@ -147,21 +156,21 @@ fn default_recenter_m() -> f64 {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Elements {
-    /// Semi-major axis [m].
+    /// Semi-major axis \[m\].
     pub a_m: f64,
     /// Eccentricity [-], 0 <= e < 1; default 0.
     #[serde(default)]
     pub e: f64,
-    /// Inclination [deg]; default 0.
+    /// Inclination \[deg\]; default 0.
     #[serde(default)]
     pub i_deg: f64,
-    /// Right ascension of the ascending node [deg]; default 0.
+    /// Right ascension of the ascending node \[deg\]; default 0.
     #[serde(default)]
     pub raan_deg: f64,
-    /// Argument of perigee [deg]; default 0.
+    /// Argument of perigee \[deg\]; default 0.
     #[serde(default)]
     pub argp_deg: f64,
-    /// True anomaly at epoch [deg]; default 0.
+    /// True anomaly at epoch \[deg\]; default 0.
     #[serde(default)]
     pub nu_deg: f64,
 }
@@ -170,7 +179,7 @@ pub struct Elements {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EciState {
-    /// Position [m].
+    /// Position \[m\].
     pub r_m: [f64; 3],
     /// Velocity [m/s].
     pub v_m_s: [f64; 3],
@@ -190,7 +199,9 @@ pub enum Frame {
 /// Inertia: principal moments `[Ixx, Iyy, Izz]` or a full symmetric matrix.
 #[derive(Debug, Clone)]
 pub enum Inertia {
+    /// Principal moments `[Ixx, Iyy, Izz]`.
     Diagonal([f64; 3]),
+    /// A full symmetric matrix, rows of `[[Ixx, Ixy, Ixz], ...]`.
     Full([[f64; 3]; 3]),
 }
 
@@ -221,7 +232,7 @@ pub struct InitialState {
     /// Axes of `r_m`, `v_m_s` and `q_frame_to_body`; default `lvlh`.
     #[serde(default)]
     pub frame: Frame,
-    /// Position of the centre of mass [m]; default 0.
+    /// Position of the centre of mass \[m\]; default 0.
     #[serde(default)]
     pub r_m: [f64; 3],
     /// Velocity [m/s]; default 0.
@@ -255,15 +266,16 @@ impl Default for InitialState {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BodySpec {
-    /// Mass [kg], > 0.
+    /// Mass \[kg\], > 0.
     pub mass_kg: f64,
     /// Inertia about the centre of mass in body axes [kg m^2], positive definite.
     pub inertia_kg_m2: Inertia,
-    /// Box edge lengths along body x, y, z [m], > 0.
+    /// Box edge lengths along body x, y, z \[m\], > 0.
     pub size_m: [f64; 3],
     #[serde(default)]
+    /// Initial state relative to the reference orbit; default at its origin, at rest, aligned.
     pub initial: InitialState,
-    /// Where the tether (or the fixed-point link) attaches, body axes from the centre of mass [m]; default 0.
+    /// Where the tether (or the fixed-point link) attaches, body axes from the centre of mass \[m\]; default 0.
     #[serde(default)]
     pub tether_point_body_m: [f64; 3],
     /// Chaser only: unit direction of the main thrust in body axes; default `[0, 0, 1]`.
@@ -278,7 +290,9 @@ pub struct BodySpec {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum TetherEnd {
+    /// The chaser's tether point.
     Chaser,
+    /// The target's tether point.
     Target,
     /// The net's centre knot.
     Net,
@@ -287,9 +301,13 @@ pub enum TetherEnd {
 /// Thread material shared by tether and net (collected from either spec).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Material {
+    /// Young's modulus \[Pa\].
     pub youngs_modulus_pa: f64,
+    /// Density [kg/m^3].
     pub density_kg_m3: f64,
+    /// Damping ratio xi of each segment [-].
     pub damping_ratio: Option<f64>,
+    /// Or the damping coefficient of each segment [N s/m].
     pub damping_n_s_m: Option<f64>,
 }
 
@@ -315,13 +333,13 @@ material_of!(NetSpec);
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TetherSpec {
-    /// Unstretched length [m], > 0.
+    /// Unstretched length \[m\], > 0.
     pub length_m: f64,
     /// Number of segments, 1..=100000.
     pub segments: usize,
-    /// Diameter [m], > 0.
+    /// Diameter \[m\], > 0.
     pub diameter_m: f64,
-    /// Young's modulus [Pa], > 0.
+    /// Young's modulus \[Pa\], > 0.
     pub youngs_modulus_pa: f64,
     /// Density [kg/m^3], > 0.
     pub density_kg_m3: f64,
@@ -354,15 +372,15 @@ pub enum Topology {
     Planar,
 }
 
-/// Thread diameters by role [m].
+/// Thread diameters by role \[m\].
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ThreadClasses {
-    /// Mouth border threads [m].
+    /// Mouth border threads \[m\].
     pub perimeter_diameter_m: f64,
-    /// Central row and column (medians) [m].
+    /// Central row and column (medians) \[m\].
     pub median_diameter_m: f64,
-    /// All other threads [m].
+    /// All other threads \[m\].
     pub other_diameter_m: f64,
 }
 
@@ -373,7 +391,7 @@ pub struct NetInitial {
     /// Axes of the vectors below; default lvlh.
     #[serde(default)]
     pub frame: Frame,
-    /// Net centre [m].
+    /// Net centre \[m\].
     #[serde(default)]
     pub center_m: [f64; 3],
     /// Shooting direction, normal to the net plane (unit after normalising).
@@ -395,15 +413,16 @@ fn one() -> f64 {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct NetSpec {
+    /// The net's shape generator.
     pub topology: Topology,
-    /// Side length of the square net [m], > 0.
+    /// Side length of the square net \[m\], > 0.
     pub size_m: f64,
-    /// Mesh (thread length between knots) [m], > 0; `size_m / mesh_m` must be an even integer, at most 1000.
+    /// Mesh (thread length between knots) \[m\], > 0; `size_m / mesh_m` must be an even integer, at most 1000.
     pub mesh_m: f64,
-    /// Total net mass [kg]: threads from density, the rest spread over the knots. Default: threads only.
+    /// Total net mass \[kg\]: threads from density, the rest spread over the knots. Default: threads only.
     #[serde(default)]
     pub mass_kg: Option<f64>,
-    /// Young's modulus [Pa], > 0.
+    /// Young's modulus \[Pa\], > 0.
     pub youngs_modulus_pa: f64,
     /// Density [kg/m^3], > 0.
     pub density_kg_m3: f64,
@@ -413,7 +432,9 @@ pub struct NetSpec {
     /// Or the damping coefficient c of every segment [N s/m], >= 0.
     #[serde(default)]
     pub damping_n_s_m: Option<f64>,
+    /// Thread diameters by role.
     pub threads: ThreadClasses,
+    /// Where the net starts and how it moves.
     pub initial: NetInitial,
     /// Closing ring along the mouth, reeled by winches in the bullets; default none.
     #[serde(default)]
@@ -422,13 +443,13 @@ pub struct NetSpec {
 
 /// The closing thread: a ring along the net's perimeter knots through every
 /// bullet's knot; each bullet holds a winch that reels the span from its knot
-/// to the next bullet's knot (see [`crate::closing`]).
+/// to the next bullet's knot (see [`crate::model::ring`] and [`crate::winch`]).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ClosingSpec {
-    /// Thread diameter [m], > 0.
+    /// Thread diameter \[m\], > 0.
     pub diameter_m: f64,
-    /// Young's modulus [Pa], > 0; default the net's.
+    /// Young's modulus \[Pa\], > 0; default the net's.
     #[serde(default)]
     pub youngs_modulus_pa: Option<f64>,
     /// Density [kg/m^3], > 0; default the net's.
@@ -440,9 +461,9 @@ pub struct ClosingSpec {
     /// Or the damping coefficient of every ring segment [N s/m], >= 0.
     #[serde(default)]
     pub damping_n_s_m: Option<f64>,
-    /// Shortest ring segment [m], in (0, net.mesh_m]: a span reeled so far
-    /// that its segments would be shorter is re-discretised with fewer
-    /// segments; default half the mesh.
+    /// Shortest ring segment \[m\], in (0, net.mesh_m]: a span reeled so far
+    /// that its gaps' shares would be shorter merges neighbouring segments
+    /// (keeping their shares); default half the mesh.
     #[serde(default)]
     pub min_segment_m: Option<f64>,
 }
@@ -472,7 +493,7 @@ impl ClosingSpec {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BulletSpec {
-    /// Mass [kg], > 0.
+    /// Mass \[kg\], > 0.
     pub mass_kg: f64,
     /// Inertia in body axes [kg m^2].
     pub inertia_kg_m2: Inertia,
@@ -480,7 +501,7 @@ pub struct BulletSpec {
     pub node: usize,
     /// Shooting speed relative to the net's initial velocity [m/s], >= 0.
     pub speed_m_s: f64,
-    /// Angle between the bullet velocity and the shooting axis, outward [deg], in [0, 90).
+    /// Angle between the bullet velocity and the shooting axis, outward \[deg\], in [0, 90).
     pub divergence_deg: f64,
 }
 
@@ -544,7 +565,7 @@ pub struct IntegratorSpec {
     #[serde(default)]
     pub method: Method,
     /// Fixed step for rk4 and implicit, first step for dopri5, and an upper
-    /// bound for verlet [s], in [1e-9, 1000]; default 1e-4 s (rk4, implicit), automatic (verlet, dopri5).
+    /// bound for verlet \[s\], in [1e-9, 1000]; default 1e-4 s (rk4, implicit), automatic (verlet, dopri5).
     #[serde(default)]
     pub step_s: Option<f64>,
     /// Verlet: fraction of the stability bound used as substep, in [0.001, 1]; default 0.9.

@@ -31,7 +31,7 @@ use crate::math::{Mat3, Vec3};
 use crate::model::ContactModel;
 
 /// Stiffness block d f_i/d x_j [N/m] and damping block d f_i/d v_j [N s/m]
-/// of one segment from its end separation `r_ij` [m] and relative velocity
+/// of one segment from its end separation `r_ij` \[m\] and relative velocity
 /// `v_ij` [m/s]; `None` when the segment carries no tension.
 #[inline]
 pub fn segment_blocks(r_ij: Vec3, v_ij: Vec3, l0: f64, k: f64, c: f64) -> Option<(Mat3, Mat3)> {

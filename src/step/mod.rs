@@ -12,8 +12,9 @@
 //!    kinematics for bodies, and the ledger rates.
 //!
 //! Beside the evaluation: the verlet stability bound ([`bound`]), the
-//! Jacobian of the implicit scheme ([`jacobian`]), the kinematics
-//! ([`kinematics`]) and what the integrators call ([`system`]).
+//! Jacobian of the implicit scheme ([`jacobian`]), stage 1 in
+//! `kinematics.rs` and the [`crate::integrators::System`] implementation in
+//! `system.rs`.
 
 pub mod bound;
 pub mod jacobian;

@@ -1,6 +1,6 @@
 //! Chaser and target: mass, inertia, box, initial state.
 
-use super::checks::{R, finite, finite3, inertia, positive, unit3};
+use super::checks::{R, finite3, inertia, positive, unit_quaternion, unit3};
 use super::frames::Frames;
 use super::points::{BodyInit, Builder};
 use crate::math::{Vec3, quat_from_xyzw, v3};
@@ -30,18 +30,10 @@ pub(super) fn body(
     let ini = &spec.initial;
     let r = finite3(&format!("{path}.initial.r_m"), ini.r_m)?;
     let v = finite3(&format!("{path}.initial.v_m_s"), ini.v_m_s)?;
-    let qa = ini.q_frame_to_body;
-    for (k, x) in qa.iter().enumerate() {
-        finite(&format!("{path}.initial.q_frame_to_body[{k}]"), *x)?;
-    }
-    let qn = qa.iter().map(|x| x * x).sum::<f64>().sqrt();
-    if (qn - 1.0).abs() > 1e-6 {
-        return Err(SceneError::value(
-            format!("{path}.initial.q_frame_to_body"),
-            format!("{qa:?}"),
-            format!("must be a unit quaternion [x, y, z, w] (norm is {qn})"),
-        ));
-    }
+    let qa = unit_quaternion(
+        &format!("{path}.initial.q_frame_to_body"),
+        ini.q_frame_to_body,
+    )?;
     let w = finite3(
         &format!("{path}.initial.omega_body_deg_s"),
         ini.omega_body_deg_s,
@@ -59,7 +51,7 @@ pub(super) fn body(
     Ok((b, mass, BodyInit { r, v, q, w }))
 }
 
-/// Chaser and target as bodies; returns each one's tether point (body index, body axes [m]).
+/// Chaser and target as bodies; returns each one's tether point (body index, body axes \[m\]).
 pub(super) fn add_chaser_and_target(
     scene: &Scene,
     frames: &Frames,

@@ -48,15 +48,41 @@ pub(super) fn finite3(path: &str, a: [f64; 3]) -> R<Vec3> {
     Ok(v3(a))
 }
 
+/// A direction shorter than this is no direction (its normalisation is noise).
+pub(super) const MIN_DIRECTION_NORM: f64 = 1e-12;
+
+/// A quaternion this close to unit norm is a rotation (scene files round).
+const UNIT_NORM_TOLERANCE: f64 = 1e-6;
+
+/// Relative asymmetry tolerated in an inertia matrix (round-off of a transform).
+const SYMMETRY_TOLERANCE: f64 = 1e-9;
+
+/// A non-zero direction, normalised.
 pub(super) fn unit3(path: &str, a: [f64; 3]) -> R<Vec3> {
     let v = finite3(path, a)?;
-    v.try_normalize(1e-12)
+    v.try_normalize(MIN_DIRECTION_NORM)
         .ok_or_else(|| SceneError::value(path, format!("{a:?}"), "must be a non-zero direction"))
+}
+
+/// A scalar-last unit quaternion `[x, y, z, w]`, every component finite.
+pub(super) fn unit_quaternion(path: &str, q: [f64; 4]) -> R<[f64; 4]> {
+    for (k, x) in q.iter().enumerate() {
+        finite(&format!("{path}[{k}]"), *x)?;
+    }
+    let qn = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if (qn - 1.0).abs() > UNIT_NORM_TOLERANCE {
+        return Err(SceneError::value(
+            path,
+            format!("{q:?}"),
+            format!("must be a unit quaternion [x, y, z, w] (norm is {qn})"),
+        ));
+    }
+    Ok(q)
 }
 
 /// Largest net: cells a side (1001 x 1001 knots, about 2 million threads).
 pub(super) const MAX_NET_CELLS: usize = 1000;
-/// Longest tether discretisation [segments].
+/// Longest tether discretisation \[segments\].
 pub(super) const MAX_TETHER_SEGMENTS: usize = 100_000;
 
 /// A validated inertia matrix and its inverse (both finite).
@@ -79,7 +105,7 @@ pub(super) fn inertia(path: &str, i: &Inertia) -> R<(Mat3, Mat3)> {
         }
     };
     let scale = m.abs().max();
-    if (m - m.transpose()).abs().max() > 1e-9 * scale {
+    if (m - m.transpose()).abs().max() > SYMMETRY_TOLERANCE * scale {
         return Err(SceneError::value(
             path,
             written.clone(),

@@ -1,6 +1,6 @@
 //! Contact settings and the bodies' contact shapes (compounds of boxes).
 
-use super::checks::{R, finite, finite3, non_negative, positive};
+use super::checks::{R, finite, finite3, non_negative, positive, unit_quaternion};
 use super::settings::effect_name;
 use crate::contact::compound::{Compound, OrientedBox};
 use crate::contact::hunt_crossley::{hertz_stiffness, lambda};
@@ -20,18 +20,7 @@ pub(super) fn shape(path: &str, spec: &BodySpec) -> R<Compound> {
             positive(&format!("{p}.size_m[{a}]"), *x, "m")?;
         }
         let c = finite3(&format!("{p}.center_body_m"), b.center_body_m)?;
-        let q = b.q_body_to_box;
-        for (a, x) in q.iter().enumerate() {
-            finite(&format!("{p}.q_body_to_box[{a}]"), *x)?;
-        }
-        let qn = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-        if (qn - 1.0).abs() > 1e-6 {
-            return Err(SceneError::value(
-                format!("{p}.q_body_to_box"),
-                format!("{q:?}"),
-                format!("must be a unit quaternion [x, y, z, w] (norm is {qn})"),
-            ));
-        }
+        let q = unit_quaternion(&format!("{p}.q_body_to_box"), b.q_body_to_box)?;
         boxes.push(OrientedBox {
             center_body_m: c,
             c_body_to_box: quat_from_xyzw(q).to_rotation_matrix().into_inner(),
@@ -80,7 +69,7 @@ pub(super) fn contact(spec: &ContactSpec, effects: &Effects) -> R<ContactModel> 
     })
 }
 
-/// k_c [N/m^1.5]: given, or from the Hertz materials with node radius `r` [m].
+/// k_c [N/m^1.5]: given, or from the Hertz materials with node radius `r` \[m\].
 fn stiffness(spec: &ContactSpec, r: f64) -> R<f64> {
     let h = match (spec.stiffness_n_m1_5, &spec.hertz) {
         (Some(_), Some(_)) => {

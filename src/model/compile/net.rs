@@ -2,7 +2,8 @@
 //! over their knots; the closing ring is laid out here too (segments later).
 
 use super::checks::{
-    MAX_NET_CELLS, R, finite, finite3, inertia, material, non_negative, positive, unit3,
+    MAX_NET_CELLS, MIN_DIRECTION_NORM, R, finite, finite3, inertia, material, non_negative,
+    positive, unit3,
 };
 use super::closing::{Mouth, RingPre, closing_ring};
 use super::frames::Frames;
@@ -163,7 +164,7 @@ fn add_knots(net: &NetSpec, geo: &NetGeometry, at: &Placement, frames: &Frames, 
     }
 }
 
-/// The net's material, checked, and its perimeter, median and other thread diameters [m].
+/// The net's material, checked, and its perimeter, median and other thread diameters \[m\].
 fn diameters(net: &NetSpec) -> R<[f64; 3]> {
     material("net", &net.material())?;
     let th = &net.threads;
@@ -311,7 +312,7 @@ fn add_bullet(
     let pl = at.place;
     let local = at.geo.knots[node];
     let out = (local.x * pl.e1 + local.y * pl.e2)
-        .try_normalize(1e-12)
+        .try_normalize(MIN_DIRECTION_NORM)
         .unwrap_or(Vec3::zeros());
     let dv_frame = speed * (div.to_radians().cos() * pl.axis + div.to_radians().sin() * out);
     let r_frame = pl.centre + pl.fold * (local.x * pl.e1 + local.y * pl.e2);

@@ -30,7 +30,7 @@ pub(super) enum Pt {
     },
 }
 
-/// A segment before numbering: (end a, end b, l0 [m], k [N/m], c [N s/m], kind).
+/// A segment before numbering: (end a, end b, l0 \[m\], k [N/m], c [N s/m], kind).
 pub(super) type SegPre = (usize, usize, f64, f64, f64, SegmentKind);
 
 #[derive(Default)]
@@ -38,12 +38,12 @@ pub(super) struct Builder {
     pub(super) pts: Vec<Pt>,
     pub(super) segs: Vec<SegPre>,
     pub(super) bodies: Vec<Body>,
-    /// Mass of each body so far, thread lumped on its attachments included [kg].
+    /// Mass of each body so far, thread lumped on its attachments included \[kg\].
     pub(super) body_mass_kg: Vec<f64>,
     pub(super) inits: Vec<BodyInit>,
 }
 
-/// c = 2 xi sqrt(m_s k) of a segment of mass `ms` [kg] and stiffness `k`
+/// c = 2 xi sqrt(m_s k) of a segment of mass `ms` \[kg\] and stiffness `k`
 /// [N/m], or the material's coefficient (SPEC section 3).
 pub(super) fn damping(mat: &Material, ms: f64, k: f64) -> f64 {
     match (mat.damping_ratio, mat.damping_n_s_m) {
