@@ -17,30 +17,11 @@
 
 use std::time::Instant;
 use tethernet::contact::broad::SphereTree;
-use tethernet::forces::external::Inputs;
 use tethernet::math::Vec3;
 use tethernet::sim::Simulation;
 
 mod common;
-use common::cpu_seconds;
-
-/// Communication step of the host [s].
-const COMM_S: f64 = 0.05;
-/// Delay between impact and the closing command [s].
-const CLOSE_DELAY_S: f64 = 0.8;
-/// Winch speed [m/s], stall tension [N], reeled length that closes the ring [m].
-const WINCH_M_S: f64 = 0.4;
-const STALL_N: f64 = 2.0;
-const REEL_M: f64 = 1.6;
-/// Towing thrust [N] (Table 1).
-const THRUST_N: f64 = 15.0;
-
-fn arg(args: &[String], name: &str) -> Option<f64> {
-    args.iter()
-        .position(|a| a == name)
-        .and_then(|i| args.get(i + 1))
-        .and_then(|s| s.parse().ok())
-}
+use common::{IOD_COMM_S, IodHostLaw, arg, cpu_seconds};
 
 fn distance_chaser_target(sim: &Simulation) -> f64 {
     let m = sim.model();
@@ -67,55 +48,30 @@ fn main() {
         m.bodies.len(),
         m.contact.as_ref().map_or(0, |c| c.shapes.len())
     );
-    let winches = m.winches();
-
+    let mut law = IodHostLaw::new(&sim, tow_s);
     let mut next_print = every;
-    let (mut impact_s, mut tow_from): (Option<f64>, Option<f64>) = (None, None);
     let (wall0, cpu0) = (Instant::now(), cpu_seconds());
-    let mut inputs = Inputs {
-        winch_reeled_m: vec![0.0; winches],
-        ..Default::default()
-    };
     let mut k = 0u64;
     loop {
-        let t = k as f64 * COMM_S;
-        if impact_s.is_none() && sim.state().contact_impact {
-            impact_s = Some(t);
+        let t = k as f64 * IOD_COMM_S;
+        let towing = law.tow_from_s.is_some();
+        let Some(inputs) = law.inputs_at(&mut sim, t) else {
+            break;
+        };
+        if !towing && law.tow_from_s.is_some() {
+            next_print = t + every;
         }
-        if let Some(ti) = impact_s
-            && tow_from.is_none()
-            && t >= ti + CLOSE_DELAY_S
-        {
-            if sim.outputs().closing_tension_max_n < STALL_N {
-                for w in inputs.winch_reeled_m[..winches].iter_mut() {
-                    *w = (*w + WINCH_M_S * COMM_S).min(REEL_M);
-                }
-            }
-            if inputs.winch_reeled_m[..winches]
-                .iter()
-                .all(|&w| w >= REEL_M)
-            {
-                tow_from = Some(t);
-                next_print = t + every;
-            }
-        }
-        if let Some(tt) = tow_from {
-            if t >= tt + tow_s - 1e-9 {
-                break;
-            }
-            inputs.thrust_n = THRUST_N;
-        }
-        assert!(impact_s.is_some() || t < 10.0, "no impact in 10 s");
-        sim.set_inputs(inputs.clone()).expect("inputs");
+        assert!(law.impact_s.is_some() || t < 10.0, "no impact in 10 s");
+        sim.set_inputs(inputs).expect("inputs");
         for w in sim.take_warnings() {
             eprintln!("warning: {w}");
         }
         k += 1;
-        if let Err(e) = sim.advance_to(k as f64 * COMM_S) {
+        if let Err(e) = sim.advance_to(k as f64 * IOD_COMM_S) {
             eprintln!("failed: {e}");
             std::process::exit(1);
         }
-        if tow_from.is_some() && sim.time() >= next_print - 1e-9 {
+        if law.tow_from_s.is_some() && sim.time() >= next_print - 1e-9 {
             next_print += every;
             let o = sim.outputs();
             println!(
@@ -129,7 +85,6 @@ fn main() {
         }
     }
     let t_end = sim.time();
-    let _ = k;
     let wall = wall0.elapsed().as_secs_f64();
     let cpu = cpu_seconds() - cpu0;
     let w = sim.state().work;
@@ -139,9 +94,10 @@ fn main() {
     });
     println!("final state hash {hash:016x}");
     println!(
-        "\ncapture {:.2} s + towing {tow_s} s at {THRUST_N} N (verlet, comm step {COMM_S} s); impact at {}",
-        tow_from.unwrap_or(t_end),
-        impact_s.map_or("never".into(), |t| format!("{t:.2} s"))
+        "\ncapture {:.2} s + towing {tow_s} s at {} N (verlet, comm step {IOD_COMM_S} s); impact at {}",
+        law.tow_from_s.unwrap_or(t_end),
+        IodHostLaw::THRUST_N,
+        law.impact_s.map_or("never".into(), |t| format!("{t:.2} s"))
     );
     println!(
         "wall {wall:.2} s, thread CPU {cpu:.2} s, x real time {:.1} (CPU), force evaluations {} ({:.2} us CPU each), substeps {}",

@@ -14,6 +14,9 @@ use tethernet::math::Vec3;
 use tethernet::scene::{Method, Overrides};
 use tethernet::sim::Simulation;
 
+mod common;
+use common::{IOD_COMM_S, IodHostLaw, arg};
+
 fn fnv(h: u64, bytes: &[u8]) -> u64 {
     bytes
         .iter()
@@ -95,13 +98,6 @@ fn fingerprint(sim: &mut Simulation) -> u64 {
     h
 }
 
-fn arg(args: &[String], name: &str) -> Option<f64> {
-    args.iter()
-        .position(|a| a == name)
-        .and_then(|i| args.get(i + 1))
-        .and_then(|s| s.parse().ok())
-}
-
 /// A short run: chaser inputs on, winches reeling from 0.1 s.
 fn short_run(preset: &str, method: Option<Method>, t_end: f64) -> Result<u64, String> {
     let ov = Overrides {
@@ -132,53 +128,29 @@ fn short_run(preset: &str, method: Option<Method>, t_end: f64) -> Result<u64, St
     Ok(fingerprint(&mut sim))
 }
 
-/// The host law of bench_iod: impact, close after 0.8 s at 0.4 m/s while
-/// the ring pulls under 2 N, to 1.6 m; then tow at 15 N for `tow_s`.
+/// The IOD capture under the host law of bench_iod, towing for `tow_s`,
+/// cut at `max_s` [s].
 fn capture(method: Option<Method>, tow_s: f64, max_s: f64) -> Result<u64, String> {
     let ov = Overrides {
         method,
         ..Default::default()
     };
     let mut sim = Simulation::from_source("iod", None, &ov).map_err(|e| e.to_string())?;
-    let winches = sim.model().winches();
-    let comm = 0.05;
-    let (mut impact_s, mut tow_from): (Option<f64>, Option<f64>) = (None, None);
-    let mut inputs = Inputs {
-        winch_reeled_m: vec![0.0; winches],
-        ..Default::default()
-    };
+    let mut law = IodHostLaw::new(&sim, tow_s);
     let mut k = 0u64;
     loop {
-        let t = k as f64 * comm;
+        let t = k as f64 * IOD_COMM_S;
         if t >= max_s - 1e-9 {
             break;
         }
-        if impact_s.is_none() && sim.state().contact_impact {
-            impact_s = Some(t);
-        }
-        if let Some(ti) = impact_s
-            && tow_from.is_none()
-            && t >= ti + 0.8
-        {
-            if sim.outputs().closing_tension_max_n < 2.0 {
-                for w in inputs.winch_reeled_m[..winches].iter_mut() {
-                    *w = (*w + 0.4 * comm).min(1.6);
-                }
-            }
-            if inputs.winch_reeled_m[..winches].iter().all(|&w| w >= 1.6) {
-                tow_from = Some(t);
-            }
-        }
-        if let Some(tt) = tow_from {
-            if t >= tt + tow_s - 1e-9 {
-                break;
-            }
-            inputs.thrust_n = 15.0;
-        }
-        sim.set_inputs(inputs.clone()).map_err(|e| e.to_string())?;
+        let Some(inputs) = law.inputs_at(&mut sim, t) else {
+            break;
+        };
+        sim.set_inputs(inputs).map_err(|e| e.to_string())?;
         let _ = sim.take_warnings();
         k += 1;
-        sim.advance_to(k as f64 * comm).map_err(|e| e.to_string())?;
+        sim.advance_to(k as f64 * IOD_COMM_S)
+            .map_err(|e| e.to_string())?;
     }
     Ok(fingerprint(&mut sim))
 }

@@ -1,4 +1,9 @@
-//! Shared by the benchmarks (`mod common;`): thread CPU time.
+//! Shared by the examples (`mod common;`): thread CPU time, a flag reader,
+//! and the host law of the IOD capture. Each example uses a part.
+#![allow(dead_code)]
+
+use tethernet::forces::external::Inputs;
+use tethernet::sim::Simulation;
 
 /// CPU time of the calling thread [s] (unaffected by other processes' load).
 pub fn cpu_seconds() -> f64 {
@@ -9,4 +14,84 @@ pub fn cpu_seconds() -> f64 {
     // SAFETY: clock_gettime writes into the timespec we own.
     unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
     ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
+/// The number after flag `name` in `args`, if any.
+pub fn arg(args: &[String], name: &str) -> Option<f64> {
+    args.iter()
+        .position(|a| a == name)
+        .and_then(|i| args.get(i + 1))
+        .and_then(|s| s.parse().ok())
+}
+
+/// Communication step of the IOD host [s].
+pub const IOD_COMM_S: f64 = 0.05;
+
+/// The IOD host law of tests/iod_capture.rs and examples/iod_capture.py
+/// (paper section 3.1): wait for the impact; 0.8 s later reel every winch
+/// at 0.4 m/s while the ring pulls less than 2 N, to 1.6 m; then tow at
+/// 15 N for `tow_s`.
+pub struct IodHostLaw {
+    /// Time of the first contact [s].
+    pub impact_s: Option<f64>,
+    /// Time the ring closed and the tow began [s].
+    pub tow_from_s: Option<f64>,
+    tow_s: f64,
+    winches: usize,
+    inputs: Inputs,
+}
+
+impl IodHostLaw {
+    /// Delay between impact and the closing command [s].
+    const CLOSE_DELAY_S: f64 = 0.8;
+    /// Winch speed [m/s], stall tension [N], reeled length that closes the ring [m].
+    const WINCH_M_S: f64 = 0.4;
+    const STALL_N: f64 = 2.0;
+    const REEL_M: f64 = 1.6;
+    /// Towing thrust [N] (Table 1).
+    pub const THRUST_N: f64 = 15.0;
+
+    /// The law for `sim`'s winches, towing for `tow_s` [s].
+    pub fn new(sim: &Simulation, tow_s: f64) -> Self {
+        let winches = sim.model().winches();
+        Self {
+            impact_s: None,
+            tow_from_s: None,
+            tow_s,
+            winches,
+            inputs: Inputs {
+                winch_reeled_m: vec![0.0; winches],
+                ..Default::default()
+            },
+        }
+    }
+
+    /// The inputs of the communication step that starts at `t` [s], or
+    /// `None` when the tow is over.
+    pub fn inputs_at(&mut self, sim: &mut Simulation, t: f64) -> Option<Inputs> {
+        if self.impact_s.is_none() && sim.state().contact_impact {
+            self.impact_s = Some(t);
+        }
+        if let Some(ti) = self.impact_s
+            && self.tow_from_s.is_none()
+            && t >= ti + Self::CLOSE_DELAY_S
+        {
+            let winches = &mut self.inputs.winch_reeled_m[..self.winches];
+            if sim.outputs().closing_tension_max_n < Self::STALL_N {
+                for w in winches.iter_mut() {
+                    *w = (*w + Self::WINCH_M_S * IOD_COMM_S).min(Self::REEL_M);
+                }
+            }
+            if winches.iter().all(|&w| w >= Self::REEL_M) {
+                self.tow_from_s = Some(t);
+            }
+        }
+        if let Some(tt) = self.tow_from_s {
+            if t >= tt + self.tow_s - 1e-9 {
+                return None;
+            }
+            self.inputs.thrust_n = Self::THRUST_N;
+        }
+        Some(self.inputs.clone())
+    }
 }
