@@ -3,9 +3,10 @@
 //! Runs every preset with every integrator over a short span (inputs on,
 //! winches reeling where the scene has them), the IOD capture through its
 //! first contacts with each integrator, and the capture + tow of
-//! `bench_iod`; prints one FNV-1a hash per run over the encoded state, the
-//! outputs and the segment tensions. Two builds that print the same lines
-//! computed the same bits.
+//! `bench_iod`; prints one FNV-1a hash per run over every number of the
+//! state (in a form that does not depend on the codec), the outputs and the
+//! segment tensions. Two builds that print the same lines computed the same
+//! bits.
 //!
 //! `cargo run --release --example fingerprint [-- --tow 30]`
 
@@ -13,6 +14,7 @@ use tethernet::forces::external::Inputs;
 use tethernet::math::Vec3;
 use tethernet::scene::{Method, Overrides};
 use tethernet::sim::Simulation;
+use tethernet::state::State;
 
 mod common;
 use common::{IOD_COMM_S, IodHostLaw, arg};
@@ -98,34 +100,72 @@ fn fingerprint(sim: &mut Simulation) -> u64 {
     h
 }
 
-/// A short run: chaser inputs on, winches reeling from 0.1 s.
+/// Chaser inputs on; the winches reel from 0.1 s.
+fn short_inputs(t: f64) -> Inputs {
+    let mut inputs = Inputs {
+        thrust_n: 5.0,
+        rcs_force_body_n: Vec3::new(0.1, -0.2, 0.05),
+        control_torque_body_n_m: Vec3::new(0.01, 0.0, -0.02),
+        winch_reeled_m: vec![0.0; 4],
+    };
+    if t >= 0.1 {
+        for (w, x) in inputs.winch_reeled_m.iter_mut().zip([0.05, 0.02, 0.0, 0.1]) {
+            *w = x * (t - 0.05) / 0.1;
+        }
+    }
+    inputs
+}
+
+/// Advance `sim` in 0.01 s steps to `t_end` with [`short_inputs`].
+fn run_short(sim: &mut Simulation, t_end: f64) -> Result<(), String> {
+    let comm = 0.01;
+    while sim.time() < t_end - 1e-9 {
+        let k = (sim.time() / comm).round() as usize;
+        sim.set_inputs(short_inputs(k as f64 * comm))
+            .map_err(|e| e.to_string())?;
+        let _ = sim.take_warnings();
+        sim.advance_to((k + 1) as f64 * comm)
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}
+
+/// A short run of `preset` with `method` to `t_end` [s].
 fn short_run(preset: &str, method: Option<Method>, t_end: f64) -> Result<u64, String> {
     let ov = Overrides {
         method,
         ..Default::default()
     };
     let mut sim = Simulation::from_source(preset, None, &ov).map_err(|e| e.to_string())?;
-    let comm = 0.01;
-    let steps = (t_end / comm).round() as usize;
-    for k in 0..steps {
-        let t = k as f64 * comm;
-        let mut inputs = Inputs {
-            thrust_n: 5.0,
-            rcs_force_body_n: Vec3::new(0.1, -0.2, 0.05),
-            control_torque_body_n_m: Vec3::new(0.01, 0.0, -0.02),
-            winch_reeled_m: vec![0.0; 4],
-        };
-        if t >= 0.1 {
-            for (w, x) in inputs.winch_reeled_m.iter_mut().zip([0.05, 0.02, 0.0, 0.1]) {
-                *w = x * (t - 0.05) / 0.1;
-            }
-        }
-        sim.set_inputs(inputs).map_err(|e| e.to_string())?;
-        let _ = sim.take_warnings();
-        sim.advance_to((k + 1) as f64 * comm)
-            .map_err(|e| e.to_string())?;
-    }
+    run_short(&mut sim, t_end)?;
     Ok(fingerprint(&mut sim))
+}
+
+/// Save mid-reel, run on, restore the decoded state and run again (the two
+/// ends must agree), then reset and rerun the start: every way a state
+/// comes back into a simulation.
+fn restore_run(preset: &str, method: Option<Method>) -> Result<u64, String> {
+    let ov = Overrides {
+        method,
+        ..Default::default()
+    };
+    let mut sim = Simulation::from_source(preset, None, &ov).map_err(|e| e.to_string())?;
+    run_short(&mut sim, 0.2)?;
+    let saved = sim.state().encode();
+    run_short(&mut sim, 0.3)?;
+    let first = fingerprint(&mut sim);
+    let state = State::decode(&saved, sim.state().y.len())?;
+    sim.set_state(state).map_err(|e| e.to_string())?;
+    run_short(&mut sim, 0.3)?;
+    let again = fingerprint(&mut sim);
+    if again != first {
+        return Err(format!(
+            "restored run differs: {first:016x} vs {again:016x}"
+        ));
+    }
+    sim.reset();
+    run_short(&mut sim, 0.1)?;
+    Ok(fnv(first, &fingerprint(&mut sim).to_le_bytes()))
 }
 
 /// The IOD capture under the host law of bench_iod, towing for `tow_s`,
@@ -178,6 +218,13 @@ fn main() {
         for (mname, m) in methods {
             line(format!("{preset}/{mname} 0.3 s"), short_run(preset, m, 0.3));
         }
+    }
+    for (preset, (mname, m)) in [
+        ("iod", methods[1]),
+        ("iod", methods[4]),
+        ("tug", methods[3]),
+    ] {
+        line(format!("{preset}/{mname} restored"), restore_run(preset, m));
     }
     for (mname, m) in [
         ("implicit", Some(Method::Implicit)),

@@ -35,9 +35,9 @@ impl fmt::Display for SimError {
 impl std::error::Error for SimError {}
 
 /// The state and the rigging it reels, replaced together so that neither
-/// goes stale: the rigging is derived from `state.closing_reeled_m` when a
-/// state comes in, and only [`winch::reel_to`] changes both.
-#[derive(Debug, Clone)]
+/// goes stale: every state that comes in (construction, reset, restore,
+/// a failed step's rollback) derives its rigging from
+/// `state.closing_reeled_m`, and only [`winch::reel_to`] changes both.
 struct Live {
     state: State,
     /// `None` without a closing ring: the model's own rigging holds.
@@ -53,12 +53,17 @@ impl Live {
         });
         Self { state, rigging }
     }
+
+    /// Segments and masses now.
+    fn rigging<'a>(&'a self, model: &'a Model) -> &'a Rigging {
+        self.rigging.as_ref().unwrap_or(&model.rigging)
+    }
 }
 
 /// A running scene.
 pub struct Simulation {
     model: Model,
-    initial: Live,
+    initial: State,
     live: Live,
     ws: Workspace,
     integrator: Box<dyn Integrator + Send>,
@@ -86,11 +91,11 @@ impl Simulation {
 
     /// A simulation of an already compiled model, from its initial state.
     pub fn from_model(model: Model, reference: Reference) -> Self {
-        let initial = Live::new(&model, State::initial(&model, reference));
+        let initial = State::initial(&model, reference);
         Self {
             ws: Workspace::for_model(&model),
             integrator: integrators::for_settings(&model.integrator),
-            live: initial.clone(),
+            live: Live::new(&model, initial.clone()),
             initial,
             model,
             warnings: vec![],
@@ -107,7 +112,7 @@ impl Simulation {
     }
     /// Segments and masses now: the model's, with the closing ring as reeled.
     pub fn rigging(&self) -> &Rigging {
-        self.live.rigging.as_ref().unwrap_or(&self.model.rigging)
+        self.live.rigging(&self.model)
     }
     /// Time since scene start \[s\].
     pub fn time(&self) -> f64 {
@@ -156,8 +161,7 @@ impl Simulation {
         }
         let previous = std::mem::replace(&mut self.live.state.inputs, inputs);
         if let Some(ring) = &self.model.closing {
-            let commands = &self.live.state.inputs.winch_reeled_m;
-            let (_, w) = winch::targets(ring, commands, &previous.winch_reeled_m);
+            let (_, w) = winch::targets(ring, &self.live.state.inputs, &previous);
             self.warnings.extend(w);
         }
         Ok(())
@@ -188,7 +192,7 @@ impl Simulation {
 
     /// Back to the initial state (time 0, inputs zero).
     pub fn reset(&mut self) {
-        self.live = self.initial.clone();
+        self.live = Live::new(&self.model, self.initial.clone());
     }
 
     /// Replace the state (e.g. an FMU state restored by the host).
@@ -247,7 +251,7 @@ impl Simulation {
                 ),
             });
         }
-        let saved = self.live.clone();
+        let saved = self.live.state.clone();
         let mut lap = Lap::start(self.ws.profile.is_some());
         self.recenter();
         let result = self.integrate_reeling(t_end);
@@ -255,7 +259,7 @@ impl Simulation {
             p.advance_s += lap.lap();
         }
         if result.is_err() {
-            self.live = saved;
+            self.live = Live::new(&self.model, saved);
         }
         result
     }
@@ -267,7 +271,7 @@ impl Simulation {
             return self.integrate(t_end);
         };
         let from = self.live.state.closing_reeled_m.clone();
-        let cmd = &self.live.state.inputs.winch_reeled_m;
+        let cmd = &self.live.state.inputs;
         let (to, _) = winch::targets(ring, cmd, cmd);
         let t0 = self.time();
         let chunks = winch::ramp_chunks(ring, &from, &to, t_end - t0);
@@ -373,11 +377,11 @@ impl Simulation {
 
     /// One force evaluation at the current state, filling the workspace.
     fn evaluate(&mut self) {
-        let Live { state: st, rigging } = &self.live;
+        let st = &self.live.state;
         let mut dy = vec![0.0; st.y.len()];
         let mut dynamics = Dynamics {
             model: &self.model,
-            rigging: rigging.as_ref().unwrap_or(&self.model.rigging),
+            rigging: self.live.rigging(&self.model),
             inputs: &st.inputs,
             reference: &st.reference,
             ws: &mut self.ws,

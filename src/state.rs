@@ -12,10 +12,31 @@
 
 use crate::codec::{Reader, Writer};
 use crate::forces::external::Inputs;
-use crate::integrators::{SolverState, Work};
 use crate::math::Vec3;
 use crate::model::Model;
 use crate::orbit::Reference;
+
+/// Work counters (cumulative since the scene started).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Work {
+    /// Right-hand-side (force) evaluations.
+    pub rhs_evals: u64,
+    /// Accepted steps (substeps).
+    pub steps: u64,
+    /// Rejected steps (dopri5).
+    pub rejected: u64,
+    /// Matrix factorizations (implicit).
+    pub factorizations: u64,
+}
+
+/// Persistent integrator state.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SolverState {
+    /// Dopri5: step size proposed for the next step \[s\] (0: not yet known).
+    pub h_next_s: f64,
+    /// Dopri5 PI controller: previous error norm.
+    pub err_prev: f64,
+}
 
 /// The state of a running scene.
 #[derive(Debug, Clone, PartialEq)]

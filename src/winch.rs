@@ -18,6 +18,7 @@
 //! E A ~ 20 kN would otherwise be a tension step of E A ds / L.
 
 use crate::diagnostics;
+use crate::forces::external::Inputs;
 use crate::math::{Vec3, vec3_at};
 use crate::model::{ClosingRing, Model, Rigging};
 use crate::state::State;
@@ -36,18 +37,20 @@ pub const RAMP_CHUNK_S: f64 = 1e-4;
 /// Relative round-off ignored by [`ceil_tol`].
 const CEIL_TOLERANCE: f64 = 1e-12;
 
-/// The winch commands in `commands` (one per winch, missing ones 0)
-/// clamped to each span's range; `previous` are the commands before (a
-/// clamped command warns once, when it changes). Returns the targets and
-/// the warnings.
-pub fn targets(ring: &ClosingRing, commands: &[f64], previous: &[f64]) -> (Vec<f64>, Vec<String>) {
-    let get = |v: &[f64], k: usize| v.get(k).copied().unwrap_or(0.0);
+/// The winch commands of `commands` clamped to each span's range;
+/// `previous` are the inputs before (a clamped command warns once, when it
+/// changes). Returns the targets and the warnings.
+pub fn targets(
+    ring: &ClosingRing,
+    commands: &Inputs,
+    previous: &Inputs,
+) -> (Vec<f64>, Vec<String>) {
     let mut warnings = vec![];
     let mut reeled = Vec::with_capacity(ring.spans.len());
     for (k, span) in ring.spans.iter().enumerate() {
-        let cmd = get(commands, span.bullet);
+        let cmd = commands.winch_m(span.bullet);
         let (s, clamped) = ring.clamp(k, cmd);
-        if clamped && cmd != get(previous, span.bullet) {
+        if clamped && cmd != previous.winch_m(span.bullet) {
             let why = if cmd < 0.0 {
                 "a winch cannot pay out more than its stored thread".to_string()
             } else {
@@ -91,7 +94,8 @@ fn ceil_tol(x: f64) -> f64 {
 /// Reel the ring to `reeled` (one per span, already clamped): reconfigure
 /// `rigging`, move mass with its momentum, book the energy change. Only
 /// the ring's segments and particles change, so the ledger terms are
-/// evaluated on them alone.
+/// evaluated on them alone. `rigging` must be the one `state` reels (a
+/// [`crate::sim::Simulation`] keeps the two together); both change here.
 pub fn reel_to(model: &Model, rigging: &mut Rigging, state: &mut State, reeled: &[f64]) {
     let Some(ring) = model.closing.as_ref() else {
         return;
@@ -116,16 +120,6 @@ pub fn reel_to(model: &Model, rigging: &mut Rigging, state: &mut State, reeled: 
         (after.elastic_j - before.elastic_j) + (after.potential_j - before.potential_j);
 }
 
-/// Velocity offset of layout particle `q` in `y`.
-fn vel_index(model: &Model, q: usize) -> usize {
-    let n = model.n_nodes();
-    if q < n {
-        model.layout.node_v(q)
-    } else {
-        model.layout.body_v(q - n)
-    }
-}
-
 /// Mass left the ring's particles whose mass fell (at their velocity, into
 /// a pool) and reached those whose mass grew (at the pool's mean velocity).
 fn exchange_momentum(model: &Model, rigging: &Rigging, state: &mut State, old_mass: &[f64]) {
@@ -139,10 +133,11 @@ fn exchange_momentum(model: &Model, rigging: &Rigging, state: &mut State, old_ma
         let dm = masses.particle_kg(q) - m0;
         if dm < 0.0 {
             pool_m -= dm;
-            pool_p -= dm * vec3_at(y, vel_index(model, q));
+            pool_p -= dm * vec3_at(y, model.layout.particle_v(q));
         }
     }
-    if pool_m <= 0.0 {
+    // a NaN pool moves nothing, as no pool does
+    if pool_m.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return;
     }
     let v_pool = pool_p / pool_m;
@@ -150,7 +145,7 @@ fn exchange_momentum(model: &Model, rigging: &Rigging, state: &mut State, old_ma
         let m1 = masses.particle_kg(q);
         let dm = m1 - m0;
         if dm > 0.0 {
-            let o = vel_index(model, q);
+            let o = model.layout.particle_v(q);
             let v1 = (m0 * vec3_at(y, o) + dm * v_pool) / m1;
             y[o..o + 3].copy_from_slice(v1.as_slice());
         }

@@ -785,3 +785,41 @@ fn shared_library_exports_exactly_the_34_fmi_functions() {
     assert_eq!(expected.len(), 34);
     assert_eq!(got, expected);
 }
+
+#[test]
+fn a_ring_with_more_winches_than_inputs_is_refused_by_the_fmu_not_the_core() {
+    // the deploy net with 9 bullets on its mouth, each holding a winch
+    let deploy = tethernet::scene::PRESETS
+        .iter()
+        .find(|p| p.0 == "deploy")
+        .unwrap()
+        .1;
+    let mut text = format!("{deploy}\n[net.closing]\ndiameter_m = 0.002\n");
+    for node in [2, 4, 6, 8, 22] {
+        text += &format!(
+            "[[bullet]]\nmass_kg = 0.07\ninertia_kg_m2 = [2e-5, 2e-5, 1e-5]\nnode = {node}\nspeed_m_s = 2.0\ndivergence_deg = 30.0\n"
+        );
+    }
+    let scene = tethernet::scene::parse(&text, "nine").unwrap();
+    let sim = tethernet::sim::Simulation::new(&scene).expect("the core has no winch limit");
+    assert_eq!(sim.model().winches(), 9);
+    let dir = std::env::temp_dir().join(format!("tethernet nine {}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("nine.toml"), &text).unwrap();
+    let f = Fmu::with(
+        Some(&format!("file://{}", dir.display()).replace(' ', "%20")),
+        false,
+    );
+    assert_eq!(f.set_string("scene", "nine.toml"), fmi2Status::OK);
+    assert_eq!(f.enter(), fmi2Status::OK);
+    assert_eq!(f.exit(), fmi2Status::Error);
+    let m = f.last_message();
+    assert!(
+        m.contains("9 winches") && m.contains(&format!("winch[1..{}]", variables::WINCH_INPUTS)),
+        "{m}"
+    );
+    // the instance stays in initialization mode: another scene builds
+    assert_eq!(f.set_string("scene", "iod"), fmi2Status::OK);
+    assert_eq!(f.exit(), fmi2Status::OK);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

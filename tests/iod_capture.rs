@@ -413,6 +413,8 @@ fn iod_closed_net_holds_the_cube_and_friction_damps_its_tumble() {
     // share of everything behind the chaser, F (M - m_c) / M
     let sim = Simulation::from_source("iod", None, &Default::default()).unwrap();
     let m = sim.model();
+    // at zero reel-in: reeling moves ring mass between the net's particles,
+    // never onto the chaser, and keeps the total
     let m_c = m.rigging.masses.body_kg[m.roles.chaser.unwrap()];
     let expected = THRUST_N * (m.rigging.masses.total_kg() - m_c) / m.rigging.masses.total_kg();
     let pulled = mean(&last100, |x| x.tether_chaser_n);

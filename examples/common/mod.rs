@@ -27,8 +27,8 @@ pub fn arg(args: &[String], name: &str) -> Option<f64> {
 /// Communication step of the IOD host [s].
 pub const IOD_COMM_S: f64 = 0.05;
 
-/// The IOD host law of tests/iod_capture.rs and examples/iod_capture.py
-/// (paper section 3.1): wait for the impact; 0.8 s later reel every winch
+/// The IOD host law, the same as tests/iod_capture.rs and
+/// examples/iod_capture.py use (paper section 3.1): wait for the impact; 0.8 s later reel every winch
 /// at 0.4 m/s while the ring pulls less than 2 N, to 1.6 m; then tow at
 /// 15 N for `tow_s`.
 pub struct IodHostLaw {

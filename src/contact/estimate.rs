@@ -13,33 +13,37 @@
 use super::hunt_crossley;
 use super::query::{each_contact, pose};
 use crate::model::{ContactModel, Model};
-use crate::workspace::{BoundScratch, Workspace};
+use crate::workspace::Workspace;
 
-/// Add to `bs.ksum`/`bs.csum` the stiffness \[N/m\] and damping \[N s/m\] a
-/// contact may reach at each point within the next macro step
-/// (`ws.horizon_s`; 0: unknown, every pair counts). `bs.tsum` holds the
-/// thread tension on each point, `mass(p)` its effective mass \[kg\].
+/// The verlet bound's per-point sums the estimate reads and adds to.
+pub struct BoundSums<'a> {
+    /// Stiffness \[N/m\], added to.
+    pub ksum: &'a mut [f64],
+    /// Damping \[N s/m\], added to.
+    pub csum: &'a mut [f64],
+    /// Thread tension on each point \[N\], read.
+    pub tsum: &'a [f64],
+    /// Contact depth \[m\]: zeros on entry, scratch.
+    pub depth: &'a mut [f64],
+    /// Candidate scratch.
+    pub cand: &'a mut Vec<u32>,
+}
+
+/// Add to `bs.ksum`/`bs.csum` the stiffness and damping a contact may reach
+/// at each point within the next macro step (`ws.horizon_s`; 0: unknown,
+/// every pair counts); `mass(p)` is the point's effective mass \[kg\].
 pub fn stiffness_estimate(
     model: &Model,
     cm: &ContactModel,
     y: &[f64],
     ws: &Workspace,
     mass: &dyn Fn(usize) -> f64,
-    bs: &mut BoundScratch,
+    bs: BoundSums,
 ) {
-    // depth: zeros on entry, one per point
-    let depth = &mut bs.depth;
-    each_contact(
-        model,
-        cm,
-        y,
-        &ws.r,
-        &ws.body_c,
-        &mut bs.cand,
-        |p, _, k, _| {
-            depth[p] = f64::max(depth[p], k.depth_m);
-        },
-    );
+    let depth = bs.depth;
+    each_contact(model, cm, y, &ws.r, &ws.body_c, bs.cand, |p, _, k, _| {
+        depth[p] = f64::max(depth[p], k.depth_m);
+    });
     let h = if ws.horizon_s > 0.0 {
         ws.horizon_s
     } else {
@@ -73,7 +77,7 @@ pub fn stiffness_estimate(
             }
             let x_kin = (1.25 * m * v * v / cm.k_c).powf(0.4);
             let x_static = (t_sum / cm.k_c).powf(2.0 / 3.0);
-            let x = (2.0 * bs.depth[p].max(x_kin).max(x_static)).min(2.0 * x_max);
+            let x = (2.0 * depth[p].max(x_kin).max(x_static)).min(2.0 * x_max);
             let (k, c) = hunt_crossley::tangent(x, v, cm.k_c, cm.lambda);
             bs.ksum[p] += 0.5 * k;
             bs.csum[p] += 0.5 * c;

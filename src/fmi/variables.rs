@@ -285,7 +285,7 @@ const fn param(
     }
 }
 
-use crate::scene::{DEFAULT_PRESET, Method};
+use crate::scene::{DEFAULT_PRESET, Method, or_list};
 use EnergyTerm as E;
 use Input as I;
 use Output as O;
@@ -295,6 +295,9 @@ use VarType::{Boolean, Enumeration, Integer, Real, String as Str};
 /// Closing winches the FMU can command: inputs `winch[1..=WINCH_INPUTS].reeled`.
 /// A scene with more winches is refused when the instance builds it.
 pub const WINCH_INPUTS: usize = 8;
+
+// the instance keeps one warned bit per winch input in a u8 (and its FMU state)
+const _: () = assert!(WINCH_INPUTS <= 8);
 
 /// Bullets the FMU reports: outputs `bullet[1..=BULLET_OUTPUTS].r_lvlh`
 /// (further bullets are simulated, not reported).
@@ -332,8 +335,7 @@ pub fn methods_expected() -> String {
         .iter()
         .map(|(v, name, _)| format!("{v} ({name})"))
         .collect();
-    let (last, rest) = items.split_last().expect("at least one item");
-    format!("expected {} or {last}", rest.join(", "))
+    format!("expected {}", or_list(&items))
 }
 
 /// Unit definitions: (name, exponents of kg, m, s, rad).
@@ -464,4 +466,58 @@ pub fn by_vr(vr: u32) -> Option<&'static Var> {
 /// The row named `name`, if any.
 pub fn by_name(name: &str) -> Option<&'static Var> {
     VARIABLES.iter().find(|v| v.name == name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_table_has_one_row_per_winch_input_and_three_per_bullet_output() {
+        let winches: Vec<usize> = VARIABLES
+            .iter()
+            .filter_map(|v| match v.slot {
+                Slot::Input(Input::Winch(k)) => Some(k),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(winches, (0..WINCH_INPUTS).collect::<Vec<_>>());
+        let bullets = VARIABLES
+            .iter()
+            .filter(|v| matches!(v.slot, Slot::Output(Output::Bullet(b, k)) if b < BULLET_OUTPUTS && k < 3))
+            .count();
+        let any_bullet = VARIABLES
+            .iter()
+            .filter(|v| matches!(v.slot, Slot::Output(Output::Bullet(..))))
+            .count();
+        assert_eq!(
+            (bullets, any_bullet),
+            (3 * BULLET_OUTPUTS, 3 * BULLET_OUTPUTS)
+        );
+        for (k, v) in VARIABLES.iter().enumerate() {
+            if let Slot::Input(Input::Winch(w)) = v.slot {
+                assert_eq!(v.name, format!("winch[{}].reeled", w + 1), "row {k}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_scene_parameter_names_every_preset_and_starts_at_the_default() {
+        let scene = by_name("scene").expect("scene parameter");
+        for name in crate::scene::preset_names() {
+            assert!(scene.description.contains(name), "{name} missing");
+        }
+        assert_eq!(scene.start, Start::String(crate::scene::DEFAULT_PRESET));
+    }
+
+    #[test]
+    fn method_values_round_trip_through_the_enumeration() {
+        for (value, name, _) in solver_methods() {
+            let m = method_of(value).expect("a value of the table");
+            assert_eq!(m.map_or("scene", |m| m.name()), name);
+        }
+        assert_eq!(method_of(0), None);
+        assert_eq!(method_of(METHOD_SCENE + 1 + Method::ALL.len() as i32), None);
+        assert!(methods_expected().ends_with("or 5 (implicit)"));
+    }
 }

@@ -1,9 +1,10 @@
 //! What every scheme shares: the [`System`] it advances, the
-//! [`Integrator`] trait, work counters, persistent solver state, and the
-//! substep count.
+//! [`Integrator`] trait and the substep count. Work counters and the
+//! solver's persistent state are part of the [`crate::state::State`].
 
 use super::jacobian::Jacobian;
 use crate::model::Layout;
+use crate::state::{SolverState, Work};
 
 /// What an integrator needs from the model in motion.
 pub trait System {
@@ -29,28 +30,6 @@ pub trait System {
             y[i] += half_h * dy[i];
         }
     }
-}
-
-/// Work counters (cumulative since the scene started).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct Work {
-    /// Right-hand-side (force) evaluations.
-    pub rhs_evals: u64,
-    /// Accepted steps (substeps).
-    pub steps: u64,
-    /// Rejected steps (dopri5).
-    pub rejected: u64,
-    /// Matrix factorizations (implicit).
-    pub factorizations: u64,
-}
-
-/// Persistent integrator state.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct SolverState {
-    /// Dopri5: step size proposed for the next step \[s\] (0: not yet known).
-    pub h_next_s: f64,
-    /// Dopri5 PI controller: previous error norm.
-    pub err_prev: f64,
 }
 
 /// A failure inside an integrator.

@@ -6,15 +6,15 @@
 //! spoil the dissipated energy by 1e-3 on the deploy net). `fixed_step`
 //! runs the 5th-order solution at a fixed step.
 
-use super::common::{
-    IntegrationError, Integrator, SolverState, System, Work, normalize_quats, substeps,
-};
+use super::common::{IntegrationError, Integrator, System, normalize_quats, substeps};
+use crate::state::{SolverState, Work};
 
 /// Dormand-Prince 5(4) with PI step control.
 pub struct Dopri5 {
     /// Relative tolerance.
     pub rtol: f64,
-    /// Absolute tolerance \[m\] (m/s for velocities).
+    /// Absolute tolerance, one value for every entry of `y` in its own unit
+    /// (m, m/s, quaternion, rad/s, J).
     pub atol: f64,
     /// First trial step \[s\]; automatic when `None`.
     pub first_step_s: Option<f64>,
@@ -70,8 +70,8 @@ struct Stages {
 }
 
 impl Dopri5 {
-    /// One step from (t, y) with k[0] = f(t, y); writes the 5th-order result
-    /// to `out`, leaves k[6] = f(t + h, out); returns the error norm.
+    /// One step from (t, y) with `k[0] = f(t, y)`; writes the 5th-order result
+    /// to `out`, leaves `k[6] = f(t + h, out)`; returns the error norm.
     #[allow(clippy::too_many_arguments)] // scratch buffers passed in to stay allocation-free
     fn step(
         &self,
@@ -112,12 +112,14 @@ impl Dopri5 {
 }
 
 /// Step-size controller constants (Hairer, Norsett & Wanner II.4): the
-/// safety factor, the PI exponents (alpha = 0.7/5, beta = 0.4/5, i.e.
-/// beta = 0.04 of the 5th-order method), and the bounds on the growth
-/// factor after an accepted and a rejected step.
+/// safety factor, the PI exponents alpha = 0.7/5 and beta = 0.4/5 (Hairer's
+/// beta = 0.04 scaled as his code scales it, 0.08 here), the exponent 1/5 of
+/// the error after a rejection, and the bounds on the growth factor after
+/// an accepted and a rejected step.
 const SAFETY: f64 = 0.9;
 const PI_ALPHA: f64 = 0.7 / 5.0;
 const PI_BETA: f64 = 0.4 / 5.0;
+const REJECT_EXPONENT: f64 = 0.2;
 const GROW_MIN: f64 = 0.2;
 const GROW_MAX: f64 = 10.0;
 const SHRINK_MIN: f64 = 0.1;
@@ -270,7 +272,7 @@ fn accepted_growth(err: f64, solver: &mut SolverState) -> f64 {
 /// Shrink factor after a rejected step (0.1 when the error is not finite).
 fn rejected_shrink(err: f64) -> f64 {
     if err.is_finite() {
-        (SAFETY * err.powf(-0.2)).clamp(SHRINK_MIN, SHRINK_MAX)
+        (SAFETY * err.powf(-REJECT_EXPONENT)).clamp(SHRINK_MIN, SHRINK_MAX)
     } else {
         SHRINK_MIN
     }

@@ -4,7 +4,7 @@
 //! Translational particles (nodes and body centres of mass) with forces
 //! f(x, v), stiffness K = df/dx and damping D = df/dv of the threads and of
 //! the point-body contacts (normal law and friction, on the particle's
-//! diagonal: [`crate::jacobian`]), so neither a stiff thread nor a tiny
+//! diagonal: [`crate::step::jacobian`]), so neither a stiff thread nor a tiny
 //! friction threshold v_s bounds the step. One
 //! step of h from (x0, v0), with f0 the full force at the start:
 //!   (M - h D - h^2 K) dv = h (f0 + h K v0),  v1 = v0 + dv,  x1 = x0 + h v1.
@@ -19,11 +19,12 @@
 //! within a large step). One force evaluation per step plus one per call.
 //! The step is the largest <= `step_s` that divides the span.
 
-use super::common::{IntegrationError, Integrator, SolverState, System, Work, substeps};
+use super::common::{IntegrationError, Integrator, System, substeps};
 use super::jacobian::Jacobian;
 use super::sparse::BlockEnvelope;
 use crate::math::{Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
 use crate::model::Layout;
+use crate::state::{SolverState, Work};
 use std::sync::Mutex;
 
 /// The linearly implicit scheme, with its matrix pattern cached.

@@ -13,10 +13,8 @@ mod rk4;
 mod sparse;
 mod verlet;
 
-pub use common::{
-    DEFAULT_STEP_S, IntegrationError, Integrator, SolverState, System, Work, normalize_quats,
-    substeps,
-};
+pub use crate::state::{SolverState, Work};
+pub use common::{DEFAULT_STEP_S, IntegrationError, Integrator, System, normalize_quats, substeps};
 pub use dopri5::Dopri5;
 pub use implicit::Implicit;
 pub use jacobian::{ContactBlock, Jacobian};

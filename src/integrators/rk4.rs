@@ -1,9 +1,8 @@
 //! Classical fourth-order Runge-Kutta with a fixed step (the largest step
 //! <= `step_s` that divides the span), quaternions renormalised after each step.
 
-use super::common::{
-    IntegrationError, Integrator, SolverState, System, Work, normalize_quats, substeps,
-};
+use super::common::{IntegrationError, Integrator, System, normalize_quats, substeps};
+use crate::state::{SolverState, Work};
 
 /// Classical Runge-Kutta at a fixed step.
 pub struct Rk4 {

@@ -16,9 +16,10 @@
 //! ([`System::kick_implicit`]), so a tiny friction threshold v_s does not
 //! bound the step.
 
-use super::common::{IntegrationError, Integrator, SolverState, System, Work, substeps};
+use super::common::{IntegrationError, Integrator, System, substeps};
 use crate::math::{Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
 use crate::model::Layout;
+use crate::state::{SolverState, Work};
 
 /// Kick-drift-kick leapfrog with substeps from the stability bound.
 pub struct Verlet {

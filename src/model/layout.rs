@@ -82,6 +82,10 @@ impl Layout {
     pub fn body_w(&self, b: usize) -> usize {
         6 * self.n_particles() + 4 * self.n_bodies + 3 * b
     }
+    /// Offset of layout particle `q`'s velocity (nodes, then bodies).
+    pub fn particle_v(&self, q: usize) -> usize {
+        3 * (self.n_particles() + q)
+    }
     /// Index of the dissipated-energy entry.
     pub fn dissipated(&self) -> usize {
         self.ledger().start

@@ -7,7 +7,7 @@ mod error;
 mod overrides;
 mod types;
 
-pub use error::SceneError;
+pub use error::{SceneError, or_list};
 pub use overrides::Overrides;
 pub use types::*;
 

@@ -552,8 +552,7 @@ impl Method {
     /// The names of [`Method::ALL`], joined as in a sentence: `a, b, c or d`.
     pub fn names_listed() -> String {
         let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
-        let (last, rest) = names.split_last().expect("at least one method");
-        format!("{} or {last}", rest.join(", "))
+        super::error::or_list(&names)
     }
 }
 

@@ -6,6 +6,7 @@
 //! stiffness they may reach ([`crate::contact::estimate`]).
 
 use super::Dynamics;
+use crate::contact::estimate::{BoundSums, stiffness_estimate};
 use crate::forces::tension;
 use crate::math::Vec3;
 use crate::profile::Lap;
@@ -81,8 +82,14 @@ impl Dynamics<'_> {
         let Some(cm) = &m.contact else { return };
         let n = m.n_nodes();
         let masses = &self.rigging.masses;
-        // the estimate fills the other sums while reading these
-        let mut meff = std::mem::take(&mut bs.meff);
+        let BoundScratch {
+            ksum,
+            csum,
+            meff,
+            tsum,
+            depth,
+            cand,
+        } = bs;
         let mass = |p: usize| {
             if p < n {
                 masses.node_kg[p]
@@ -90,11 +97,17 @@ impl Dynamics<'_> {
                 meff[p].min(masses.body_kg[m.attachments[p - n].body])
             }
         };
-        crate::contact::estimate::stiffness_estimate(m, cm, y, self.ws, &mass, bs);
+        let sums = BoundSums {
+            ksum,
+            csum,
+            tsum,
+            depth,
+            cand,
+        };
+        stiffness_estimate(m, cm, y, self.ws, &mass, sums);
         for (me, att) in meff[n..].iter_mut().zip(&m.attachments) {
             *me = me.min(masses.body_kg[att.body]);
         }
-        bs.meff = meff;
     }
 
     /// The bound over the points with any stiffness \[s\].
