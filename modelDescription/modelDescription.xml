@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{1d9e636a-ddc6-3803-7388-0e6f531f7bf0}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{fe5fc3f4-8cd8-960a-cfb7-6a55ab043bfc}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -68,7 +68,7 @@
     <ScalarVariable name="tether.youngs_modulus" valueReference="6" description="tether Young&apos;s modulus (0 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tether.damping_ratio" valueReference="7" description="tether damping ratio xi (-1 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tether.damping_ratio" valueReference="7" description="damping ratio of the tether&apos;s first axial mode (-1 = the scene&apos;s damping)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="tether.segments" valueReference="8" description="tether segment count (0 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">

@@ -42,7 +42,7 @@ segments = 8
 diameter_m = 0.001
 youngs_modulus_pa = 1e7
 density_kg_m3 = 1390.0
-damping_n_s_m = {damping_n_s_m}
+segment_damping_n_s_m = {damping_n_s_m}
 from = "chaser"
 to = "target"
 "#

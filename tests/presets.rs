@@ -127,7 +127,7 @@ fn deploy_thread_stiffness_and_damping_follow_spec_3() {
 }
 
 #[test]
-fn tug_has_20_tether_segments_of_5_m_with_k_from_ea_over_l0() {
+fn tug_has_20_tether_segments_of_5_m_with_k_from_ea_over_l0_and_table_2_damping_in_series() {
     let (scene, m) = load("tug");
     let t = scene.tether.as_ref().unwrap();
     assert_eq!(m.roles.tether.len(), 20);
@@ -144,11 +144,19 @@ fn tug_has_20_tether_segments_of_5_m_with_k_from_ea_over_l0() {
             "k = {} N/m, E A / l0 = {k}",
             m.rigging.segments.k_n_m[s]
         );
-        assert_eq!(
-            m.rigging.segments.c_n_s_m[s], 16.62,
-            "Table 2 damping on every segment"
-        );
     }
+    // Table 2's 16.62 N s/m is the whole tether's: the segments in series
+    let series: f64 = m
+        .roles
+        .tether
+        .clone()
+        .map(|s| 1.0 / m.rigging.segments.c_n_s_m[s])
+        .sum();
+    assert!(
+        close(1.0 / series, 16.62, 1e-12),
+        "whole tether {} N s/m",
+        1.0 / series
+    );
 }
 
 #[test]

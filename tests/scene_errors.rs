@@ -493,6 +493,33 @@ fn neither_damping_ratio_nor_coefficient_is_refused() {
 }
 
 #[test]
+fn tether_damping_keys_exclude_each_other_and_one_is_needed() {
+    let two = err(&set(
+        "damping_ratio = 0.3",
+        "segment_damping_ratio = 0.3\nsegment_damping_n_s_m = 1.0",
+    ));
+    assert_eq!(
+        two,
+        "tether: give either segment_damping_ratio or segment_damping_n_s_m, not both"
+    );
+    let three = err(&set(
+        "damping_ratio = 0.3",
+        "damping_ratio = 0.3\ndamping_n_s_m = 1.0\nsegment_damping_ratio = 0.3",
+    ));
+    assert!(three.starts_with("tether: give one damping key of damping_ratio, damping_n_s_m, segment_damping_ratio or segment_damping_n_s_m"), "{three}");
+    let none = err(&set("damping_ratio = 0.3\n", ""));
+    assert_eq!(
+        none,
+        "tether: missing damping: give damping_ratio, damping_n_s_m, segment_damping_ratio or segment_damping_n_s_m"
+    );
+    let negative = err(&set("damping_ratio = 0.3", "segment_damping_ratio = -0.5"));
+    assert_eq!(
+        negative,
+        "tether.segment_damping_ratio = -0.5: must be >= 0"
+    );
+}
+
+#[test]
 fn negative_damping_coefficient_is_refused() {
     let msg = err(&set("damping_ratio = 0.3", "damping_n_s_m = -2.0"));
     assert_eq!(msg, "tether.damping_n_s_m = -2: must be >= 0 N s/m");

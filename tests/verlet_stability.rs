@@ -59,7 +59,7 @@ segments = 20
 diameter_m = 0.003
 youngs_modulus_pa = 32e9
 density_kg_m3 = 1390.0
-damping_n_s_m = {damping_n_s_m}
+segment_damping_n_s_m = {damping_n_s_m}
 "#
     );
     let sc = scene::parse(&text, "stiff chain").expect("parses");

@@ -18,7 +18,7 @@ pub struct Overrides {
     pub safety: Option<f64>,
     /// Tether Young's modulus \[Pa\].
     pub tether_youngs_modulus_pa: Option<f64>,
-    /// Tether damping ratio [-] (replaces any damping coefficient).
+    /// Tether damping ratio of its first axial mode \[-\] (replaces any other damping key).
     pub tether_damping_ratio: Option<f64>,
     /// Tether segment count.
     pub tether_segments: Option<usize>,
@@ -58,6 +58,8 @@ impl Overrides {
                 if let Some(v) = self.tether_damping_ratio {
                     t.damping_ratio = Some(v);
                     t.damping_n_s_m = None;
+                    t.segment_damping_ratio = None;
+                    t.segment_damping_n_s_m = None;
                 }
                 if let Some(v) = self.tether_segments {
                     t.segments = v;

@@ -298,7 +298,8 @@ pub enum TetherEnd {
     Net,
 }
 
-/// Thread material shared by tether and net (collected from either spec).
+/// Thread material of the net (the tether's damping keys mean more: see
+/// [`TetherSpec`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Material {
     /// Young's modulus \[Pa\].
@@ -311,23 +312,17 @@ pub struct Material {
     pub damping_n_s_m: Option<f64>,
 }
 
-macro_rules! material_of {
-    ($t:ty) => {
-        impl $t {
-            /// The thread material fields of this spec.
-            pub fn material(&self) -> Material {
-                Material {
-                    youngs_modulus_pa: self.youngs_modulus_pa,
-                    density_kg_m3: self.density_kg_m3,
-                    damping_ratio: self.damping_ratio,
-                    damping_n_s_m: self.damping_n_s_m,
-                }
-            }
+impl NetSpec {
+    /// The thread material fields of this spec.
+    pub fn material(&self) -> Material {
+        Material {
+            youngs_modulus_pa: self.youngs_modulus_pa,
+            density_kg_m3: self.density_kg_m3,
+            damping_ratio: self.damping_ratio,
+            damping_n_s_m: self.damping_n_s_m,
         }
-    };
+    }
 }
-material_of!(TetherSpec);
-material_of!(NetSpec);
 
 /// The tether: a chain of lumped masses between two ends.
 #[derive(Debug, Clone, Deserialize)]
@@ -343,12 +338,25 @@ pub struct TetherSpec {
     pub youngs_modulus_pa: f64,
     /// Density [kg/m^3], > 0.
     pub density_kg_m3: f64,
-    /// Damping ratio xi of each segment (c = 2 xi sqrt(m_s k)) [-], >= 0; give this or `damping_n_s_m`.
+    /// Damping ratio xi_1 of the tether's first axial mode \[-\], >= 0. The
+    /// tether is a Kelvin-Voigt rod whose every segment has c = k tau with
+    /// tau = 2 xi_1 / omega_1, omega_1 = pi sqrt(E / rho) / L (the first
+    /// mode of the rod free or clamped at both ends): the physics converges
+    /// as `segments` grows. Give one of the four damping keys.
     #[serde(default)]
     pub damping_ratio: Option<f64>,
-    /// Or the damping coefficient c of every segment [N s/m], >= 0.
+    /// Or the damping coefficient of the whole tether \[N s/m\], >= 0: the
+    /// same Kelvin-Voigt rod, each of n segments in series getting n times it.
     #[serde(default)]
     pub damping_n_s_m: Option<f64>,
+    /// Or the paper's eq. 3 per segment: c = 2 xi sqrt(m_s k) of each
+    /// segment \[-\], >= 0. Its whole-tether damping falls as 1/n: the
+    /// physics changes with `segments`.
+    #[serde(default)]
+    pub segment_damping_ratio: Option<f64>,
+    /// Or the coefficient of each segment \[N s/m\], >= 0 (also changes with `segments`).
+    #[serde(default)]
+    pub segment_damping_n_s_m: Option<f64>,
     /// First end (the one whose tension is `tether.tension`); default chaser.
     #[serde(default = "default_from")]
     pub from: TetherEnd,

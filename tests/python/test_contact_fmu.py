@@ -49,7 +49,7 @@ segments = 10
 diameter_m = 0.002
 youngs_modulus_pa = 25e9
 density_kg_m3 = 1390.0
-damping_ratio = 0.3
+segment_damping_ratio = 0.3
 from = "chaser"
 to = "net"
 [net]

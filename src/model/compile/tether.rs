@@ -1,11 +1,12 @@
 //! The tether: a straight chain of beads between its two ends (bodies'
 //! tether points or the net's centre knot), velocities interpolated.
 
-use super::checks::{MAX_TETHER_SEGMENTS, R, material, positive};
+use super::checks::{MAX_TETHER_SEGMENTS, R, non_negative, positive};
 use super::net::NetPart;
 use super::points::{Builder, Pt};
 use crate::math::Vec3;
 use crate::model::{NodeLabel, Roles, SegmentKind};
+use crate::scene::{Material, or_list};
 use crate::scene::{Scene, SceneError, TetherEnd, TetherSpec};
 use std::ops::Range;
 
@@ -24,7 +25,7 @@ pub(super) fn add_tether(
     let Some(t) = &scene.tether else {
         return Ok(net.segments.end..net.segments.end);
     };
-    let (len, d) = check_spec(t)?;
+    let (len, d, mat) = check_spec(t)?;
     let ends = Ends {
         net,
         tether_points,
@@ -44,7 +45,6 @@ pub(super) fn add_tether(
     }
     let n = t.segments;
     let l0 = len / n as f64;
-    let mat = t.material();
     let mut prev = a;
     let start = bld.segs.len();
     for k in 1..=n {
@@ -66,8 +66,9 @@ pub(super) fn add_tether(
     Ok(start..bld.segs.len())
 }
 
-/// Length and diameter \[m\], checked with the segment count, material and ends.
-fn check_spec(t: &TetherSpec) -> R<(f64, f64)> {
+/// Length and diameter \[m\] and the segments' material, checked with the
+/// segment count and the ends.
+fn check_spec(t: &TetherSpec) -> R<(f64, f64, Material)> {
     let len = positive("tether.length_m", t.length_m, "m")?;
     let d = positive("tether.diameter_m", t.diameter_m, "m")?;
     if t.segments == 0 || t.segments > MAX_TETHER_SEGMENTS {
@@ -77,7 +78,7 @@ fn check_spec(t: &TetherSpec) -> R<(f64, f64)> {
             format!("must be in 1..={MAX_TETHER_SEGMENTS}"),
         ));
     }
-    material("tether", &t.material())?;
+    let mat = segment_material(t, d)?;
     if t.from == t.to {
         return Err(SceneError::value(
             "tether.to",
@@ -85,7 +86,60 @@ fn check_spec(t: &TetherSpec) -> R<(f64, f64)> {
             "must differ from tether.from",
         ));
     }
-    Ok((len, d))
+    Ok((len, d, mat))
+}
+
+/// The tether's material with the damping of each of its segments, from
+/// its one damping key (SPEC section 3): a Kelvin-Voigt rod (`damping_ratio`
+/// of the first axial mode, or `damping_n_s_m` of the whole tether) gives
+/// every segment n times the whole tether's coefficient; the `segment_`
+/// keys give each segment its own.
+fn segment_material(t: &TetherSpec, d: f64) -> R<Material> {
+    let e = positive("tether.youngs_modulus_pa", t.youngs_modulus_pa, "Pa")?;
+    let rho = positive("tether.density_kg_m3", t.density_kg_m3, "kg/m^3")?;
+    let keys = [
+        ("damping_ratio", t.damping_ratio, ""),
+        ("damping_n_s_m", t.damping_n_s_m, "N s/m"),
+        ("segment_damping_ratio", t.segment_damping_ratio, ""),
+        ("segment_damping_n_s_m", t.segment_damping_n_s_m, "N s/m"),
+    ];
+    let given: Vec<(&str, f64, &str)> = keys
+        .iter()
+        .filter_map(|&(k, v, unit)| v.map(|v| (k, v, unit)))
+        .collect();
+    let names: Vec<&str> = keys.iter().map(|k| k.0).collect();
+    let &[(key, value, unit)] = given.as_slice() else {
+        return Err(SceneError::new(
+            "tether",
+            match given.as_slice() {
+                [] => format!("missing damping: give {}", or_list(&names)),
+                [a, b] => format!("give either {} or {}, not both", a.0, b.0),
+                _ => format!("give one damping key of {}", or_list(&names)),
+            },
+        ));
+    };
+    let x = non_negative(&format!("tether.{key}"), value, unit)?;
+    let area = std::f64::consts::PI * d * d / 4.0;
+    let n = t.segments as f64;
+    let per_segment = |c: f64| Material {
+        youngs_modulus_pa: e,
+        density_kg_m3: rho,
+        damping_ratio: None,
+        damping_n_s_m: Some(c),
+    };
+    Ok(match key {
+        // c_line = E A tau / L with tau = 2 xi_1 / omega_1 = 2 xi_1 L / (pi sqrt(E / rho))
+        "damping_ratio" => {
+            per_segment(n * 2.0 * x / std::f64::consts::PI * area * (e * rho).sqrt())
+        }
+        "damping_n_s_m" => per_segment(n * x),
+        "segment_damping_ratio" => Material {
+            damping_ratio: Some(x),
+            damping_n_s_m: None,
+            ..per_segment(0.0)
+        },
+        _ => per_segment(x),
+    })
 }
 
 /// What a tether end can be fixed to.

@@ -8,8 +8,12 @@ DOP853 and explicit handling of the slack/taut switches.
 
 Model (point masses only, valid for these two scenes):
 - segment i-j of nominal length l0, diameter D: A = pi D^2 / 4,
-  k = E A / l0, m_s = rho A l0, c = 2 xi sqrt(m_s k) or the scene's
-  damping_n_s_m; half of m_s is lumped on each end;
+  k = E A / l0, m_s = rho A l0, half of m_s lumped on each end; net
+  threads: c = 2 xi sqrt(m_s k) or the scene's damping_n_s_m; the tether
+  (n segments) is a Kelvin-Voigt rod: damping_n_s_m is the whole tether's,
+  so each segment in series has n times it (damping_ratio: of the rod's
+  first axial mode, omega_1 = pi sqrt(E/rho)/L, tau = 2 xi/omega_1,
+  c = k tau); the segment_ keys are per segment;
 - tension T = max(0, k (|R_ij| - l0) + c (V_ij . u)) while taut
   (|R_ij| > l0), 0 while slack; force +T u on i, -T u on j;
 - the switch that matters is |R_ij| = l0: T jumps there from 0 to
@@ -174,8 +178,22 @@ def segment_props(material, d_m, l0_m):
     if "damping_ratio" in material:
         c = 2.0 * material["damping_ratio"] * math.sqrt(ms * k)
     else:
-        c = material["damping_n_s_m"]
+        c = material.get("damping_n_s_m")
     return k, c, ms
+
+
+def tether_damping(te, k, ms):
+    """Damping coefficient of one of the tether's n segments [N s/m]."""
+    n, length = te["segments"], te["length_m"]
+    e, rho = te["youngs_modulus_pa"], te["density_kg_m3"]
+    if "damping_n_s_m" in te:
+        return n * te["damping_n_s_m"]
+    if "damping_ratio" in te:
+        omega_1 = math.pi * math.sqrt(e / rho) / length
+        return k * 2.0 * te["damping_ratio"] / omega_1
+    if "segment_damping_ratio" in te:
+        return 2.0 * te["segment_damping_ratio"] * math.sqrt(ms * k)
+    return te["segment_damping_n_s_m"]
 
 
 def tug(thrust_n=800.0, t_end=20.0, dt=0.01):
@@ -184,7 +202,8 @@ def tug(thrust_n=800.0, t_end=20.0, dt=0.01):
     assert sc.get("effects", []) == [], "free space expected"
     n = te["segments"]
     l0 = te["length_m"] / n
-    k, c, ms = segment_props(te, te["diameter_m"], l0)
+    k, _, ms = segment_props(te, te["diameter_m"], l0)
+    c = tether_damping(te, k, ms)
     # point 0: chaser tether point, 1..n-1 beads, n: target tether point
     m = np.full(n + 1, ms)
     m[0] = ch["mass_kg"] + 0.5 * ms
