@@ -28,6 +28,7 @@
 pub mod codec;
 pub mod contact;
 pub mod diagnostics;
+pub mod environment;
 pub mod fmi;
 pub mod forces;
 pub mod integrators;

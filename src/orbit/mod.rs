@@ -2,9 +2,11 @@
 //! the reference orbit that every offset is measured from.
 
 mod elements;
+pub mod geodetic;
 mod kepler;
 mod lvlh;
 mod reference;
+pub mod time;
 
 pub use elements::elements_to_eci;
 pub use kepler::{KeplerOrbit, propagate_kepler};

@@ -1,0 +1,98 @@
+//! The Sun's direction and distance: the Astronomical Almanac's
+//! low-precision formulae (section C, "Sun, low precision"), about 0.01 deg
+//! in direction and 1e-4 AU in distance from 1950 to 2050. With n days
+//! since J2000.0: mean longitude L = 280.460 + 0.9856474 n, mean anomaly
+//! g = 357.528 + 0.9856003 n (deg), ecliptic longitude
+//! lambda = L + 1.915 sin g + 0.020 sin 2g, distance
+//! R = 1.00014 - 0.01671 cos g - 0.00014 cos 2g AU. lambda is referred to
+//! the equinox of date; the ECI direction refers it to J2000 by removing
+//! the general precession in longitude (50.29 arcsec per year), on the
+//! J2000 ecliptic (obliquity 23.4393 deg).
+
+use crate::math::Vec3;
+
+/// The astronomical unit \[m\] (IAU 2012).
+pub const AU_M: f64 = 149_597_870_700.0;
+/// Mean obliquity of the ecliptic at J2000 \[deg\].
+const OBLIQUITY_J2000_DEG: f64 = 23.439_291;
+/// General precession in longitude \[deg per day\] (50.29 arcsec per Julian year).
+const PRECESSION_DEG_DAY: f64 = 50.29 / 3600.0 / 365.25;
+
+/// Ecliptic longitude of the Sun, equinox of date \[deg, in [0, 360)\], and
+/// its distance \[AU\], `n` days after J2000.0.
+pub fn ecliptic_of_date(n: f64) -> (f64, f64) {
+    let l = 280.460 + 0.985_647_4 * n;
+    let g = (357.528 + 0.985_600_3 * n).to_radians();
+    let lambda = l + 1.915 * g.sin() + 0.020 * (2.0 * g).sin();
+    let r_au = 1.000_14 - 0.016_71 * g.cos() - 0.000_14 * (2.0 * g).cos();
+    (lambda.rem_euclid(360.0), r_au)
+}
+
+/// Position of the Sun from the Earth's centre, ECI (J2000 axes) \[m\], `n`
+/// days after J2000.0.
+pub fn position_eci(n: f64) -> Vec3 {
+    let (lambda_date, r_au) = ecliptic_of_date(n);
+    let lambda = (lambda_date - PRECESSION_DEG_DAY * n).to_radians();
+    let eps = OBLIQUITY_J2000_DEG.to_radians();
+    r_au * AU_M
+        * Vec3::new(
+            lambda.cos(),
+            eps.cos() * lambda.sin(),
+            eps.sin() * lambda.sin(),
+        )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::orbit::time::Epoch;
+
+    fn n_at(utc: &str) -> f64 {
+        Epoch::parse(utc).unwrap().days_since_j2000(0.0)
+    }
+
+    /// Angle between two longitudes [deg], wrapped.
+    fn off(a: f64, b: f64) -> f64 {
+        ((a - b + 180.0).rem_euclid(360.0) - 180.0).abs()
+    }
+
+    #[test]
+    fn equinoxes_and_solstices_of_2022_fall_at_their_longitudes() {
+        // USNO: 2022 equinoxes and solstices, to the minute (a minute moves
+        // the Sun by 0.0007 deg)
+        for (utc, want) in [
+            ("2022-03-20T15:33:00Z", 0.0),
+            ("2022-06-21T09:14:00Z", 90.0),
+            ("2022-09-23T01:04:00Z", 180.0),
+            ("2022-12-21T21:48:00Z", 270.0),
+        ] {
+            let (lambda, _) = ecliptic_of_date(n_at(utc));
+            assert!(off(lambda, want) < 0.01, "{utc}: {lambda} deg");
+        }
+    }
+
+    #[test]
+    fn perihelion_and_aphelion_distances_of_2022() {
+        // USNO: perihelion 2022-01-04 06:55 UTC at 0.983336 AU, aphelion
+        // 2022-07-04 07:11 UTC at 1.016729 AU
+        let (_, peri) = ecliptic_of_date(n_at("2022-01-04T06:55:00Z"));
+        let (_, aph) = ecliptic_of_date(n_at("2022-07-04T07:11:00Z"));
+        assert!((peri - 0.983336).abs() < 1e-4, "{peri}");
+        assert!((aph - 1.016729).abs() < 1e-4, "{aph}");
+    }
+
+    #[test]
+    fn eci_direction_is_on_the_ecliptic_and_near_the_equinox_in_march() {
+        let n = n_at("2022-03-20T15:33:00Z");
+        let s = position_eci(n).normalize();
+        // ecliptic pole (J2000) is normal to the Sun's direction
+        let eps = OBLIQUITY_J2000_DEG.to_radians();
+        let pole = Vec3::new(0.0, -eps.sin(), eps.cos());
+        assert!(s.dot(&pole).abs() < 1e-12);
+        // J2000 ecliptic longitude: the equinox of date lies 22.2 years of
+        // precession (50.29 arcsec a year: 0.310 deg) west of J2000's
+        let y_ecl = s.y * eps.cos() + s.z * eps.sin();
+        let lon = y_ecl.atan2(s.x).to_degrees();
+        assert!((lon + 0.310).abs() < 0.01, "{lon}");
+    }
+}

@@ -1,0 +1,84 @@
+//! Geodetic latitude and altitude over the WGS-84 ellipsoid, in closed form
+//! (Heikkinen 1982, as given by Zhu 1993, "Conversion of Earth-centered
+//! Earth-fixed coordinates to geodetic coordinates", IEEE Trans. AES 30).
+//! Both depend on the distance from the polar axis and the height above the
+//! equator only, so ECI and ECEF positions give the same values.
+
+use crate::math::Vec3;
+
+/// WGS-84 semi-major axis \[m\].
+pub const WGS84_A_M: f64 = 6_378_137.0;
+/// WGS-84 flattening.
+pub const WGS84_F: f64 = 1.0 / 298.257_223_563;
+
+/// Geodetic latitude \[rad\] and altitude above the ellipsoid \[m\] of a
+/// position from the Earth's centre \[m\].
+pub fn latitude_altitude(r_m: &Vec3) -> (f64, f64) {
+    let a = WGS84_A_M;
+    let b = a * (1.0 - WGS84_F);
+    let e2 = WGS84_F * (2.0 - WGS84_F);
+    let ep2 = (a * a - b * b) / (b * b);
+    let p = (r_m.x * r_m.x + r_m.y * r_m.y).sqrt();
+    let z = r_m.z;
+    let f = 54.0 * b * b * z * z;
+    let g = p * p + (1.0 - e2) * z * z - e2 * (a * a - b * b);
+    let c = e2 * e2 * f * p * p / (g * g * g);
+    let s = (1.0 + c + (c * c + 2.0 * c).sqrt()).cbrt();
+    let k = s + 1.0 + 1.0 / s;
+    let pp = f / (3.0 * k * k * g * g);
+    let q = (1.0 + 2.0 * e2 * e2 * pp).sqrt();
+    let r0 = -pp * e2 * p / (1.0 + q)
+        + (0.5 * a * a * (1.0 + 1.0 / q)
+            - pp * (1.0 - e2) * z * z / (q * (1.0 + q))
+            - 0.5 * pp * p * p)
+            .max(0.0)
+            .sqrt();
+    let u = ((p - e2 * r0).powi(2) + z * z).sqrt();
+    let v = ((p - e2 * r0).powi(2) + (1.0 - e2) * z * z).sqrt();
+    let z0 = b * b * z / (a * v);
+    let h = u * (1.0 - b * b / (a * v));
+    ((z + ep2 * z0).atan2(p), h)
+}
+
+/// Position from the Earth's centre \[m\] at geodetic latitude `lat` \[rad\],
+/// longitude `lon` \[rad\] and altitude `h_m` \[m\] (the forward map).
+pub fn position(lat: f64, lon: f64, h_m: f64) -> Vec3 {
+    let e2 = WGS84_F * (2.0 - WGS84_F);
+    let n = WGS84_A_M / (1.0 - e2 * lat.sin().powi(2)).sqrt();
+    Vec3::new(
+        (n + h_m) * lat.cos() * lon.cos(),
+        (n + h_m) * lat.cos() * lon.sin(),
+        (n * (1.0 - e2) + h_m) * lat.sin(),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_inverse_undoes_the_forward_map_from_the_ground_to_geostationary() {
+        for lat_deg in [
+            -90.0, -89.9, -63.0, -30.0, 0.0, 1e-6, 12.5, 45.0, 80.0, 89.999, 90.0,
+        ] {
+            for h in [0.0, 1.0, 120e3, 600e3, 2000e3, 35_786e3] {
+                let lat = f64::to_radians(lat_deg);
+                let r = position(lat, 0.7, h);
+                let (lat2, h2) = latitude_altitude(&r);
+                assert!(
+                    (h2 - h).abs() < 1e-6 * (1.0 + h / 1e6),
+                    "lat {lat_deg}, h {h}: {h2}"
+                );
+                assert!((lat2 - lat).abs() < 1e-12, "lat {lat_deg}, h {h}: {lat2}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_equator_and_the_poles_are_at_the_semi_axes() {
+        let b = WGS84_A_M * (1.0 - WGS84_F);
+        assert!(latitude_altitude(&Vec3::new(WGS84_A_M + 600e3, 0.0, 0.0)).1 - 600e3 < 1e-8);
+        let (lat, h) = latitude_altitude(&Vec3::new(0.0, 0.0, b + 600e3));
+        assert!((h - 600e3).abs() < 1e-6 && (lat - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    }
+}
