@@ -23,6 +23,8 @@ pub struct Energy {
     pub dissipated_j: f64,
     /// Work done by host inputs since t = 0.
     pub external_work_j: f64,
+    /// Work done by drag and solar pressure since t = 0 (0 without them).
+    pub environment_work_j: f64,
 }
 
 impl Energy {
@@ -30,9 +32,9 @@ impl Energy {
     pub fn mechanical_j(&self) -> f64 {
         self.kinetic_j + self.elastic_j + self.potential_j
     }
-    /// Conserved total: mechanical + dissipated - external work.
+    /// Conserved total: mechanical + dissipated - external and environment work.
     pub fn balance_j(&self) -> f64 {
-        self.mechanical_j() + self.dissipated_j - self.external_work_j
+        self.mechanical_j() + self.dissipated_j - self.external_work_j - self.environment_work_j
     }
 }
 
@@ -101,6 +103,7 @@ pub fn energy_of(
     let mut e = Energy {
         dissipated_j: y[lay.dissipated()],
         external_work_j: y[lay.external_work()],
+        environment_work_j: lay.environment_work().map_or(0.0, |k| y[k]),
         ..Default::default()
     };
     let reference = state.reference.state_at(state.t_s);

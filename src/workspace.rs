@@ -5,6 +5,7 @@
 //! is state: a fresh workspace gives the same trajectory.
 
 use crate::contact::scratch::Scratch;
+use crate::environment::atmosphere::AnchorCache;
 use crate::math::{Mat3, Vec3};
 use crate::model::Model;
 use crate::orbit::ReferenceCache;
@@ -37,6 +38,14 @@ pub struct Workspace {
     pub p_dissipated: f64,
     /// Power of the host inputs \[W\].
     pub p_external: f64,
+    /// Power of drag and solar pressure \[W\].
+    pub p_environment: f64,
+    /// Per point: atmospheric density \[kg/m^3\] (drag only).
+    pub rho: Vec<f64>,
+    /// Per point: velocity relative to the atmosphere \[m/s\] (drag only).
+    pub v_flow: Vec<Vec3>,
+    /// NRLMSISE-00 anchors around the last evaluation.
+    pub anchors: AnchorCache,
     /// Contact records, net-on-target sums and the broad phase's memory.
     pub contact: Scratch,
     /// Upper bound on how far any point moved \[m\] since the contact stage
@@ -101,6 +110,8 @@ impl Workspace {
             body_f: vec![Vec3::zeros(); nb],
             body_tau: vec![Vec3::zeros(); nb],
             body_c: vec![Mat3::identity(); nb],
+            rho: vec![0.0; if m.drag.is_some() { np } else { 0 }],
+            v_flow: vec![Vec3::zeros(); if m.drag.is_some() { np } else { 0 }],
             ..Default::default()
         }
     }

@@ -102,3 +102,226 @@ fn an_anchor_reads_the_model_at_its_own_place_and_time() {
         anchor.ln_rho.exp()
     );
 }
+
+/// A 1 m cube of `mass_kg` in a circular equatorial orbit at `h_m`, turning
+/// with the orbit so one face meets the flow, under gravity and drag.
+fn cube_in_orbit(h_m: f64, mass_kg: f64, extra_effects: &str, extra: &str) -> String {
+    let a = tethernet::orbit::R_EARTH + h_m;
+    let n_deg_s = (tethernet::orbit::MU_EARTH / (a * a * a))
+        .sqrt()
+        .to_degrees();
+    format!(
+        r#"
+name = "cube"
+effects = ["gravity", "drag"{extra_effects}]
+[orbit]
+epoch = "2022-03-20T15:33:00Z"
+[orbit.elements]
+a_m = {a}
+[chaser]
+mass_kg = {mass_kg}
+inertia_kg_m2 = [{i}, {i}, {i}]
+size_m = [1.0, 1.0, 1.0]
+[chaser.initial]
+omega_body_deg_s = [0.0, 0.0, {w}]
+[integrator]
+method = "dopri5"
+rtol = 1e-10
+atol_m = 1e-9
+{extra}
+"#,
+        i = mass_kg / 6.0,
+        w = -n_deg_s
+    )
+}
+
+/// Osculating semi-major axis of the chaser [m].
+fn semi_major_axis(sim: &mut tethernet::sim::Simulation) -> f64 {
+    let o = sim.outputs();
+    let r = Vec3::from(o.chaser_r_eci_m);
+    let v = Vec3::from(o.chaser_v_eci_m_s);
+    -tethernet::orbit::MU_EARTH
+        / (2.0 * (0.5 * v.norm_squared() - tethernet::orbit::MU_EARTH / r.norm()))
+}
+
+#[test]
+fn a_cube_decays_per_orbit_as_king_hele_predicts() {
+    // King-Hele (Theory of Satellite Orbits in an Atmosphere, 1964):
+    // da / rev = -2 pi F (c_d A / m) rho a^2 for a circular orbit, with the
+    // co-rotating atmosphere's F = (1 - r omega_E cos i / v)^2
+    let (h, m, cd, area) = (300e3, 100.0, 2.2, 1.0);
+    let text = cube_in_orbit(h, m, "", "");
+    let mut sim =
+        tethernet::sim::Simulation::new(&tethernet::scene::parse(&text, "cube").unwrap()).unwrap();
+    let a0 = semi_major_axis(&mut sim);
+    let period = std::f64::consts::TAU * (a0.powi(3) / tethernet::orbit::MU_EARTH).sqrt();
+    let steps = 100;
+    for k in 1..=steps {
+        sim.advance_to(period * k as f64 / steps as f64).unwrap();
+    }
+    let da = semi_major_axis(&mut sim) - a0;
+    let v = (tethernet::orbit::MU_EARTH / a0).sqrt();
+    let f = (1.0 - a0 * tethernet::orbit::OMEGA_EARTH / v).powi(2);
+    let rho = tethernet::environment::atmosphere::exponential_density(h);
+    let king_hele = -std::f64::consts::TAU * f * (cd * area / m) * rho * a0 * a0;
+    eprintln!("da over one orbit {da:.3} m, King-Hele {king_hele:.3} m");
+    assert!(
+        (da / king_hele - 1.0).abs() < 0.02,
+        "{da} m vs {king_hele} m"
+    );
+}
+
+/// A slack straight tether of `length_m` in `segments` from the chaser (at
+/// the reference point) along unit `dir` (ECI axes), everything moving with
+/// the reference, in a circular equatorial orbit at `h_m`; drag alone on.
+fn tether_scene(h_m: f64, length_m: f64, segments: usize, dir: [f64; 3], law: &str) -> String {
+    let a = tethernet::orbit::R_EARTH + h_m;
+    let end: Vec<f64> = dir.iter().map(|d| d * length_m).collect();
+    format!(
+        r#"
+name = "tether-drag"
+effects = ["drag"]
+[drag]
+thread_law = "{law}"
+cd_bodies = 0.0
+[orbit.elements]
+a_m = {a}
+[chaser]
+mass_kg = 100.0
+inertia_kg_m2 = [10.0, 10.0, 10.0]
+size_m = [0.1, 0.1, 0.1]
+[chaser.initial]
+frame = "eci"
+[target]
+mass_kg = 100.0
+inertia_kg_m2 = [10.0, 10.0, 10.0]
+size_m = [0.1, 0.1, 0.1]
+[target.initial]
+frame = "eci"
+r_m = [{}, {}, {}]
+[tether]
+length_m = {}
+segments = {segments}
+diameter_m = 0.003
+youngs_modulus_pa = 25e9
+density_kg_m3 = 1390.0
+damping_n_s_m = 0.0
+"#,
+        end[0],
+        end[1],
+        end[2],
+        length_m * (1.0 + 1e-9)
+    )
+}
+
+/// Drag on every point of `text`'s scene at t = 0 [N] and the points' offsets [m].
+fn thread_drag(text: &str) -> (Vec<Vec3>, Vec<Vec3>) {
+    use tethernet::forces::external::Inputs;
+    let scene = tethernet::scene::parse(text, "tether-drag").unwrap();
+    let (model, reference) = tethernet::model::Model::build(&scene).unwrap();
+    let mut ws = tethernet::workspace::Workspace::for_model(&model);
+    let mut dy = vec![0.0; model.layout.len()];
+    let inputs = Inputs::default();
+    let mut d = tethernet::step::Dynamics {
+        model: &model,
+        rigging: &model.rigging,
+        inputs: &inputs,
+        reference: &reference,
+        ws: &mut ws,
+        evals: 0,
+    };
+    d.rhs(0.0, &model.y0, &mut dy);
+    assert!(ws.tension.iter().all(|&t| t == 0.0), "the tether is slack");
+    (ws.f.clone(), ws.r.clone())
+}
+
+/// The flow the scene's points meet: the reference velocity less the
+/// co-rotating atmosphere at the reference [m/s] (the same at every point
+/// to 1e-5 for offsets under a few km).
+fn flow(h_m: f64) -> Vec3 {
+    let a = tethernet::orbit::R_EARTH + h_m;
+    let v = (tethernet::orbit::MU_EARTH / a).sqrt();
+    Vec3::new(0.0, v - tethernet::orbit::OMEGA_EARTH * a, 0.0)
+}
+
+#[test]
+fn a_tether_across_the_flow_feels_the_cylinder_drag_and_along_it_none() {
+    let (h, l, d, cd) = (400e3, 100.0, 0.003, 1.2);
+    let rho = tethernet::environment::atmosphere::exponential_density(h);
+    let v = flow(h);
+    let cylinder = 0.5 * rho * v.norm_squared() * cd * d * l;
+    for law in ["paper", "cross_flow"] {
+        // across: along the orbit normal, every point at the same altitude
+        let (f, _) = thread_drag(&tether_scene(h, l, 20, [0.0, 0.0, 1.0], law));
+        let total: Vec3 = f.iter().sum();
+        assert!(
+            (total + v.normalize() * cylinder).norm() < 1e-6 * cylinder,
+            "{law}: {total:?}, expected {cylinder} N against the flow"
+        );
+        // along the flow: nothing normal to the thread
+        let (f, _) = thread_drag(&tether_scene(h, l, 20, [0.0, 1.0, 0.0], law));
+        let total: Vec3 = f.iter().sum();
+        assert!(total.norm() < 1e-6 * cylinder, "{law}: {total:?}");
+    }
+}
+
+#[test]
+fn a_tilted_tether_in_a_density_gradient_feels_the_integrated_drag_and_torque() {
+    // 2 km at 45 deg between the radial and the orbit normal, 150 km up
+    // (scale height 22.5 km): the lower end meets 6% more density. The
+    // truth: q(s) = 1/2 rho(h0 - s cos 45) v^2 c_d D along the thread,
+    // its force and moment about the upper end, integrated by Simpson
+    let (h, l, d, cd, n) = (150e3, 2000.0, 0.003, 1.2, 200);
+    let c = std::f64::consts::FRAC_1_SQRT_2;
+    // ECI x is up at the reference point: down and along +z
+    let dir = [-c, 0.0, c];
+    let v = flow(h);
+    let q = |s: f64| {
+        0.5 * tethernet::environment::atmosphere::exponential_density(h - s * c)
+            * v.norm_squared()
+            * cd
+            * d
+    };
+    let k = 20_000;
+    let simpson = |g: &dyn Fn(f64) -> f64| {
+        let w = l / k as f64;
+        (0..=k)
+            .map(|i| {
+                let c = if i == 0 || i == k {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                c * g(i as f64 * w)
+            })
+            .sum::<f64>()
+            * w
+            / 3.0
+    };
+    let force = simpson(&q);
+    let moment = simpson(&|s| s * q(s));
+    let (f, r) = thread_drag(&tether_scene(h, l, n, dir, "paper"));
+    let total: Vec3 = f.iter().sum();
+    // about the upper end: the chaser's tether point, at the reference point
+    let torque: Vec3 = f.iter().zip(&r).map(|(f, r)| r.cross(f)).sum();
+    let e = Vec3::from(dir);
+    let want_f = -v.normalize() * force;
+    let want_tau = e.cross(&want_f) * (moment / force);
+    assert!(
+        (total - want_f).norm() < 1e-4 * force,
+        "{total:?} vs {want_f:?}"
+    );
+    assert!(
+        (torque - want_tau).norm() < 1e-4 * want_tau.norm(),
+        "{torque:?} vs {want_tau:?}"
+    );
+    // the gradient is in the physics: the denser lower half pulls the
+    // centre of pressure 15 m below the middle (uniform density: at it)
+    assert!(
+        moment / force > 0.5 * l * (1.0 + 1e-2),
+        "{}",
+        moment / force
+    );
+}

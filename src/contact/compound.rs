@@ -70,6 +70,28 @@ impl Compound {
         }])
     }
 
+    /// Area of the compound's silhouette seen along unit direction
+    /// `dir_body` (body axes) \[m^2\] and the centroid of that silhouette,
+    /// the centre of pressure, from the centre of mass \[m\]. Each box
+    /// shows A = 4 (h_y h_z |e_x| + h_x h_z |e_y| + h_x h_y |e_z|) in its own
+    /// axes, centred on its centre; boxes do not shade each other.
+    pub fn projected_area(&self, dir_body: &Vec3) -> (f64, Vec3) {
+        let (mut area, mut moment) = (0.0, Vec3::zeros());
+        for b in &self.boxes {
+            let e = b.c_body_to_box * dir_body;
+            let h = &b.half_m;
+            let a = 4.0 * (h.y * h.z * e.x.abs() + h.x * h.z * e.y.abs() + h.x * h.y * e.z.abs());
+            area += a;
+            moment += a * b.center_body_m;
+        }
+        let centre = if area > 0.0 {
+            moment / area
+        } else {
+            Vec3::zeros()
+        };
+        (area, centre)
+    }
+
     /// Every contact of a sphere at `p_body` (body axes, from the centre of
     /// mass) \[m\] of radius `radius_m`, passed to `out`.
     #[inline]

@@ -1,11 +1,13 @@
 //! Layout of the state vector `y` that every integrator advances.
 //!
 //! With P = N nodes + B bodies translational particles:
-//! `[ r (3P) | v (3P) | q (4B) | omega_body (3B) | ledger (2) ]`,
+//! `[ r (3P) | v (3P) | q (4B) | omega_body (3B) | ledger (2 to 4) ]`,
 //! nodes before bodies inside `r` and `v`. Positions and velocities are
-//! offsets from the reference orbit in ECI-aligned axes [m, m/s];
+//! offsets from the reference orbit in ECI-aligned axes \[m, m/s\];
 //! quaternions rotate ECI to BODY (scalar last); ledger = [dissipated energy
-//! J, external work J] integrated alongside.
+//! J, external work J, (environment work J), (propellant used kg)]
+//! integrated alongside, the last two only in scenes with drag or solar
+//! pressure and with propulsion.
 
 use std::ops::Range;
 
@@ -16,12 +18,26 @@ pub struct Layout {
     pub n_nodes: usize,
     /// Rigid bodies (translation, quaternion, body rates).
     pub n_bodies: usize,
+    /// The ledger books the work of drag and solar pressure.
+    pub environment: bool,
+    /// The ledger books the propellant used.
+    pub propellant: bool,
 }
 
 impl Layout {
-    /// The layout of `n_nodes` free nodes and `n_bodies` bodies.
+    /// The layout of `n_nodes` free nodes and `n_bodies` bodies, the ledger
+    /// with dissipated energy and external work only.
     pub fn new(n_nodes: usize, n_bodies: usize) -> Self {
-        Self { n_nodes, n_bodies }
+        Self {
+            n_nodes,
+            n_bodies,
+            environment: false,
+            propellant: false,
+        }
+    }
+    /// Entries of the ledger.
+    fn n_ledger(&self) -> usize {
+        2 + self.environment as usize + self.propellant as usize
     }
     /// Translational particles (nodes, then bodies).
     pub fn n_particles(&self) -> usize {
@@ -29,7 +45,7 @@ impl Layout {
     }
     /// Length of `y`.
     pub fn len(&self) -> usize {
-        6 * self.n_particles() + 7 * self.n_bodies + 2
+        6 * self.n_particles() + 7 * self.n_bodies + self.n_ledger()
     }
     /// Never: `y` always holds the energy ledger.
     pub fn is_empty(&self) -> bool {
@@ -56,7 +72,7 @@ impl Layout {
     /// The energy ledger: dissipated energy and external work \[J\].
     pub fn ledger(&self) -> Range<usize> {
         let s = 6 * self.n_particles() + 7 * self.n_bodies;
-        s..s + 2
+        s..s + self.n_ledger()
     }
     /// Offset of node `i`'s position.
     pub fn node_r(&self, i: usize) -> usize {
@@ -93,5 +109,14 @@ impl Layout {
     /// Index of the external-work entry.
     pub fn external_work(&self) -> usize {
         self.ledger().start + 1
+    }
+    /// Index of the environment-work entry (drag and solar pressure), if any.
+    pub fn environment_work(&self) -> Option<usize> {
+        self.environment.then(|| self.ledger().start + 2)
+    }
+    /// Index of the propellant-used entry \[kg\], if any.
+    pub fn propellant_used(&self) -> Option<usize> {
+        self.propellant
+            .then(|| self.ledger().start + 2 + self.environment as usize)
     }
 }

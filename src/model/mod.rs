@@ -19,7 +19,9 @@ mod settings;
 pub use layout::Layout;
 pub use parts::{Attachment, Body, BodyRole, Masses, NodeLabel, Rigging, SegmentKind, Segments};
 pub use ring::{ClosingRing, Span};
-pub use settings::{ContactModel, Effects, IntegratorSettings, OrbitModel, Stage};
+pub use settings::{
+    Atmosphere, ContactModel, DragModel, Effects, IntegratorSettings, OrbitModel, SrpModel, Stage,
+};
 
 use crate::math::{Vec3, body_point, rotation_from, vec3_at};
 use std::ops::Range;
@@ -70,6 +72,13 @@ pub struct Model {
     pub stages: Vec<Stage>,
     /// Contact settings; `None` when the contact effect is off.
     pub contact: Option<ContactModel>,
+    /// Drag settings; `None` when the drag effect is off.
+    pub drag: Option<DragModel>,
+    /// Solar pressure settings; `None` when the srp effect is off.
+    pub srp: Option<SrpModel>,
+    /// The outer boxes of the chaser and target, which drag and solar
+    /// pressure act on (empty when both are off).
+    pub surfaces: Vec<(usize, crate::contact::compound::Compound)>,
     /// Integrator settings.
     pub integrator: IntegratorSettings,
     /// Where each quantity sits in the state vector.

@@ -3,8 +3,10 @@
 //! integrator.
 
 use crate::contact::compound::Compound;
+use crate::environment::atmosphere::Msis;
 use crate::math::Vec3;
-use crate::scene::{IntegratorSpec, Method};
+use crate::orbit::time::Epoch;
+use crate::scene::{IntegratorSpec, Method, ThreadDragLaw};
 
 /// Effects switched on by the scene (SPEC section 4).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -19,6 +21,10 @@ pub struct Effects {
     pub contact: bool,
     /// Coulomb friction on contacts.
     pub friction: bool,
+    /// Aerodynamic drag.
+    pub drag: bool,
+    /// Solar radiation pressure.
+    pub srp: bool,
 }
 
 /// One stage of the right-hand side beyond tension; only the stages a scene
@@ -35,6 +41,43 @@ pub enum Stage {
     ChaserInputs,
     /// Node-body (and node-node) contact with friction, [`crate::contact::stage`].
     Contact,
+    /// Aerodynamic drag on threads and bodies.
+    Drag,
+    /// Solar radiation pressure on threads and bodies.
+    Srp,
+}
+
+/// The density model of a drag scene.
+#[derive(Debug, Clone)]
+pub enum Atmosphere {
+    /// Vallado's exponential table.
+    Exponential,
+    /// NRLMSISE-00 with its drivers.
+    Nrlmsise(Box<Msis>),
+}
+
+/// The `drag` effect after validation.
+#[derive(Debug, Clone)]
+pub struct DragModel {
+    /// The density model.
+    pub atmosphere: Atmosphere,
+    /// How a half segment meets the flow.
+    pub thread_law: ThreadDragLaw,
+    /// c_d D of each segment \[m\] (the tether's or the net's c_d).
+    pub segment_cd_d_m: Vec<f64>,
+    /// c_d of the bodies' boxes.
+    pub cd_bodies: f64,
+}
+
+/// The `srp` effect after validation.
+#[derive(Debug, Clone)]
+pub struct SrpModel {
+    /// UTC at t = 0 (the Sun's place).
+    pub epoch: Epoch,
+    /// C_r D of each segment \[m\].
+    pub segment_cr_d_m: Vec<f64>,
+    /// C_r of the bodies' boxes.
+    pub cr_bodies: f64,
 }
 
 /// Contact settings after validation (scene `[contact]`, SPEC section 3).

@@ -40,6 +40,43 @@ pub fn latitude_altitude(r_m: &Vec3) -> (f64, f64) {
     ((z + ep2 * z0).atan2(p), h)
 }
 
+/// Geodetic altitude near one point, to second order in the offset: the
+/// point's exact altitude h_0 and geodetic normal n, then
+/// h(d) = h_0 + n.d + (|d|^2 - (n.d)^2) / (2 |r_0|). The curvature term
+/// takes a sphere of radius |r_0| for the ellipsoid (within 0.7%), so
+/// within 10 km of the point the altitude errs by under 5 cm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LocalAltitude {
+    h0_m: f64,
+    normal: Vec3,
+    inv_2r: f64,
+}
+
+impl LocalAltitude {
+    /// The expansion about `r0_m` (from the Earth's centre) \[m\].
+    pub fn at(r0_m: &Vec3) -> Self {
+        let (lat, h0_m) = latitude_altitude(r0_m);
+        let p = (r0_m.x * r0_m.x + r0_m.y * r0_m.y).sqrt();
+        let (cx, cy) = if p > 0.0 {
+            (r0_m.x / p, r0_m.y / p)
+        } else {
+            (1.0, 0.0)
+        };
+        Self {
+            h0_m,
+            normal: Vec3::new(lat.cos() * cx, lat.cos() * cy, lat.sin()),
+            inv_2r: 0.5 / r0_m.norm(),
+        }
+    }
+
+    /// Altitude \[m\] of the point at offset `d_m` from the expansion point \[m\].
+    #[inline]
+    pub fn altitude(&self, d_m: &Vec3) -> f64 {
+        let up = self.normal.dot(d_m);
+        self.h0_m + up + (d_m.norm_squared() - up * up) * self.inv_2r
+    }
+}
+
 /// Position from the Earth's centre \[m\] at geodetic latitude `lat` \[rad\],
 /// longitude `lon` \[rad\] and altitude `h_m` \[m\] (the forward map).
 pub fn position(lat: f64, lon: f64, h_m: f64) -> Vec3 {
@@ -70,6 +107,25 @@ mod tests {
                     "lat {lat_deg}, h {h}: {h2}"
                 );
                 assert!((lat2 - lat).abs() < 1e-12, "lat {lat_deg}, h {h}: {lat2}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_local_expansion_stays_within_5_cm_over_10_km() {
+        for lat_deg in [0.0, 30.0, 60.0, 89.0] {
+            let r0 = position(f64::to_radians(lat_deg), 1.1, 600e3);
+            let local = LocalAltitude::at(&r0);
+            for d in [
+                Vec3::new(10e3, 0.0, 0.0),
+                Vec3::new(0.0, -7e3, 7e3),
+                Vec3::new(3e3, 4e3, -8e3),
+                Vec3::new(100.0, -50.0, 20.0),
+            ] {
+                let exact = latitude_altitude(&(r0 + d)).1;
+                let err = (local.altitude(&d) - exact).abs();
+                let bound = if d.norm() < 1e3 { 1e-4 } else { 0.05 };
+                assert!(err < bound, "lat {lat_deg}, d {d:?}: {err} m");
             }
         }
     }

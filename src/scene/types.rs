@@ -39,6 +39,10 @@ pub struct Scene {
     pub integrator: IntegratorSpec,
     /// Contact settings, needed by the `contact` effect.
     pub contact: Option<ContactSpec>,
+    /// Atmosphere and drag coefficients of the `drag` effect; default: all defaults.
+    pub drag: Option<DragSpec>,
+    /// Reflectivity of the `srp` effect; default: all defaults.
+    pub srp: Option<SrpSpec>,
 }
 
 /// Effects a scene can switch on.
@@ -55,6 +59,123 @@ pub enum Effect {
     Contact,
     /// Regularised Coulomb friction on contacts (needs `contact`).
     Friction,
+    /// Aerodynamic drag on threads and bodies (needs an orbit; `[drag]`).
+    Drag,
+    /// Solar radiation pressure with the Earth's shadow (needs an orbit
+    /// with an epoch; `[srp]`).
+    Srp,
+}
+
+/// Density model of the `drag` effect.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AtmosphereModel {
+    /// Vallado's exponential table: altitude only (the default).
+    #[default]
+    Exponential,
+    /// NRLMSISE-00: altitude, place, time and the solar and geomagnetic
+    /// drivers (needs `orbit.epoch`).
+    Nrlmsise00,
+}
+
+/// Drag on a thread segment, each half moving with its node (paper eq. 4-5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ThreadDragLaw {
+    /// The paper's eq. 4-5: -(1/2) rho c_d D (l/2) |v| v_n per half (the default).
+    #[default]
+    Paper,
+    /// Cross flow: -(1/2) rho c_d D (l/2) |v_n| v_n, the sharper law for oblique flow.
+    CrossFlow,
+}
+
+fn default_f107() -> f64 {
+    150.0
+}
+fn default_ap() -> f64 {
+    15.0
+}
+fn default_cd_thread() -> f64 {
+    1.2
+}
+fn default_cd_body() -> f64 {
+    2.2
+}
+fn default_cr() -> f64 {
+    1.3
+}
+
+/// The `[drag]` table: the atmosphere and the drag coefficients. Defaults
+/// are assumptions: moderate solar activity, a long cylinder across the
+/// flow (1.2), a box-like satellite in free-molecular flow (2.2).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DragSpec {
+    /// Density model; default `exponential`.
+    #[serde(default)]
+    pub atmosphere: AtmosphereModel,
+    /// Daily F10.7 of the previous day \[sfu\], > 0; default 150 (moderate activity).
+    #[serde(default = "default_f107")]
+    pub f107_sfu: f64,
+    /// 81-day centred mean of F10.7 \[sfu\], > 0; default 150.
+    #[serde(default = "default_f107")]
+    pub f107_average_sfu: f64,
+    /// Daily Ap index, >= 0; default 15 (moderate).
+    #[serde(default = "default_ap")]
+    pub ap: f64,
+    /// Thread law; default `paper`.
+    #[serde(default)]
+    pub thread_law: ThreadDragLaw,
+    /// Drag coefficient of the tether's segments, >= 0; default 1.2.
+    #[serde(default = "default_cd_thread")]
+    pub cd_tether: f64,
+    /// Drag coefficient of the net's threads, >= 0; default 1.2.
+    #[serde(default = "default_cd_thread")]
+    pub cd_net: f64,
+    /// Drag coefficient of the chaser's and target's boxes, >= 0; default 2.2.
+    #[serde(default = "default_cd_body")]
+    pub cd_bodies: f64,
+}
+
+impl Default for DragSpec {
+    fn default() -> Self {
+        Self {
+            atmosphere: AtmosphereModel::default(),
+            f107_sfu: default_f107(),
+            f107_average_sfu: default_f107(),
+            ap: default_ap(),
+            thread_law: ThreadDragLaw::default(),
+            cd_tether: default_cd_thread(),
+            cd_net: default_cd_thread(),
+            cd_bodies: default_cd_body(),
+        }
+    }
+}
+
+/// The `[srp]` table: reflectivity coefficients C_r (1 absorbs, 2 mirrors
+/// back), defaults 1.3 as assumptions (a typical spacecraft surface).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SrpSpec {
+    /// C_r of the tether's segments, in [0, 2]; default 1.3.
+    #[serde(default = "default_cr")]
+    pub cr_tether: f64,
+    /// C_r of the net's threads, in [0, 2]; default 1.3.
+    #[serde(default = "default_cr")]
+    pub cr_net: f64,
+    /// C_r of the chaser's and target's boxes, in [0, 2]; default 1.3.
+    #[serde(default = "default_cr")]
+    pub cr_bodies: f64,
+}
+
+impl Default for SrpSpec {
+    fn default() -> Self {
+        Self {
+            cr_tether: default_cr(),
+            cr_net: default_cr(),
+            cr_bodies: default_cr(),
+        }
+    }
 }
 
 /// Which bodies the net and tether nodes collide with.
@@ -135,7 +256,8 @@ pub struct BoxSpec {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OrbitSpec {
-    /// UTC epoch of t = 0, ISO 8601 (`2022-03-20T15:33:00Z`); informative until SRP needs it.
+    /// UTC epoch of t = 0, ISO 8601 (`2022-03-20T15:33:00Z`); needed by the
+    /// `srp` effect and the `nrlmsise00` atmosphere.
     #[serde(default)]
     pub epoch: Option<String>,
     /// Keplerian elements; give these or `state_eci`.

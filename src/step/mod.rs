@@ -17,6 +17,7 @@
 //! `system.rs`.
 
 pub mod bound;
+mod environment;
 pub mod jacobian;
 mod kinematics;
 mod system;
@@ -69,6 +70,8 @@ impl Dynamics<'_> {
                     self.contact(y);
                     lap.lap();
                 }
+                Stage::Drag => self.drag(t, y),
+                Stage::Srp => self.srp(t, y),
             }
         }
         t_other += lap.lap();
@@ -95,6 +98,7 @@ impl Dynamics<'_> {
             .iter_mut()
             .for_each(|f| *f = crate::math::Vec3::zeros());
         ws.p_external = 0.0;
+        ws.p_environment = 0.0;
     }
 
     /// Stage 2: every thread segment.
@@ -212,5 +216,8 @@ impl Dynamics<'_> {
         }
         dy[lay.dissipated()] = ws.p_dissipated;
         dy[lay.external_work()] = ws.p_external;
+        if let Some(k) = lay.environment_work() {
+            dy[k] = ws.p_environment;
+        }
     }
 }

@@ -11,6 +11,7 @@ pub(super) struct RingPre {
     /// (bullet number, bullet body, provisional points from its knot to the next bullet's).
     pub(super) spans: Vec<(usize, usize, Vec<usize>)>,
     pub(super) mesh_m: f64,
+    pub(super) diameter_m: f64,
     pub(super) ea_n: f64,
     pub(super) rho_a_kg_m: f64,
     pub(super) c_n_s_m: f64,
@@ -67,6 +68,7 @@ pub(super) fn closing_ring(
     Ok(RingPre {
         spans,
         mesh_m,
+        diameter_m: d,
         ea_n,
         rho_a_kg_m,
         c_n_s_m,
@@ -145,6 +147,7 @@ pub(super) fn add_ring_segments(ring: Option<&RingPre>, bld: &mut Builder) -> Ra
                 let (l0, k) = (pre.mesh_m, pre.ea_n / pre.mesh_m);
                 bld.segs
                     .push((w[0], w[1], l0, k, pre.c_n_s_m, SegmentKind::Closing));
+                bld.seg_diameter_m.push(pre.diameter_m);
             }
         }
     }

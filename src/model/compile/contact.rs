@@ -184,15 +184,21 @@ pub(super) fn add_shapes(
             colliding.push(bodies[b].name());
         }
     }
+    // drag and solar pressure act on every body's boxes too
+    let surfaces = scene
+        .effects
+        .iter()
+        .any(|e| matches!(e, Effect::Drag | Effect::Srp));
     for (name, spec) in [("chaser", &scene.chaser), ("target", &scene.target)] {
         if let Some(s) = spec
             && !s.boxes.is_empty()
+            && !surfaces
             && !colliding.iter().any(|n| n == name)
         {
             return Err(SceneError::new(
                 format!("{name}.box"),
                 format!(
-                    "contact boxes need \"contact\" in effects and \"{name}\" in contact.bodies"
+                    "contact boxes need \"contact\" in effects and \"{name}\" in contact.bodies (or drag or srp in effects)"
                 ),
             ));
         }

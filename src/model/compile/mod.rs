@@ -27,6 +27,7 @@ mod bodies;
 mod checks;
 mod closing;
 mod contact;
+mod environment;
 mod frames;
 mod net;
 mod points;
@@ -71,8 +72,18 @@ impl Model {
         if let Some(cm) = &mut contact_model {
             contact::set_points(cm, n_nodes, &numbered.attachments, &parts.bld.bodies);
         }
+        let env = environment::environment(
+            scene,
+            &effects,
+            &parts.roles,
+            &numbered.segments.kind,
+            &parts.bld.seg_diameter_m,
+        )?;
         let stages = stages(&effects, &parts, contact_model.is_some());
-        let layout = Layout::new(n_nodes, parts.bld.bodies.len());
+        let layout = Layout {
+            environment: effects.drag || effects.srp,
+            ..Layout::new(n_nodes, parts.bld.bodies.len())
+        };
         let y0 = points::initial_state(&layout, &numbered.node_state, &parts.bld.inits)?;
         let (orbit, reference) =
             frames::reference(orbit_state, scene.orbit.as_ref(), effects.gravity);
@@ -93,6 +104,9 @@ impl Model {
             effects,
             stages,
             contact: contact_model,
+            drag: env.drag,
+            srp: env.srp,
+            surfaces: env.surfaces,
             integrator,
             layout,
             y0,
@@ -151,6 +165,8 @@ fn stages(effects: &Effects, parts: &Parts, contact: bool) -> Vec<Stage> {
         ),
         (parts.roles.chaser.is_some(), Stage::ChaserInputs),
         (contact, Stage::Contact),
+        (effects.drag, Stage::Drag),
+        (effects.srp, Stage::Srp),
     ]
     .into_iter()
     .filter_map(|(on, stage)| on.then_some(stage))

@@ -37,6 +37,8 @@ pub(super) type SegPre = (usize, usize, f64, f64, f64, SegmentKind);
 pub(super) struct Builder {
     pub(super) pts: Vec<Pt>,
     pub(super) segs: Vec<SegPre>,
+    /// Thread diameter of each segment \[m\], aligned with `segs`.
+    pub(super) seg_diameter_m: Vec<f64>,
     pub(super) bodies: Vec<Body>,
     /// Mass of each body so far, thread lumped on its attachments included \[kg\].
     pub(super) body_mass_kg: Vec<f64>,
@@ -98,6 +100,7 @@ impl Builder {
         self.add_mass(a, 0.5 * ms);
         self.add_mass(b, 0.5 * ms);
         self.segs.push((a, b, l0, k, c, kind));
+        self.seg_diameter_m.push(d);
     }
 }
 

@@ -58,6 +58,8 @@ pub(super) fn effect_name(e: Effect) -> &'static str {
         Effect::GravityGradient => "\"gravity_gradient\"",
         Effect::Contact => "\"contact\"",
         Effect::Friction => "\"friction\"",
+        Effect::Drag => "\"drag\"",
+        Effect::Srp => "\"srp\"",
     }
 }
 
@@ -78,6 +80,8 @@ pub(super) fn effects(scene: &Scene, has_orbit: bool) -> R<Effects> {
             Effect::GravityGradient => effects.gravity_gradient = true,
             Effect::Contact => effects.contact = true,
             Effect::Friction => effects.friction = true,
+            Effect::Drag => effects.drag = true,
+            Effect::Srp => effects.srp = true,
         }
     }
     if effects.gravity && !has_orbit {
@@ -98,6 +102,15 @@ pub(super) fn effects(scene: &Scene, has_orbit: bool) -> R<Effects> {
             effect_name(e),
             "needs \"gravity\" in effects too",
         ));
+    }
+    for (on, e) in [(effects.drag, Effect::Drag), (effects.srp, Effect::Srp)] {
+        if on && !has_orbit {
+            return Err(SceneError::value(
+                "effects",
+                effect_name(e),
+                "needs an [orbit] table (free-space scenes have no atmosphere or Sun)",
+            ));
+        }
     }
     if effects.friction && !effects.contact {
         return Err(SceneError::value(

@@ -1,0 +1,106 @@
+//! Stage 3's environment: aerodynamic drag ([`crate::forces::drag`]) and
+//! solar radiation pressure ([`crate::forces::srp`]) on every thread
+//! segment and on the boxed bodies, and the power they put in.
+
+use super::Dynamics;
+use crate::environment::atmosphere::Profile;
+use crate::environment::{shadow, sun};
+use crate::forces::{drag, srp};
+use crate::math::{Vec3, vec3_at};
+use crate::model::{Atmosphere, Layout};
+use crate::orbit::geodetic::LocalAltitude;
+use crate::workspace::Workspace;
+
+impl Dynamics<'_> {
+    /// Drag on every segment half and every body at time `t`.
+    pub(super) fn drag(&mut self, t: f64, y: &[f64]) {
+        let (m, ws) = (self.model, &mut *self.ws);
+        let Some(dm) = &m.drag else { return };
+        let profile = match &dm.atmosphere {
+            Atmosphere::Exponential => Profile::Exponential,
+            Atmosphere::Nrlmsise(msis) => ws.anchors.profile(msis, self.reference, t),
+        };
+        let alt = LocalAltitude::at(&ws.ref_r);
+        let (ref_r, ref_v) = (ws.ref_r, ws.ref_v);
+        for p in 0..m.n_points() {
+            ws.rho[p] = profile.density(alt.altitude(&ws.r[p]));
+            ws.v_flow[p] = drag::flow_velocity(&(ref_r + ws.r[p]), &(ref_v + ws.v[p]));
+        }
+        let seg = &self.rigging.segments;
+        for s in 0..seg.len() {
+            // a ring slot out of use carries no thread
+            if seg.k_n_m[s] == 0.0 {
+                continue;
+            }
+            let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
+            let d = ws.r[j] - ws.r[i];
+            let l = d.norm();
+            if l == 0.0 {
+                continue;
+            }
+            let u = d / l;
+            for e in [i, j] {
+                let f = drag::half_segment(
+                    ws.rho[e],
+                    dm.segment_cd_d_m[s],
+                    0.5 * l,
+                    &ws.v_flow[e],
+                    &u,
+                    dm.thread_law,
+                );
+                ws.f[e] += f;
+                ws.p_environment += f.dot(&(ref_v + ws.v[e]));
+            }
+        }
+        for (b, shape) in &m.surfaces {
+            let b = *b;
+            let (d, v) = (
+                vec3_at(y, m.layout.body_r(b)),
+                vec3_at(y, m.layout.body_v(b)),
+            );
+            let flow = drag::flow_velocity(&(ref_r + d), &(ref_v + v));
+            let rho = profile.density(alt.altitude(&d));
+            let (f, tau) = drag::body(rho, dm.cd_bodies, &flow, &ws.body_c[b], shape);
+            push_body(ws, &m.layout, b, (f, tau), y);
+        }
+    }
+
+    /// Solar pressure on every segment and every body at time `t`; the
+    /// Sun's direction and the shadow are taken at the reference point.
+    pub(super) fn srp(&mut self, t: f64, y: &[f64]) {
+        let (m, ws) = (self.model, &mut *self.ws);
+        let Some(sm) = &m.srp else { return };
+        let r_sun = sun::position_eci(sm.epoch.days_since_j2000(t));
+        let lit = shadow::sunlit_fraction(&ws.ref_r, &r_sun);
+        if lit == 0.0 {
+            return;
+        }
+        let to_sun = r_sun - ws.ref_r;
+        let p = srp::pressure(to_sun.norm(), lit);
+        let s_hat = to_sun.normalize();
+        let seg = &self.rigging.segments;
+        for s in 0..seg.len() {
+            if seg.k_n_m[s] == 0.0 {
+                continue;
+            }
+            let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
+            let half = 0.5 * srp::segment(p, sm.segment_cr_d_m[s], &(ws.r[j] - ws.r[i]), &s_hat);
+            for e in [i, j] {
+                ws.f[e] += half;
+                ws.p_environment += half.dot(&(ws.ref_v + ws.v[e]));
+            }
+        }
+        for (b, shape) in &m.surfaces {
+            let (f, tau) = srp::body(p, sm.cr_bodies, &s_hat, &ws.body_c[*b], shape);
+            push_body(ws, &m.layout, *b, (f, tau), y);
+        }
+    }
+}
+
+/// Force `f` (ECI) and torque `tau` (body axes) on body `b`, and their power.
+fn push_body(ws: &mut Workspace, lay: &Layout, b: usize, (f, tau): (Vec3, Vec3), y: &[f64]) {
+    ws.body_f[b] += f;
+    ws.body_tau[b] += tau;
+    let v_abs = ws.ref_v + vec3_at(y, lay.body_v(b));
+    ws.p_environment += f.dot(&v_abs) + tau.dot(&vec3_at(y, lay.body_w(b)));
+}
