@@ -1,7 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{fe5fc3f4-8cd8-960a-cfb7-6a55ab043bfc}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{2cbaa7b1-8106-2cfd-6942-c18e8301c754}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
@@ -335,7 +341,7 @@
     <ScalarVariable name="energy.dissipated" valueReference="268" description="energy dissipated since t = 0 (thread damping, contact hysteresis, friction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.external_work" valueReference="269" description="work done by the host inputs since t = 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.external_work" valueReference="269" description="work done by the host inputs since t = 0 (with propulsion, less the energy its exhaust carries away)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="work.rhs_evals" valueReference="270" description="force (right-hand-side) evaluations so far" causality="output" variability="discrete" initial="calculated">
@@ -346,6 +352,21 @@
     </ScalarVariable>
     <ScalarVariable name="target.h_tow_cross" valueReference="273" description="magnitude of the target angular momentum across the tow line (tumble, tail wagging)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.environment_work" valueReference="274" description="work done by drag and solar pressure since t = 0 (0 without them)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.mass" valueReference="275" description="chaser mass, falling as its thrusters burn propellant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.propellant_used" valueReference="276" description="propellant the chaser has burnt since t = 0 (0 without propulsion)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="environment.density" valueReference="277" description="atmospheric density at the chaser (0 without drag)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="environment.sunlight" valueReference="278" description="fraction of the Sun&apos;s disc in view at the reference point (1 without srp)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -424,6 +445,11 @@
       <Unknown index="97"/>
       <Unknown index="98"/>
       <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -500,6 +526,11 @@
       <Unknown index="97"/>
       <Unknown index="98"/>
       <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -4,7 +4,7 @@
 //! positions absolute (reference orbit added back); the ledger closes when
 //! E(t) + dissipated(t) - external_work(t) = E(0).
 
-use crate::forces::{gravity, tension};
+use crate::forces::{energy, tension};
 use crate::math::{Vec3, rotation_from, vec3_at};
 use crate::model::{Masses, Model, Rigging};
 use crate::state::State;
@@ -50,28 +50,26 @@ fn particle_energy(
     let y = &state.y;
     let lay = &model.layout;
     let n = model.n_nodes();
-    let (m, r, v, spin) = if q < n {
+    let fields = energy::Fields {
+        gravity: model.effects.gravity,
+        j2: model.effects.j2,
+        gradient: model.effects.gravity_gradient,
+        mu: state.reference.mu_m3_s2,
+    };
+    if q < n {
         let (r, v) = (vec3_at(y, lay.node_r(q)), vec3_at(y, lay.node_v(q)));
-        (masses.node_kg[q], r, v, 0.0)
-    } else {
-        let (b, body) = (q - n, &model.bodies[q - n]);
-        let w = vec3_at(y, lay.body_w(b));
-        let spin = 0.5 * w.dot(&(body.inertia_body * w));
-        (
-            masses.body_kg[b],
-            vec3_at(y, lay.body_r(b)),
-            vec3_at(y, lay.body_v(b)),
-            spin,
-        )
+        return energy::point(masses.node_kg[q], &(r_ref + r), &(v_ref + v), &fields);
+    }
+    let b = q - n;
+    let (mass, inertia, _) = model.body_props(masses, y, b);
+    let body = energy::Rigid {
+        mass,
+        inertia: &inertia,
+        c_eci_to_body: &rotation_from(y, lay.body_q(b)),
+        omega_body: &vec3_at(y, lay.body_w(b)),
     };
-    let kinetic = 0.5 * m * (v_ref + v).norm_squared() + spin;
-    let potential = if model.effects.gravity {
-        let mu = state.reference.mu_m3_s2;
-        m * gravity::potential(&(r_ref + r), mu, model.effects.j2)
-    } else {
-        0.0
-    };
-    (kinetic, potential)
+    let (r, v) = (vec3_at(y, lay.body_r(b)), vec3_at(y, lay.body_v(b)));
+    energy::body(&body, &(r_ref + r), &(v_ref + v), &fields)
 }
 
 /// The energy ledger at `state`, the closing ring as `rigging` has it.
@@ -132,16 +130,16 @@ pub fn momentum(model: &Model, masses: &Masses, y: &[f64]) -> (Vec3, Vec3) {
         p += m * v;
         l += m * r.cross(&v);
     }
-    for (b, body) in model.bodies.iter().enumerate() {
+    for b in 0..model.bodies.len() {
         let (r, v, w) = (
             vec3_at(y, lay.body_r(b)),
             vec3_at(y, lay.body_v(b)),
             vec3_at(y, lay.body_w(b)),
         );
-        let m = masses.body_kg[b];
+        let (m, inertia, _) = model.body_props(masses, y, b);
         p += m * v;
         let c = rotation_from(y, lay.body_q(b)).transpose();
-        l += m * r.cross(&v) + c * (body.inertia_body * w);
+        l += m * r.cross(&v) + c * (inertia * w);
     }
     (p, l)
 }
@@ -157,7 +155,7 @@ pub fn centre_of_mass(model: &Model, masses: &Masses, y: &[f64]) -> (Vec3, Vec3)
         m_tot += m;
     }
     for b in 0..model.bodies.len() {
-        let m = masses.body_kg[b];
+        let m = model.body_mass(masses, y, b).0;
         r += m * vec3_at(y, lay.body_r(b));
         v += m * vec3_at(y, lay.body_v(b));
         m_tot += m;

@@ -11,6 +11,7 @@ use crate::math::{Mat3, Vec3, quat_to_xyzw, rotation_from, vec3_at};
 use crate::model::{Model, Rigging};
 use crate::orbit::{lvlh_axes, lvlh_omega_lvlh};
 use crate::state::State;
+use crate::workspace::Met;
 
 /// Everything a host reads at a communication point.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -62,6 +63,14 @@ pub struct Outputs {
     pub contact_impact: bool,
     /// The energy ledger.
     pub energy: Energy,
+    /// Chaser mass \[kg\] (falls as it burns propellant).
+    pub chaser_mass_kg: f64,
+    /// Propellant the chaser has burnt since t = 0 \[kg\].
+    pub chaser_propellant_used_kg: f64,
+    /// Atmospheric density at the chaser \[kg/m^3\] (0 without drag).
+    pub density_kg_m3: f64,
+    /// Fraction of the Sun's disc in view at the reference point (1 without srp).
+    pub sunlit: f64,
 }
 
 fn arr(v: Vec3) -> [f64; 3] {
@@ -87,18 +96,25 @@ impl Lvlh {
     }
 }
 
-/// Outputs at `state`, the ring as `rigging` has it; `tension` holds the
-/// segment tensions and `contact` the contact results of an evaluation at
+/// What an evaluation at the state left in the workspace: segment
+/// tensions, contact results, the environment met.
+pub struct Evaluated<'a> {
+    /// Tension of each segment \[N\].
+    pub tension: &'a [f64],
+    /// Contact records and net-on-target sums.
+    pub contact: &'a Scratch,
+    /// Density and sunlight at the chaser.
+    pub met: &'a Met,
+}
+
+/// Outputs at `state`, the ring as `rigging` has it, from an evaluation at
 /// that state.
-pub fn compute(
-    model: &Model,
-    rigging: &Rigging,
-    state: &State,
-    tension: &[f64],
-    contact: &Scratch,
-) -> Outputs {
+pub fn compute(model: &Model, rigging: &Rigging, state: &State, ev: &Evaluated) -> Outputs {
+    let (tension, contact) = (ev.tension, ev.contact);
     let mut o = Outputs {
         energy: diagnostics::energy(model, rigging, state),
+        density_kg_m3: ev.met.density_kg_m3,
+        sunlit: ev.met.sunlit,
         ..Default::default()
     };
     tensions(model, tension, &mut o);
@@ -117,6 +133,10 @@ pub fn compute(
     };
     let lvlh = Lvlh { d_c, v_c, c, w };
     if let Some(c) = model.roles.chaser {
+        o.chaser_mass_kg = model.body_mass(&rigging.masses, y, c).0;
+        if let (Some(p), Some(k)) = (&model.propulsion, lay.propellant_used()) {
+            o.chaser_propellant_used_kg = y[k].min(p.propellant_kg);
+        }
         o.chaser_r_eci_m = arr(r_abs);
         o.chaser_v_eci_m_s = arr(v_abs);
         o.chaser_q_eci_to_body = quat_of(y, lay.body_q(c));

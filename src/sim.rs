@@ -258,10 +258,28 @@ impl Simulation {
         if let Some(p) = &mut self.ws.profile {
             p.advance_s += lap.lap();
         }
-        if result.is_err() {
-            self.live = Live::new(&self.model, saved);
+        match &result {
+            Ok(()) => self.warn_if_dry(&saved),
+            Err(_) => self.live = Live::new(&self.model, saved),
         }
         result
+    }
+
+    /// A warning when this step used the chaser's last propellant.
+    fn warn_if_dry(&mut self, before: &State) {
+        let (Some(p), Some(k)) = (&self.model.propulsion, self.model.layout.propellant_used())
+        else {
+            return;
+        };
+        let (used0, used1) = (before.y[k], self.state().y[k]);
+        if used0 < p.propellant_kg && used1 >= p.propellant_kg {
+            self.warnings.push(format!(
+                "chaser propellant ({} kg) used up between t = {} s and {} s: main thrust and RCS stop",
+                p.propellant_kg,
+                before.t_s,
+                self.time()
+            ));
+        }
     }
 
     /// Integrate to `t_end`, ramping the closing winches to their commands
@@ -360,8 +378,13 @@ impl Simulation {
     /// Outputs at the current state (one force evaluation for the tensions).
     pub fn outputs(&mut self) -> Outputs {
         self.evaluate();
-        let (m, ws) = (&self.model, &self.ws);
-        outputs::compute(m, self.rigging(), self.state(), &ws.tension, &ws.contact)
+        let ws = &self.ws;
+        let ev = outputs::Evaluated {
+            tension: &ws.tension,
+            contact: &ws.contact,
+            met: &ws.met,
+        };
+        outputs::compute(&self.model, self.rigging(), self.state(), &ev)
     }
 
     /// The energy ledger at the current state.

@@ -40,12 +40,16 @@ pub struct Workspace {
     pub p_external: f64,
     /// Power of drag and solar pressure \[W\].
     pub p_environment: f64,
+    /// Propellant the chaser burns \[kg/s\] (propulsion only).
+    pub propellant_rate_kg_s: f64,
     /// Per point: atmospheric density \[kg/m^3\] (drag only).
     pub rho: Vec<f64>,
     /// Per point: velocity relative to the atmosphere \[m/s\] (drag only).
     pub v_flow: Vec<Vec3>,
     /// NRLMSISE-00 anchors around the last evaluation.
     pub anchors: AnchorCache,
+    /// What the chaser met in the last evaluation.
+    pub met: Met,
     /// Contact records, net-on-target sums and the broad phase's memory.
     pub contact: Scratch,
     /// Upper bound on how far any point moved \[m\] since the contact stage
@@ -62,6 +66,24 @@ pub struct Workspace {
     /// Per-point sums of the stability bound, kept so the closing ramp
     /// (a bound every 1e-4 s) does not allocate them each time.
     pub bound: BoundScratch,
+}
+
+/// The environment at the chaser in the last evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Met {
+    /// Atmospheric density at its centre of mass \[kg/m^3\] (0 without drag).
+    pub density_kg_m3: f64,
+    /// Fraction of the Sun's disc in view (1 without srp).
+    pub sunlit: f64,
+}
+
+impl Default for Met {
+    fn default() -> Self {
+        Self {
+            density_kg_m3: 0.0,
+            sunlit: 1.0,
+        }
+    }
 }
 
 /// Scratch of the verlet stability bound, one entry per point.

@@ -294,14 +294,15 @@ fn unknown_enum_value_lists_the_choices() {
 fn unknown_effect_lists_the_choices() {
     let msg = err(&set(
         "effects = [\"gravity\", \"j2\", \"gravity_gradient\"]",
-        "effects = [\"gravity\", \"drag\"]",
+        "effects = [\"gravity\", \"aero\"]",
     ));
     assert_has(
         &msg,
         &[
             "effects[1]",
-            "unknown variant `drag`",
+            "unknown variant `aero`",
             "`gravity`, `j2`, `gravity_gradient`",
+            "`drag`, `srp`",
         ],
     );
 }

@@ -34,7 +34,7 @@ pub fn kick_friction(
         } else {
             // bullet knot at the bullet's centre of mass: translation only
             let ab = model.attachments[p - n_nodes].body;
-            (lay.body_v(ab), masses.body_kg[ab])
+            (lay.body_v(ab), model.body_mass(masses, y, ab).0)
         };
         let n = rec.normal_eci;
         let v_pre = vec3_at(y, o) - rec.f_t_eci * (c / m);
@@ -52,13 +52,13 @@ pub fn kick_friction(
         y[o..o + 3].copy_from_slice(v1.as_slice());
         // the body's explicit reaction was -c f_t: move it to -impulse
         let b = rec.body as usize;
-        let body = &model.bodies[b];
+        let (m_b, _, inv_inertia) = model.body_props(masses, y, b);
         let dj = impulse - rec.f_t_eci * c;
         let ob = lay.body_v(b);
-        let vb = vec3_at(y, ob) - dj / masses.body_kg[b];
+        let vb = vec3_at(y, ob) - dj / m_b;
         y[ob..ob + 3].copy_from_slice(vb.as_slice());
         let ow = lay.body_w(b);
-        let dw = body.inv_inertia_body * rec.arm_body_m.cross(&(ws.body_c[b] * (-dj)));
+        let dw = inv_inertia * rec.arm_body_m.cross(&(ws.body_c[b] * (-dj)));
         let wb = vec3_at(y, ow) + dw;
         y[ow..ow + 3].copy_from_slice(wb.as_slice());
         y[lay.dissipated()] += impulse.norm() * 0.5 * (sigma0 + sigma1) - c * rec.p_friction_w;

@@ -680,6 +680,11 @@ fn output_real(o: &Outputs, slot: Output) -> f64 {
         Output::Energy(EnergyTerm::Potential) => e.potential_j,
         Output::Energy(EnergyTerm::Dissipated) => e.dissipated_j,
         Output::Energy(EnergyTerm::ExternalWork) => e.external_work_j,
+        Output::Energy(EnergyTerm::EnvironmentWork) => e.environment_work_j,
+        Output::ChaserMass => o.chaser_mass_kg,
+        Output::ChaserPropellantUsed => o.chaser_propellant_used_kg,
+        Output::Density => o.density_kg_m3,
+        Output::Sunlight => o.sunlit,
         Output::ContactCount | Output::ContactImpact | Output::RhsEvals => {
             unreachable!("not a Real output")
         }

@@ -116,6 +116,8 @@ pub enum EnergyTerm {
     Dissipated,
     /// `energy.external_work`.
     ExternalWork,
+    /// `energy.environment_work`.
+    EnvironmentWork,
 }
 
 /// Outputs; indices are 0-based.
@@ -167,6 +169,14 @@ pub enum Output {
     Energy(EnergyTerm),
     /// `work.rhs_evals`.
     RhsEvals,
+    /// `chaser.mass`.
+    ChaserMass,
+    /// `chaser.propellant_used`.
+    ChaserPropellantUsed,
+    /// `environment.density`.
+    Density,
+    /// `environment.sunlight`.
+    Sunlight,
 }
 
 /// Where a variable's value lives.
@@ -340,6 +350,8 @@ pub fn methods_expected() -> String {
 
 /// Unit definitions: (name, exponents of kg, m, s, rad).
 pub const UNITS: &[(&str, [i32; 4])] = &[
+    ("kg", [1, 0, 0, 0]),
+    ("kg/m3", [1, -3, 0, 0]),
     ("N", [1, 1, -2, 0]),
     ("N.m", [1, 2, -2, 0]),
     ("N.m.s", [1, 2, -1, 0]),
@@ -452,10 +464,15 @@ pub static VARIABLES: &[Var] = &[
     output("energy.elastic", 266, "J", "elastic energy of tether and net threads and of contact", O::Energy(E::Elastic)),
     output("energy.potential", 267, "J", "gravitational potential energy (0 without gravity)", O::Energy(E::Potential)),
     output("energy.dissipated", 268, "J", "energy dissipated since t = 0 (thread damping, contact hysteresis, friction)", O::Energy(E::Dissipated)),
-    output("energy.external_work", 269, "J", "work done by the host inputs since t = 0", O::Energy(E::ExternalWork)),
+    output("energy.external_work", 269, "J", "work done by the host inputs since t = 0 (with propulsion, less the energy its exhaust carries away)", O::Energy(E::ExternalWork)),
     output_discrete("work.rhs_evals", 270, Integer, "force (right-hand-side) evaluations so far", O::RhsEvals),
     output("target.h_tow_axial", 272, "N.m.s", "target angular momentum along the tow line (target to chaser centre of mass); no tether or net torque acts about it", O::TargetHTowAxial),
     output("target.h_tow_cross", 273, "N.m.s", "magnitude of the target angular momentum across the tow line (tumble, tail wagging)", O::TargetHTowCross),
+    output("energy.environment_work", 274, "J", "work done by drag and solar pressure since t = 0 (0 without them)", O::Energy(E::EnvironmentWork)),
+    output("chaser.mass", 275, "kg", "chaser mass, falling as its thrusters burn propellant", O::ChaserMass),
+    output("chaser.propellant_used", 276, "kg", "propellant the chaser has burnt since t = 0 (0 without propulsion)", O::ChaserPropellantUsed),
+    output("environment.density", 277, "kg/m3", "atmospheric density at the chaser (0 without drag)", O::Density),
+    output("environment.sunlight", 278, "", "fraction of the Sun's disc in view at the reference point (1 without srp)", O::Sunlight),
 ];
 
 /// The row of value reference `vr`, if any.

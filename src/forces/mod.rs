@@ -2,6 +2,7 @@
 //! and, where it applies to many elements, the loop over the flat arrays.
 
 pub mod drag;
+pub mod energy;
 pub mod external;
 pub mod gravity;
 pub mod gravity_gradient;

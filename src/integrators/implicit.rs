@@ -110,6 +110,9 @@ impl Integrator for Implicit {
             work.factorizations += 1;
             a.solve(&mut dv);
             advance_explicit_parts(&lay, y, &dy, &dv, h);
+            for i in lay.drifted() {
+                y[i] += h * dy[i];
+            }
             // ledger with the rates at the end of the step, where backward
             // Euler evaluates the damping; they are also the next step's f0
             let t1 = if s + 1 == steps {

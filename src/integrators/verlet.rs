@@ -72,6 +72,9 @@ impl Integrator for Verlet {
         open_rates(y, &dy);
         for s in 0..steps {
             drift(&lay, y, h);
+            for i in lay.drifted() {
+                y[i] += h * dy[i];
+            }
             let last = s + 1 == steps;
             let ts = if last { t_end } else { t0 + (s + 1) as f64 * h };
             sys.rhs(ts, y, &mut dy);

@@ -1,13 +1,14 @@
 //! Layout of the state vector `y` that every integrator advances.
 //!
 //! With P = N nodes + B bodies translational particles:
-//! `[ r (3P) | v (3P) | q (4B) | omega_body (3B) | ledger (2 to 4) ]`,
+//! `[ r (3P) | v (3P) | q (4B) | omega_body (3B) | ledger (2 or 3) | propellant (0 or 1) ]`,
 //! nodes before bodies inside `r` and `v`. Positions and velocities are
 //! offsets from the reference orbit in ECI-aligned axes \[m, m/s\];
 //! quaternions rotate ECI to BODY (scalar last); ledger = [dissipated energy
-//! J, external work J, (environment work J), (propellant used kg)]
-//! integrated alongside, the last two only in scenes with drag or solar
-//! pressure and with propulsion.
+//! J, external work J, (environment work J, with drag or solar pressure)],
+//! kicked like the velocities; the propellant used \[kg\] (with
+//! propulsion) depends on the inputs alone and is drifted like the
+//! positions, so the mass a force evaluation sees is the mass at its time.
 
 use std::ops::Range;
 
@@ -37,7 +38,7 @@ impl Layout {
     }
     /// Entries of the ledger.
     fn n_ledger(&self) -> usize {
-        2 + self.environment as usize + self.propellant as usize
+        2 + self.environment as usize
     }
     /// Translational particles (nodes, then bodies).
     pub fn n_particles(&self) -> usize {
@@ -45,7 +46,7 @@ impl Layout {
     }
     /// Length of `y`.
     pub fn len(&self) -> usize {
-        6 * self.n_particles() + 7 * self.n_bodies + self.n_ledger()
+        6 * self.n_particles() + 7 * self.n_bodies + self.n_ledger() + self.propellant as usize
     }
     /// Never: `y` always holds the energy ledger.
     pub fn is_empty(&self) -> bool {
@@ -69,7 +70,7 @@ impl Layout {
         let s = 6 * self.n_particles() + 4 * self.n_bodies;
         s..s + 3 * self.n_bodies
     }
-    /// The energy ledger: dissipated energy and external work \[J\].
+    /// The energy ledger: dissipated energy, external and environment work \[J\].
     pub fn ledger(&self) -> Range<usize> {
         let s = 6 * self.n_particles() + 7 * self.n_bodies;
         s..s + self.n_ledger()
@@ -116,7 +117,12 @@ impl Layout {
     }
     /// Index of the propellant-used entry \[kg\], if any.
     pub fn propellant_used(&self) -> Option<usize> {
-        self.propellant
-            .then(|| self.ledger().start + 2 + self.environment as usize)
+        self.propellant.then(|| self.ledger().end)
+    }
+    /// Entries integrated like positions, from rates that depend on the
+    /// inputs alone: the propellant used (empty without propulsion).
+    pub fn drifted(&self) -> Range<usize> {
+        let s = self.ledger().end;
+        s..s + self.propellant as usize
     }
 }

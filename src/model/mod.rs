@@ -20,10 +20,11 @@ pub use layout::Layout;
 pub use parts::{Attachment, Body, BodyRole, Masses, NodeLabel, Rigging, SegmentKind, Segments};
 pub use ring::{ClosingRing, Span};
 pub use settings::{
-    Atmosphere, ContactModel, DragModel, Effects, IntegratorSettings, OrbitModel, SrpModel, Stage,
+    Atmosphere, ContactModel, DragModel, Effects, IntegratorSettings, OrbitModel, Propulsion,
+    SrpModel, Stage,
 };
 
-use crate::math::{Vec3, body_point, rotation_from, vec3_at};
+use crate::math::{Mat3, Vec3, body_point, rotation_from, vec3_at};
 use std::ops::Range;
 
 /// Which bodies and segments play which role.
@@ -76,6 +77,8 @@ pub struct Model {
     pub drag: Option<DragModel>,
     /// Solar pressure settings; `None` when the srp effect is off.
     pub srp: Option<SrpModel>,
+    /// The chaser's thrusters; `None`: its mass stays constant.
+    pub propulsion: Option<Propulsion>,
     /// The outer boxes of the chaser and target, which drag and solar
     /// pressure act on (empty when both are off).
     pub surfaces: Vec<(usize, crate::contact::compound::Compound)>,
@@ -141,6 +144,37 @@ impl Model {
         } else {
             let a = &self.attachments[p - self.n_nodes()];
             format!("{} attachment", self.bodies[a.body].name())
+        }
+    }
+
+    /// Mass of body `b` at state `y` \[kg\] (from `masses`, the rigging's)
+    /// and the factor its inertia carries: 1, but for a chaser that has
+    /// burnt propellant.
+    #[inline]
+    pub fn body_mass(&self, masses: &Masses, y: &[f64], b: usize) -> (f64, f64) {
+        match &self.propulsion {
+            Some(p) if p.body == b => {
+                let k = self
+                    .layout
+                    .propellant_used()
+                    .expect("propulsion books its propellant");
+                let m = p.wet_mass_kg - y[k].min(p.propellant_kg);
+                (m, m / p.wet_mass_kg)
+            }
+            _ => (masses.body_kg[b], 1.0),
+        }
+    }
+
+    /// Mass \[kg\], inertia and inverse inertia (body axes) of body `b` at
+    /// state `y`: [`Model::body_mass`] with the inertia scaled alike.
+    #[inline]
+    pub fn body_props(&self, masses: &Masses, y: &[f64], b: usize) -> (f64, Mat3, Mat3) {
+        let (m, scale) = self.body_mass(masses, y, b);
+        let body = &self.bodies[b];
+        if scale == 1.0 {
+            (m, body.inertia_body, body.inv_inertia_body)
+        } else {
+            (m, body.inertia_body * scale, body.inv_inertia_body / scale)
         }
     }
 

@@ -145,3 +145,18 @@ impl From<&IntegratorSpec> for IntegratorSettings {
         }
     }
 }
+
+/// The chaser's thrusters after validation.
+#[derive(Debug, Clone, Copy)]
+pub struct Propulsion {
+    /// Body index of the chaser.
+    pub body: usize,
+    /// Its mass at t = 0, lumped thread included \[kg\].
+    pub wet_mass_kg: f64,
+    /// Propellant on board at t = 0 \[kg\].
+    pub propellant_kg: f64,
+    /// Main-thrust exhaust velocity Isp g0 \[m/s\].
+    pub main_exhaust_m_s: f64,
+    /// RCS exhaust velocity Isp g0 \[m/s\].
+    pub rcs_exhaust_m_s: f64,
+}

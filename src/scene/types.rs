@@ -406,6 +406,25 @@ pub struct BodySpec {
     /// Contact shape as a compound of boxes (`[[target.box]]`); default one box of `size_m`.
     #[serde(default, rename = "box")]
     pub boxes: Vec<BoxSpec>,
+    /// Chaser only: thrusters that burn propellant; default none (constant mass).
+    #[serde(default)]
+    pub propulsion: Option<PropulsionSpec>,
+}
+
+/// The chaser's thrusters: main thrust and RCS burn propellant at
+/// F / (Isp g0) each (RCS: the sum over its three axes); the chaser's mass
+/// falls by it, its inertia with it (the propellant spread like the rest of
+/// the body). `mass_kg` is the wet mass. Out of propellant, thrust and RCS
+/// stop (a warning says when); the attitude-control torque (wheels) goes on.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PropulsionSpec {
+    /// Specific impulse of the main thrust \[s\], > 0.
+    pub main_isp_s: f64,
+    /// Specific impulse of the RCS \[s\], > 0.
+    pub rcs_isp_s: f64,
+    /// Propellant on board at t = 0 \[kg\], > 0 and below `mass_kg`.
+    pub propellant_kg: f64,
 }
 
 /// What a tether end is fixed to.

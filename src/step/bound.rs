@@ -22,7 +22,7 @@ impl Dynamics<'_> {
         self.kinematics(y);
         let mut bs = std::mem::take(&mut self.ws.bound);
         bs.reset(self.model.n_points());
-        self.thread_sums(&mut bs);
+        self.thread_sums(y, &mut bs);
         self.contact_sums(y, &mut bs);
         let h = self.smallest_step(&bs);
         self.ws.bound = bs;
@@ -34,7 +34,7 @@ impl Dynamics<'_> {
 
     /// Per point: sums of segment stiffness, tension and damping, and the
     /// effective mass of attachments.
-    fn thread_sums(&self, bs: &mut BoundScratch) {
+    fn thread_sums(&self, y: &[f64], bs: &mut BoundScratch) {
         let (m, ws) = (self.model, &*self.ws);
         let n = m.n_nodes();
         let seg = &self.rigging.segments;
@@ -53,7 +53,7 @@ impl Dynamics<'_> {
                 bs.tsum[p] += t;
                 bs.csum[p] += seg.c_n_s_m[s];
                 if p >= n {
-                    bs.meff[p] = bs.meff[p].min(self.effective_mass(p, q));
+                    bs.meff[p] = bs.meff[p].min(self.effective_mass(y, p, q));
                 }
             }
         }
@@ -61,17 +61,16 @@ impl Dynamics<'_> {
 
     /// Mass of attachment point `p`'s body along the direction to `q` \[kg\]:
     /// 1 / (1/m + (a x u) . I^-1 (a x u)).
-    fn effective_mass(&self, p: usize, q: usize) -> f64 {
+    fn effective_mass(&self, y: &[f64], p: usize, q: usize) -> f64 {
         let (m, ws) = (self.model, &*self.ws);
         let att = &m.attachments[p - m.n_nodes()];
-        let body = &m.bodies[att.body];
+        let (m_b, _, inv_i) = m.body_props(&self.rigging.masses, y, att.body);
         let u = (ws.r[q] - ws.r[p])
             .try_normalize(TINY_LENGTH_M)
             .unwrap_or(Vec3::x());
         let ub = ws.body_c[att.body] * u;
         let arm = att.p_body_m.cross(&ub);
-        let inv =
-            1.0 / self.rigging.masses.body_kg[att.body] + arm.dot(&(body.inv_inertia_body * arm));
+        let inv = 1.0 / m_b + arm.dot(&(inv_i * arm));
         1.0 / inv
     }
 
@@ -94,7 +93,7 @@ impl Dynamics<'_> {
             if p < n {
                 masses.node_kg[p]
             } else {
-                meff[p].min(masses.body_kg[m.attachments[p - n].body])
+                meff[p].min(m.body_mass(masses, y, m.attachments[p - n].body).0)
             }
         };
         let sums = BoundSums {
@@ -106,7 +105,7 @@ impl Dynamics<'_> {
         };
         stiffness_estimate(m, cm, y, self.ws, &mass, sums);
         for (me, att) in meff[n..].iter_mut().zip(&m.attachments) {
-            *me = me.min(masses.body_kg[att.body]);
+            *me = me.min(m.body_mass(masses, y, att.body).0);
         }
     }
 

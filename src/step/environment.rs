@@ -60,6 +60,9 @@ impl Dynamics<'_> {
             );
             let flow = drag::flow_velocity(&(ref_r + d), &(ref_v + v));
             let rho = profile.density(alt.altitude(&d));
+            if m.roles.chaser == Some(b) {
+                ws.met.density_kg_m3 = rho;
+            }
             let (f, tau) = drag::body(rho, dm.cd_bodies, &flow, &ws.body_c[b], shape);
             push_body(ws, &m.layout, b, (f, tau), y);
         }
@@ -72,6 +75,7 @@ impl Dynamics<'_> {
         let Some(sm) = &m.srp else { return };
         let r_sun = sun::position_eci(sm.epoch.days_since_j2000(t));
         let lit = shadow::sunlit_fraction(&ws.ref_r, &r_sun);
+        ws.met.sunlit = lit;
         if lit == 0.0 {
             return;
         }

@@ -52,7 +52,9 @@ impl Dynamics<'_> {
         let masses = &self.rigging.masses;
         jac.mass_kg.clear();
         jac.mass_kg.extend_from_slice(&masses.node_kg);
-        jac.mass_kg.extend_from_slice(&masses.body_kg);
+        let m = self.model;
+        jac.mass_kg
+            .extend((0..m.bodies.len()).map(|b| m.body_mass(masses, y, b).0));
         self.segment_jacobian(jac);
         self.contact_jacobian(jac);
         true

@@ -20,6 +20,7 @@ pub mod bound;
 mod environment;
 pub mod jacobian;
 mod kinematics;
+mod propulsion;
 mod system;
 
 use crate::forces::external::{Inputs, chaser_wrench};
@@ -121,7 +122,7 @@ impl Dynamics<'_> {
         field.add_forces(&ws.r[..n], &masses.node_kg, &mut ws.f[..n]);
         for b in 0..m.bodies.len() {
             let d = vec3_at(y, m.layout.body_r(b));
-            ws.body_f[b] += masses.body_kg[b] * field.difference(&d);
+            ws.body_f[b] += m.body_mass(masses, y, b).0 * field.difference(&d);
         }
     }
 
@@ -134,7 +135,7 @@ impl Dynamics<'_> {
         }
         for b in 0..m.bodies.len() {
             let r = ws.ref_r + vec3_at(y, m.layout.body_r(b));
-            ws.body_f[b] += masses.body_kg[b] * gravity::j2(&r, mu);
+            ws.body_f[b] += m.body_mass(masses, y, b).0 * gravity::j2(&r, mu);
         }
     }
 
@@ -143,12 +144,9 @@ impl Dynamics<'_> {
         let (m, ws) = (self.model, &mut *self.ws);
         for b in 0..m.bodies.len() {
             let r = ws.ref_r + vec3_at(y, m.layout.body_r(b));
-            ws.body_tau[b] += gravity_gradient::torque_body(
-                &r,
-                &ws.body_c[b],
-                &m.bodies[b].inertia_body,
-                self.reference.mu_m3_s2,
-            );
+            let (_, inertia, _) = m.body_props(&self.rigging.masses, y, b);
+            let mu = self.reference.mu_m3_s2;
+            ws.body_tau[b] += gravity_gradient::torque_body(&r, &ws.body_c[b], &inertia, mu);
         }
     }
 
@@ -156,11 +154,19 @@ impl Dynamics<'_> {
     fn chaser_inputs(&mut self, y: &[f64]) {
         let (m, ws) = (self.model, &mut *self.ws);
         let Some(c) = m.roles.chaser else { return };
-        let (f, tau) = chaser_wrench(self.inputs, &m.bodies[c].thrust_axis_body, &ws.body_c[c]);
+        let (mut f, tau) = chaser_wrench(self.inputs, &m.bodies[c].thrust_axis_body, &ws.body_c[c]);
+        let burning = self.burning(y);
+        if !burning {
+            f = crate::math::Vec3::zeros();
+        }
+        let ws = &mut *self.ws;
         ws.body_f[c] += f;
         ws.body_tau[c] += tau;
         let v_abs = ws.ref_v + vec3_at(y, m.layout.body_v(c));
         ws.p_external += f.dot(&v_abs) + tau.dot(&vec3_at(y, m.layout.body_w(c)));
+        if m.propulsion.is_some() {
+            self.exhaust(y, burning);
+        }
     }
 
     /// Node-body (and node-node) contact, [`crate::contact::stage`].
@@ -200,24 +206,28 @@ impl Dynamics<'_> {
             d[1] = f.y * im;
             d[2] = f.z * im;
         }
-        for (b, body) in m.bodies.iter().enumerate() {
+        for b in 0..m.bodies.len() {
+            let (mass, inertia, inv_inertia) = m.body_props(masses, y, b);
             let w = vec3_at(y, lay.body_w(b));
             put3(dy, lay.body_r(b), vec3_at(y, lay.body_v(b)));
-            put3(dy, lay.body_v(b), ws.body_f[b] / masses.body_kg[b]);
+            put3(dy, lay.body_v(b), ws.body_f[b] / mass);
             let o = lay.body_q(b);
             let qd = quat_dot_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]], w);
             dy[o..o + 4].copy_from_slice(&qd);
-            let iw = body.inertia_body * w;
+            let iw = inertia * w;
             put3(
                 dy,
                 lay.body_w(b),
-                body.inv_inertia_body * (ws.body_tau[b] - w.cross(&iw)),
+                inv_inertia * (ws.body_tau[b] - w.cross(&iw)),
             );
         }
         dy[lay.dissipated()] = ws.p_dissipated;
         dy[lay.external_work()] = ws.p_external;
         if let Some(k) = lay.environment_work() {
             dy[k] = ws.p_environment;
+        }
+        if let Some(k) = lay.propellant_used() {
+            dy[k] = ws.propellant_rate_kg_s;
         }
     }
 }

@@ -4,7 +4,7 @@ use super::checks::{R, finite3, inertia, positive, unit_quaternion, unit3};
 use super::frames::Frames;
 use super::points::{BodyInit, Builder};
 use crate::math::{Vec3, quat_from_xyzw, v3};
-use crate::model::{Body, BodyRole, Roles};
+use crate::model::{Body, BodyRole, Propulsion, Roles};
 use crate::scene::{BodySpec, Scene, SceneError};
 
 pub(super) fn body(
@@ -81,5 +81,51 @@ pub(super) fn add_chaser_and_target(
             "only the chaser has a thrust axis",
         ));
     }
+    if let Some(t) = &scene.target
+        && t.propulsion.is_some()
+    {
+        return Err(SceneError::new(
+            "target.propulsion",
+            "only the chaser has thrusters",
+        ));
+    }
     Ok(tether_points)
+}
+
+/// Standard gravity, for Isp in seconds \[m/s^2\].
+const G0_M_S2: f64 = 9.80665;
+
+/// `chaser.propulsion`, validated; `wet_mass_kg` is the chaser's compiled
+/// mass (lumped thread included).
+pub(super) fn propulsion(
+    scene: &Scene,
+    chaser: Option<usize>,
+    wet_mass_kg: f64,
+) -> R<Option<Propulsion>> {
+    let (Some(spec), Some(body)) = (scene.chaser.as_ref(), chaser) else {
+        return Ok(None);
+    };
+    let Some(p) = &spec.propulsion else {
+        return Ok(None);
+    };
+    let main = positive("chaser.propulsion.main_isp_s", p.main_isp_s, "s")?;
+    let rcs = positive("chaser.propulsion.rcs_isp_s", p.rcs_isp_s, "s")?;
+    let kg = positive("chaser.propulsion.propellant_kg", p.propellant_kg, "kg")?;
+    if kg >= spec.mass_kg {
+        return Err(SceneError::value(
+            "chaser.propulsion.propellant_kg",
+            kg,
+            format!(
+                "must be below chaser.mass_kg = {} kg (the wet mass)",
+                spec.mass_kg
+            ),
+        ));
+    }
+    Ok(Some(Propulsion {
+        body,
+        wet_mass_kg,
+        propellant_kg: kg,
+        main_exhaust_m_s: main * G0_M_S2,
+        rcs_exhaust_m_s: rcs * G0_M_S2,
+    }))
 }

@@ -80,8 +80,14 @@ impl Model {
             &parts.bld.seg_diameter_m,
         )?;
         let stages = stages(&effects, &parts, contact_model.is_some());
+        let wet_kg = parts
+            .roles
+            .chaser
+            .map_or(0.0, |c| numbered.masses.body_kg[c]);
+        let propulsion = bodies::propulsion(scene, parts.roles.chaser, wet_kg)?;
         let layout = Layout {
             environment: effects.drag || effects.srp,
+            propellant: propulsion.is_some(),
             ..Layout::new(n_nodes, parts.bld.bodies.len())
         };
         let y0 = points::initial_state(&layout, &numbered.node_state, &parts.bld.inits)?;
@@ -106,6 +112,7 @@ impl Model {
             contact: contact_model,
             drag: env.drag,
             srp: env.srp,
+            propulsion,
             surfaces: env.surfaces,
             integrator,
             layout,
