@@ -325,3 +325,89 @@ fn a_tilted_tether_in_a_density_gradient_feels_the_integrated_drag_and_torque() 
         moment / force
     );
 }
+
+/// Two tumbling boxes on a 50 m tether in a 300 km orbit through the
+/// Earth's shadow, with every orbital effect on.
+fn everything_on_scene(atmosphere: &str) -> String {
+    format!(
+        r#"
+name = "all-effects"
+effects = ["gravity", "j2", "gravity_gradient", "drag", "srp"]
+[orbit]
+epoch = "2022-03-20T15:33:00Z"
+[orbit.elements]
+a_m = {a}
+i_deg = 51.6
+[drag]
+atmosphere = "{atmosphere}"
+[chaser]
+mass_kg = 100.0
+inertia_kg_m2 = [12.0, 18.0, 25.0]
+size_m = [1.0, 1.2, 0.8]
+tether_point_body_m = [0.0, 0.6, 0.0]
+[chaser.initial]
+omega_body_deg_s = [0.5, -1.0, 2.0]
+[target]
+mass_kg = 80.0
+inertia_kg_m2 = [9.0, 14.0, 6.0]
+size_m = [0.8, 0.6, 1.2]
+tether_point_body_m = [0.0, -0.3, 0.0]
+[target.initial]
+r_m = [0.0, 50.8, 0.0]
+omega_body_deg_s = [-1.5, 0.7, 0.3]
+[tether]
+length_m = 50.0
+segments = 5
+diameter_m = 0.003
+youngs_modulus_pa = 1e8
+density_kg_m3 = 1390.0
+damping_ratio = 0.05
+[integrator]
+method = "dopri5"
+rtol = 1e-11
+atol_m = 1e-9
+"#,
+        a = tethernet::orbit::R_EARTH + 300e3
+    )
+}
+
+#[test]
+fn the_ledger_closes_over_an_orbit_with_every_effect_on() {
+    // the books: kinetic + elastic + point-mass, J2 and gradient potential
+    // + dissipated - drag and srp work stay at their start; drag's work is
+    // ~2e5 J here, so leaving it out fails by far (measured drift: 4e-5 J)
+    for atmosphere in ["exponential", "nrlmsise00"] {
+        let text = everything_on_scene(atmosphere);
+        let mut sim = tethernet::sim::Simulation::new(
+            &tethernet::scene::parse(&text, "all-effects").unwrap(),
+        )
+        .unwrap();
+        let e0 = sim.energy();
+        let a = tethernet::orbit::R_EARTH + 300e3;
+        let period = std::f64::consts::TAU * (a.powi(3) / tethernet::orbit::MU_EARTH).sqrt();
+        let (mut worst, mut dark, mut taut) = (0.0_f64, false, false);
+        for k in 1..=200 {
+            sim.advance_to(period * k as f64 / 200.0).unwrap();
+            let drift = sim.energy().balance_j() - e0.balance_j();
+            worst = worst.max(drift.abs());
+            let o = sim.outputs();
+            dark |= o.sunlit == 0.0;
+            taut |= o.tether_tension_n > 0.0;
+        }
+        let e = sim.energy();
+        eprintln!(
+            "{atmosphere}: E0 {:.4e} J, environment work {:.4e} J, dissipated {:.3e} J, worst drift {worst:.3e} J",
+            e0.balance_j(),
+            e.environment_work_j,
+            e.dissipated_j
+        );
+        assert!(
+            dark && taut,
+            "the orbit crosses the shadow and the tether pulls"
+        );
+        assert!(e.environment_work_j < -1e4, "drag took energy out");
+        assert!(worst < 1e-6 * e0.balance_j().abs(), "{worst} J");
+        // and far tighter than the issue's 1e-6 of E0: 1e-8 of the work
+        assert!(worst < 1e-8 * e.environment_work_j.abs(), "{worst} J");
+    }
+}
