@@ -61,7 +61,8 @@ fn particle_energy(
         return energy::point(masses.node_kg[q], &(r_ref + r), &(v_ref + v), &fields);
     }
     let b = q - n;
-    let (mass, inertia, _) = model.body_props(masses, y, b);
+    let props = model.body_props(masses, y, b);
+    let (mass, inertia) = (props.mass_kg, props.inertia());
     let body = energy::Rigid {
         mass,
         inertia: &inertia,
@@ -136,10 +137,11 @@ pub fn momentum(model: &Model, masses: &Masses, y: &[f64]) -> (Vec3, Vec3) {
             vec3_at(y, lay.body_v(b)),
             vec3_at(y, lay.body_w(b)),
         );
-        let (m, inertia, _) = model.body_props(masses, y, b);
+        let props = model.body_props(masses, y, b);
+        let m = props.mass_kg;
         p += m * v;
         let c = rotation_from(y, lay.body_q(b)).transpose();
-        l += m * r.cross(&v) + c * (inertia * w);
+        l += m * r.cross(&v) + c * props.inertia_times(&w);
     }
     (p, l)
 }

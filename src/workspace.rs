@@ -6,9 +6,11 @@
 
 use crate::contact::scratch::Scratch;
 use crate::environment::atmosphere::AnchorCache;
+use crate::environment::sun::SunCache;
 use crate::math::{Mat3, Vec3};
 use crate::model::Model;
 use crate::orbit::ReferenceCache;
+use crate::orbit::geodetic::AltitudeCache;
 use crate::profile::StageProfile;
 
 /// The buffers of one simulation's evaluations.
@@ -28,6 +30,9 @@ pub struct Workspace {
     pub body_tau: Vec<Vec3>,
     /// Rotation ECI -> body of each body.
     pub body_c: Vec<Mat3>,
+    /// Mass of each body at this evaluation \[kg\] and the factor on its
+    /// inertia ([`crate::model::Model::body_mass`], once per evaluation).
+    pub body_kg: Vec<(f64, f64)>,
     /// Reference orbit position at the evaluation time \[m\].
     pub ref_r: Vec3,
     /// Reference orbit velocity at the evaluation time \[m/s\].
@@ -42,12 +47,17 @@ pub struct Workspace {
     pub p_environment: f64,
     /// Propellant the chaser burns \[kg/s\] (propulsion only).
     pub propellant_rate_kg_s: f64,
-    /// Per point: atmospheric density \[kg/m^3\] (drag only).
-    pub rho: Vec<f64>,
+    /// Per point: its factor of the thread drag law,
+    /// [`crate::forces::drag::point_factor`] \[kg/m^2 s or kg/m^3\] (drag only).
+    pub drag_factor: Vec<f64>,
     /// Per point: velocity relative to the atmosphere \[m/s\] (drag only).
     pub v_flow: Vec<Vec3>,
     /// NRLMSISE-00 anchors around the last evaluation.
     pub anchors: AnchorCache,
+    /// The altitude expansion about the reference (drag only).
+    pub altitude: AltitudeCache,
+    /// The Sun's ephemeris around the last evaluation (srp only).
+    pub sun: SunCache,
     /// What the chaser met in the last evaluation.
     pub met: Met,
     /// Contact records, net-on-target sums and the broad phase's memory.
@@ -132,7 +142,8 @@ impl Workspace {
             body_f: vec![Vec3::zeros(); nb],
             body_tau: vec![Vec3::zeros(); nb],
             body_c: vec![Mat3::identity(); nb],
-            rho: vec![0.0; if m.drag.is_some() { np } else { 0 }],
+            body_kg: vec![(0.0, 1.0); nb],
+            drag_factor: vec![0.0; if m.drag.is_some() { np } else { 0 }],
             v_flow: vec![Vec3::zeros(); if m.drag.is_some() { np } else { 0 }],
             ..Default::default()
         }

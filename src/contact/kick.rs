@@ -52,13 +52,14 @@ pub fn kick_friction(
         y[o..o + 3].copy_from_slice(v1.as_slice());
         // the body's explicit reaction was -c f_t: move it to -impulse
         let b = rec.body as usize;
-        let (m_b, _, inv_inertia) = model.body_props(masses, y, b);
+        let props = model.body_props(masses, y, b);
+        let m_b = props.mass_kg;
         let dj = impulse - rec.f_t_eci * c;
         let ob = lay.body_v(b);
         let vb = vec3_at(y, ob) - dj / m_b;
         y[ob..ob + 3].copy_from_slice(vb.as_slice());
         let ow = lay.body_w(b);
-        let dw = inv_inertia * rec.arm_body_m.cross(&(ws.body_c[b] * (-dj)));
+        let dw = props.inv_inertia_times(&rec.arm_body_m.cross(&(ws.body_c[b] * (-dj))));
         let wb = vec3_at(y, ow) + dw;
         y[ow..ow + 3].copy_from_slice(wb.as_slice());
         y[lay.dissipated()] += impulse.norm() * 0.5 * (sigma0 + sigma1) - c * rec.p_friction_w;

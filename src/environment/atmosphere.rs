@@ -58,10 +58,46 @@ pub const ANCHOR_INTERVAL_S: f64 = 30.0;
 /// Density \[kg/m^3\] of Vallado's exponential table at geodetic altitude
 /// `h_m` \[m\] (below 0: the sea-level band; above 1000 km: the last band).
 pub fn exponential_density(h_m: f64) -> f64 {
+    exponential_band(h_m).0
+}
+
+/// Vallado's density at `h_m` \[kg/m^3\] and its band's d ln rho / dh \[1/m\].
+fn exponential_band(h_m: f64) -> (f64, f64) {
     let h_km = h_m * 1e-3;
     let k = EXPONENTIAL.iter().rposition(|b| b.0 <= h_km).unwrap_or(0);
     let (h0, rho0, scale) = EXPONENTIAL[k];
-    rho0 * (-(h_km - h0) / scale).exp()
+    (rho0 * (-(h_km - h0) / scale).exp(), -1e-3 / scale)
+}
+
+/// e^x, by its Taylor series where |x| < 1/64 (the density's change across
+/// a tether or a net: the truncation is below 1e-19 relative), else `exp`.
+#[inline]
+fn exp_near_zero(x: f64) -> f64 {
+    if x.abs() < 1.0 / 64.0 {
+        let mut p = 1.0 / 5040.0;
+        for c in [
+            1.0 / 720.0,
+            1.0 / 120.0,
+            1.0 / 24.0,
+            1.0 / 6.0,
+            0.5,
+            1.0,
+            1.0,
+        ] {
+            p = p * x + c;
+        }
+        p
+    } else {
+        exp_far(x)
+    }
+}
+
+/// `exp` out of line: inlined, the compiler would evaluate it on every
+/// call and pick one of the two results.
+#[cold]
+#[inline(never)]
+fn exp_far(x: f64) -> f64 {
+    x.exp()
 }
 
 /// NRLMSISE-00 with fixed solar and geomagnetic drivers.
@@ -153,6 +189,41 @@ impl Profile {
             Profile::Local(a) => (a.ln_rho + a.slope_per_m * (h_m - a.h_m)).exp(),
         }
     }
+
+    /// The profile about altitude `h_m` \[m\], for the many elements of one
+    /// evaluation: exact for `Local`; for `Exponential` the band of `h_m`
+    /// serves all of them (a smooth law where a tether crosses a band edge).
+    pub fn near(&self, h_m: f64) -> NearProfile {
+        let (rho, slope_per_m) = match self {
+            Profile::Exponential => exponential_band(h_m),
+            Profile::Local(a) => (self.density(h_m), a.slope_per_m),
+        };
+        NearProfile {
+            h_m,
+            rho,
+            slope_per_m,
+        }
+    }
+}
+
+/// rho = `rho` exp(`slope_per_m` (h - `h_m`)) about one altitude, with the
+/// exponential by series for the small arguments an evaluation meets.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NearProfile {
+    /// Expansion altitude \[m\].
+    pub h_m: f64,
+    /// Density there \[kg/m^3\].
+    pub rho: f64,
+    /// d ln rho / dh \[1/m\].
+    pub slope_per_m: f64,
+}
+
+impl NearProfile {
+    /// Density \[kg/m^3\] at geodetic altitude `h_m` \[m\].
+    #[inline]
+    pub fn density(&self, h_m: f64) -> f64 {
+        self.rho * exp_near_zero(self.slope_per_m * (h_m - self.h_m))
+    }
 }
 
 /// The two NRLMSISE-00 anchors around the last evaluation time, kept
@@ -203,6 +274,33 @@ impl AnchorCache {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_series_is_the_exponential_and_the_near_profile_the_profile() {
+        for k in -200..=200 {
+            let x = k as f64 / 200.0 * 0.02;
+            let want = x.exp();
+            assert!((exp_near_zero(x) / want - 1.0).abs() < 4e-16, "{x}");
+        }
+        // within a band the expansion is the table; a Local profile exactly
+        let near = Profile::Exponential.near(420e3);
+        for h in [410e3, 419.9e3, 420e3, 420.1e3, 449e3] {
+            let want = exponential_density(h);
+            assert!((near.density(h) / want - 1.0).abs() < 1e-14, "{h}");
+        }
+        let local = Profile::Local(Anchor {
+            h_m: 600e3,
+            ln_rho: -30.0,
+            slope_per_m: -1.0 / 70e3,
+        });
+        let near = local.near(600.05e3);
+        for h in [599.9e3, 600e3, 600.2e3] {
+            assert!(
+                (near.density(h) / local.density(h) - 1.0).abs() < 1e-14,
+                "{h}"
+            );
+        }
+    }
 
     #[test]
     fn each_band_of_the_table_meets_the_next_one() {

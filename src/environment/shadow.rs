@@ -16,6 +16,10 @@ pub const R_SUN_M: f64 = 695_700_000.0;
 /// Fraction of sunlight in [0, 1] at ECI position `r_m` with the Sun at
 /// `r_sun_m` (both from the Earth's centre) \[m\].
 pub fn sunlit_fraction(r_m: &Vec3, r_sun_m: &Vec3) -> f64 {
+    // the day side: the shadow cones lie behind the Earth's centre
+    if r_m.dot(r_sun_m) >= 0.0 {
+        return 1.0;
+    }
     let to_sun = r_sun_m - r_m;
     let (d_sun, d_earth) = (to_sun.norm(), r_m.norm());
     let a = (R_SUN_M / d_sun).asin();

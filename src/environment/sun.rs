@@ -42,10 +42,62 @@ pub fn position_eci(n: f64) -> Vec3 {
         )
 }
 
+/// Spacing of the ephemeris points [`SunCache`] interpolates \[s\]: the
+/// Sun's path turns at 2e-7 rad/s, so a chord of 600 s strays from it by
+/// (2e-7 x 600)^2 / 8 = 2e-9 of the distance, far inside the formulae's
+/// 0.01 deg (2e-4 rad).
+pub const SUN_INTERVAL_S: f64 = 600.0;
+
+/// [`position_eci`] at times on a grid of [`SUN_INTERVAL_S`] from t = 0,
+/// interpolated linearly in time: one ephemeris per grid point instead of
+/// one per force evaluation. A pure function of the time (the cache only
+/// keeps the last interval), so it changes no number between runs.
+#[derive(Debug, Clone, Default)]
+pub struct SunCache {
+    interval: Option<(i64, Vec3, Vec3)>,
+}
+
+impl SunCache {
+    /// The Sun from the Earth's centre, ECI \[m\], at `t_s` \[s\] after the
+    /// epoch, which is `epoch_days` after J2000.0.
+    pub fn position_at(&mut self, epoch_days: f64, t_s: f64) -> Vec3 {
+        let x = t_s / SUN_INTERVAL_S;
+        let k = x.floor();
+        let (a, b) = match self.interval {
+            Some((kk, a, b)) if kk == k as i64 => (a, b),
+            _ => {
+                let day = |k: f64| epoch_days + k * SUN_INTERVAL_S / 86_400.0;
+                let (a, b) = (position_eci(day(k)), position_eci(day(k + 1.0)));
+                self.interval = Some((k as i64, a, b));
+                (a, b)
+            }
+        };
+        let w = x - k;
+        a * (1.0 - w) + b * w
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::orbit::time::Epoch;
+
+    #[test]
+    fn the_cache_follows_the_ephemeris_to_2e_9_of_the_distance() {
+        let n0 = n_at("2022-03-20T15:33:00Z");
+        let mut cache = SunCache::default();
+        for k in 0..500 {
+            let t = k as f64 * 173.3;
+            let want = position_eci(n0 + t / 86_400.0);
+            let got = cache.position_at(n0, t);
+            assert!((got - want).norm() < 2.5e-9 * want.norm(), "{t}");
+        }
+        // on the grid it is the ephemeris itself
+        assert_eq!(
+            cache.position_at(n0, 1200.0),
+            position_eci(n0 + 1200.0 / 86_400.0)
+        );
+    }
 
     fn n_at(utc: &str) -> f64 {
         Epoch::parse(utc).unwrap().days_since_j2000(0.0)

@@ -12,6 +12,7 @@
 
 use crate::contact::compound::Compound;
 use crate::math::{Mat3, Vec3};
+use crate::model::Segments;
 use crate::orbit::OMEGA_EARTH;
 use crate::scene::ThreadDragLaw;
 
@@ -40,6 +41,69 @@ pub fn half_segment(
         ThreadDragLaw::CrossFlow => v_n.norm(),
     };
     v_n * (-0.5 * rho * cd_d_m * half_m * speed)
+}
+
+/// What the thread drag reads of each point: offsets from the reference
+/// (`r` \[m\], `v` \[m/s\]), the flow velocity \[m/s\], the point's share of
+/// the law (see [`point_factor`]), and the reference's velocity \[m/s\]
+/// (the power is at absolute velocity).
+pub struct Nodes<'a> {
+    /// Position offsets \[m\].
+    pub r: &'a [Vec3],
+    /// Velocity offsets \[m/s\].
+    pub v: &'a [Vec3],
+    /// Velocity relative to the atmosphere \[m/s\].
+    pub flow: &'a [Vec3],
+    /// [`point_factor`] of each point.
+    pub factor: &'a [f64],
+    /// The reference orbit's velocity \[m/s\].
+    pub ref_v: Vec3,
+}
+
+/// The part of [`half_segment`] that depends on the node alone, once per
+/// point: -rho |v| / 2 for the paper's law, -rho / 2 for cross flow.
+#[inline]
+pub fn point_factor(rho: f64, flow: &Vec3, law: ThreadDragLaw) -> f64 {
+    match law {
+        ThreadDragLaw::Paper => -0.5 * rho * flow.norm(),
+        ThreadDragLaw::CrossFlow => -0.5 * rho,
+    }
+}
+
+/// [`half_segment`] on both halves of every segment of `seg` with c_d D
+/// `cd_d_m` \[m\] each, added to `f` \[N\]; returns their power \[W\].
+/// Ring slots out of use (k = 0) carry no thread. The same law, arranged
+/// for speed: the node's factor once per point, v_n = v - d (d.v) / l^2.
+pub fn threads(
+    seg: &Segments,
+    cd_d_m: &[f64],
+    law: ThreadDragLaw,
+    p: &Nodes,
+    f: &mut [Vec3],
+) -> f64 {
+    let mut power = 0.0;
+    let each = seg.i.iter().zip(&seg.j).zip(cd_d_m.iter().zip(&seg.k_n_m));
+    for ((&i, &j), (&cd_d, &k)) in each {
+        let (i, j) = (i as usize, j as usize);
+        let d = p.r[j] - p.r[i];
+        let l2 = d.norm_squared();
+        if k == 0.0 || l2 == 0.0 {
+            continue;
+        }
+        let (inv_l2, half_cd_d) = (1.0 / l2, 0.5 * l2.sqrt() * cd_d);
+        for e in [i, j] {
+            let v = p.flow[e];
+            let v_n = v - d * (d.dot(&v) * inv_l2);
+            let mut scale = p.factor[e] * half_cd_d;
+            if law == ThreadDragLaw::CrossFlow {
+                scale *= v_n.norm();
+            }
+            let fe = v_n * scale;
+            f[e] += fe;
+            power += fe.dot(&(p.ref_v + p.v[e]));
+        }
+    }
+    power
 }
 
 /// Drag on a body of outer boxes `shape` \[N\], ECI axes, and its torque
@@ -96,6 +160,73 @@ mod tests {
         assert!((paper.y + k * v * v * a.sin()).abs() < 1e-12 * k * v * v);
         assert!((cross.y + k * (v * a.sin()).powi(2)).abs() < 1e-12 * k * v * v);
         assert!(paper.x == 0.0 && cross.x == 0.0 && paper.z == 0.0);
+    }
+
+    #[test]
+    fn the_thread_loop_is_the_half_segment_law_on_every_half() {
+        // three segments of a bent chain, one out of use, skewed flows
+        let r = vec![
+            Vec3::new(0.0, 0.0, 0.0),
+            Vec3::new(1.0, 0.2, -0.1),
+            Vec3::new(1.5, 1.1, 0.3),
+            Vec3::new(2.0, 1.0, 1.0),
+        ];
+        let v: Vec<Vec3> = (0..4)
+            .map(|k| Vec3::new(0.1 * k as f64, -0.2, 0.05))
+            .collect();
+        let flow: Vec<Vec3> = (0..4)
+            .map(|k| Vec3::new(7.0e3 + k as f64, 300.0, -50.0 * k as f64))
+            .collect();
+        let rho = [1e-11, 1.1e-11, 0.9e-11, 1.05e-11];
+        let seg = Segments {
+            i: vec![0, 1, 2],
+            j: vec![1, 2, 3],
+            l0_m: vec![1.0; 3],
+            k_n_m: vec![1e3, 0.0, 1e3],
+            c_n_s_m: vec![0.0; 3],
+            kind: vec![crate::model::SegmentKind::Tether; 3],
+        };
+        let cd_d = [0.0036, 0.0036, 0.0024];
+        let ref_v = Vec3::new(10.0, 7.5e3, 0.0);
+        for law in [ThreadDragLaw::Paper, ThreadDragLaw::CrossFlow] {
+            let factor: Vec<f64> = (0..4)
+                .map(|k| point_factor(rho[k], &flow[k], law))
+                .collect();
+            let nodes = Nodes {
+                r: &r,
+                v: &v,
+                flow: &flow,
+                factor: &factor,
+                ref_v,
+            };
+            let mut f = vec![Vec3::zeros(); 4];
+            let power = threads(&seg, &cd_d, law, &nodes, &mut f);
+            let mut want = vec![Vec3::zeros(); 4];
+            let mut want_power = 0.0;
+            for s in [0, 2] {
+                let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
+                let d = r[j] - r[i];
+                for e in [i, j] {
+                    let fe = half_segment(
+                        rho[e],
+                        cd_d[s],
+                        0.5 * d.norm(),
+                        &flow[e],
+                        &d.normalize(),
+                        law,
+                    );
+                    want[e] += fe;
+                    want_power += fe.dot(&(ref_v + v[e]));
+                }
+            }
+            for (a, b) in f.iter().zip(&want) {
+                assert!(
+                    (a - b).norm() <= 1e-13 * b.norm().max(1e-30),
+                    "{law:?}: {a:?} vs {b:?}"
+                );
+            }
+            assert!((power / want_power - 1.0).abs() < 1e-13);
+        }
     }
 
     #[test]

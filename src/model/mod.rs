@@ -165,21 +165,67 @@ impl Model {
         }
     }
 
-    /// Mass \[kg\], inertia and inverse inertia (body axes) of body `b` at
-    /// state `y`: [`Model::body_mass`] with the inertia scaled alike.
+    /// Mass properties of body `b` at state `y`: [`Model::body_mass`] with
+    /// the inertia scaled alike (by reference: the hot path copies nothing).
     #[inline]
-    pub fn body_props(&self, masses: &Masses, y: &[f64], b: usize) -> (f64, Mat3, Mat3) {
-        let (m, scale) = self.body_mass(masses, y, b);
+    pub fn body_props(&self, masses: &Masses, y: &[f64], b: usize) -> MassProps<'_> {
+        let (mass_kg, scale) = self.body_mass(masses, y, b);
+        self.props_of(b, mass_kg, scale)
+    }
+
+    /// Mass properties of body `b` at mass `mass_kg` \[kg\] and inertia
+    /// factor `scale` (as [`Model::body_mass`] gives them).
+    #[inline]
+    pub fn props_of(&self, b: usize, mass_kg: f64, scale: f64) -> MassProps<'_> {
         let body = &self.bodies[b];
-        if scale == 1.0 {
-            (m, body.inertia_body, body.inv_inertia_body)
-        } else {
-            (m, body.inertia_body * scale, body.inv_inertia_body / scale)
+        MassProps {
+            mass_kg,
+            scale,
+            inertia_body: &body.inertia_body,
+            inv_inertia_body: &body.inv_inertia_body,
         }
     }
 
     /// Closing winches (one per bullet with a closing ring, else 0).
     pub fn winches(&self) -> usize {
         self.closing.as_ref().map_or(0, |c| c.spans.len())
+    }
+}
+
+/// A body's mass properties at one state: its mass and the compiled
+/// inertia times a scale (1 but for a chaser that has burnt propellant).
+#[derive(Debug, Clone, Copy)]
+pub struct MassProps<'a> {
+    /// Mass \[kg\].
+    pub mass_kg: f64,
+    /// Factor on the compiled inertia \[-\].
+    pub scale: f64,
+    inertia_body: &'a Mat3,
+    inv_inertia_body: &'a Mat3,
+}
+
+impl MassProps<'_> {
+    /// I w, body axes \[kg m^2/s\] for `w` \[rad/s\].
+    #[inline]
+    pub fn inertia_times(&self, w: &Vec3) -> Vec3 {
+        // the branch keeps constant-mass bodies as cheap as before
+        if self.scale == 1.0 {
+            self.inertia_body * w
+        } else {
+            (self.inertia_body * w) * self.scale
+        }
+    }
+    /// I^-1 v, body axes.
+    #[inline]
+    pub fn inv_inertia_times(&self, v: &Vec3) -> Vec3 {
+        if self.scale == 1.0 {
+            self.inv_inertia_body * v
+        } else {
+            (self.inv_inertia_body * v) / self.scale
+        }
+    }
+    /// The inertia about the centre of mass, body axes \[kg m^2\].
+    pub fn inertia(&self) -> Mat3 {
+        self.inertia_body * self.scale
     }
 }

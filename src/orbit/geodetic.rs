@@ -4,6 +4,7 @@
 //! Both depend on the distance from the polar axis and the height above the
 //! equator only, so ECI and ECEF positions give the same values.
 
+use super::Reference;
 use crate::math::Vec3;
 
 /// WGS-84 semi-major axis \[m\].
@@ -77,6 +78,45 @@ impl LocalAltitude {
     }
 }
 
+/// Spacing of the expansion points [`AltitudeCache`] takes on the
+/// reference orbit \[s\]: at 8 km/s the reference stays within 400 m of
+/// the last one, where the expansion errs by under 1 mm.
+pub const ALTITUDE_INTERVAL_S: f64 = 0.05;
+
+/// [`LocalAltitude`] about the reference orbit's position at the grid
+/// times k [`ALTITUDE_INTERVAL_S`], the last one kept: one closed-form
+/// conversion per grid point instead of one per force evaluation. A pure
+/// function of the reference and the time, so it changes no number
+/// between runs or across a saved and restored state.
+#[derive(Debug, Clone, Default)]
+pub struct AltitudeCache {
+    last: Option<(Reference, i64, Vec3, LocalAltitude)>,
+}
+
+impl AltitudeCache {
+    /// The expansion for time `t_s` \[s\] with the reference at `ref_r_m`
+    /// \[m\], and the offset of `ref_r_m` from its expansion point \[m\]:
+    /// a point at `ref_r_m + d` has the altitude `altitude(shift + d)`.
+    pub fn around(
+        &mut self,
+        reference: &Reference,
+        t_s: f64,
+        ref_r_m: &Vec3,
+    ) -> (LocalAltitude, Vec3) {
+        let k = (t_s / ALTITUDE_INTERVAL_S).floor() as i64;
+        let (r0, local) = match &self.last {
+            Some((r, kk, r0, local)) if *kk == k && r == reference => (*r0, *local),
+            _ => {
+                let (r0, _) = reference.state_at(k as f64 * ALTITUDE_INTERVAL_S);
+                let local = LocalAltitude::at(&r0);
+                self.last = Some((*reference, k, r0, local));
+                (r0, local)
+            }
+        };
+        (local, ref_r_m - r0)
+    }
+}
+
 /// Position from the Earth's centre \[m\] at geodetic latitude `lat` \[rad\],
 /// longitude `lon` \[rad\] and altitude `h_m` \[m\] (the forward map).
 pub fn position(lat: f64, lon: f64, h_m: f64) -> Vec3 {
@@ -126,6 +166,35 @@ mod tests {
                 let err = (local.altitude(&d) - exact).abs();
                 let bound = if d.norm() < 1e3 { 1e-4 } else { 0.05 };
                 assert!(err < bound, "lat {lat_deg}, d {d:?}: {err} m");
+            }
+        }
+    }
+
+    #[test]
+    fn the_cache_gives_every_point_near_the_reference_its_altitude_to_1_mm() {
+        // a polar 600 km orbit: the expansion point lags the reference by
+        // up to 0.05 s (380 m); points 100 m around it
+        let r = WGS84_A_M + 600e3;
+        let v = (crate::orbit::MU_EARTH / r).sqrt();
+        let reference = Reference {
+            t_anchor_s: 0.0,
+            r_eci_m: Vec3::new(r, 0.0, 0.0),
+            v_eci_m_s: Vec3::new(0.0, 0.0, v),
+            mu_m3_s2: crate::orbit::MU_EARTH,
+        };
+        let mut cache = AltitudeCache::default();
+        for k in 0..400 {
+            let t = k as f64 * 0.0137 + 500.0;
+            let (ref_r, _) = reference.state_at(t);
+            let (local, shift) = cache.around(&reference, t, &ref_r);
+            for d in [
+                Vec3::zeros(),
+                Vec3::new(100.0, -30.0, 60.0),
+                Vec3::new(-80.0, 90.0, -20.0),
+            ] {
+                let exact = latitude_altitude(&(ref_r + d)).1;
+                let err = (local.altitude(&(shift + d)) - exact).abs();
+                assert!(err < 1e-3, "t {t}, d {d:?}: {err} m");
             }
         }
     }

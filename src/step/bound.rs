@@ -64,13 +64,14 @@ impl Dynamics<'_> {
     fn effective_mass(&self, y: &[f64], p: usize, q: usize) -> f64 {
         let (m, ws) = (self.model, &*self.ws);
         let att = &m.attachments[p - m.n_nodes()];
-        let (m_b, _, inv_i) = m.body_props(&self.rigging.masses, y, att.body);
+        let props = m.body_props(&self.rigging.masses, y, att.body);
+        let m_b = props.mass_kg;
         let u = (ws.r[q] - ws.r[p])
             .try_normalize(TINY_LENGTH_M)
             .unwrap_or(Vec3::x());
         let ub = ws.body_c[att.body] * u;
         let arm = att.p_body_m.cross(&ub);
-        let inv = 1.0 / m_b + arm.dot(&(inv_i * arm));
+        let inv = 1.0 / m_b + arm.dot(&props.inv_inertia_times(&arm));
         1.0 / inv
     }
 

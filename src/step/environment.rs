@@ -4,11 +4,10 @@
 
 use super::Dynamics;
 use crate::environment::atmosphere::Profile;
-use crate::environment::{shadow, sun};
+use crate::environment::shadow;
 use crate::forces::{drag, srp};
 use crate::math::{Vec3, vec3_at};
 use crate::model::{Atmosphere, Layout};
-use crate::orbit::geodetic::LocalAltitude;
 use crate::workspace::Workspace;
 
 impl Dynamics<'_> {
@@ -20,38 +19,35 @@ impl Dynamics<'_> {
             Atmosphere::Exponential => Profile::Exponential,
             Atmosphere::Nrlmsise(msis) => ws.anchors.profile(msis, self.reference, t),
         };
-        let alt = LocalAltitude::at(&ws.ref_r);
         let (ref_r, ref_v) = (ws.ref_r, ws.ref_v);
-        for p in 0..m.n_points() {
-            ws.rho[p] = profile.density(alt.altitude(&ws.r[p]));
-            ws.v_flow[p] = drag::flow_velocity(&(ref_r + ws.r[p]), &(ref_v + ws.v[p]));
+        // altitudes to second order about a nearby point of the reference
+        // orbit, densities by series about the reference's own
+        let (alt, shift) = ws.altitude.around(self.reference, t, &ref_r);
+        let near = profile.near(alt.altitude(&shift));
+        let points =
+            ws.r.iter()
+                .zip(&ws.v)
+                .zip(ws.drag_factor.iter_mut().zip(ws.v_flow.iter_mut()));
+        for ((r, v), (factor, flow)) in points {
+            let rho = near.density(alt.altitude(&(shift + r)));
+            *flow = drag::flow_velocity(&(ref_r + r), &(ref_v + v));
+            *factor = drag::point_factor(rho, flow, dm.thread_law);
         }
-        let seg = &self.rigging.segments;
-        for s in 0..seg.len() {
-            // a ring slot out of use carries no thread
-            if seg.k_n_m[s] == 0.0 {
-                continue;
-            }
-            let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
-            let d = ws.r[j] - ws.r[i];
-            let l = d.norm();
-            if l == 0.0 {
-                continue;
-            }
-            let u = d / l;
-            for e in [i, j] {
-                let f = drag::half_segment(
-                    ws.rho[e],
-                    dm.segment_cd_d_m[s],
-                    0.5 * l,
-                    &ws.v_flow[e],
-                    &u,
-                    dm.thread_law,
-                );
-                ws.f[e] += f;
-                ws.p_environment += f.dot(&(ref_v + ws.v[e]));
-            }
-        }
+        let nodes = drag::Nodes {
+            r: &ws.r,
+            v: &ws.v,
+            flow: &ws.v_flow,
+            factor: &ws.drag_factor,
+            ref_v,
+        };
+        let power = drag::threads(
+            &self.rigging.segments,
+            &dm.segment_cd_d_m,
+            dm.thread_law,
+            &nodes,
+            &mut ws.f,
+        );
+        ws.p_environment += power;
         for (b, shape) in &m.surfaces {
             let b = *b;
             let (d, v) = (
@@ -59,7 +55,7 @@ impl Dynamics<'_> {
                 vec3_at(y, m.layout.body_v(b)),
             );
             let flow = drag::flow_velocity(&(ref_r + d), &(ref_v + v));
-            let rho = profile.density(alt.altitude(&d));
+            let rho = near.density(alt.altitude(&(shift + d)));
             if m.roles.chaser == Some(b) {
                 ws.met.density_kg_m3 = rho;
             }
@@ -73,7 +69,7 @@ impl Dynamics<'_> {
     pub(super) fn srp(&mut self, t: f64, y: &[f64]) {
         let (m, ws) = (self.model, &mut *self.ws);
         let Some(sm) = &m.srp else { return };
-        let r_sun = sun::position_eci(sm.epoch.days_since_j2000(t));
+        let r_sun = ws.sun.position_at(sm.epoch.days_since_j2000(0.0), t);
         let lit = shadow::sunlit_fraction(&ws.ref_r, &r_sun);
         ws.met.sunlit = lit;
         if lit == 0.0 {
@@ -83,17 +79,19 @@ impl Dynamics<'_> {
         let p = srp::pressure(to_sun.norm(), lit);
         let s_hat = to_sun.normalize();
         let seg = &self.rigging.segments;
+        let mut power = 0.0;
         for s in 0..seg.len() {
             if seg.k_n_m[s] == 0.0 {
                 continue;
             }
             let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
             let half = 0.5 * srp::segment(p, sm.segment_cr_d_m[s], &(ws.r[j] - ws.r[i]), &s_hat);
-            for e in [i, j] {
-                ws.f[e] += half;
-                ws.p_environment += half.dot(&(ws.ref_v + ws.v[e]));
-            }
+            ws.f[i] += half;
+            ws.f[j] += half;
+            // both halves push alike: the power at the two nodes at once
+            power += half.dot(&(2.0 * ws.ref_v + ws.v[i] + ws.v[j]));
         }
+        ws.p_environment += power;
         for (b, shape) in &m.surfaces {
             let (f, tau) = srp::body(p, sm.cr_bodies, &s_hat, &ws.body_c[*b], shape);
             push_body(ws, &m.layout, *b, (f, tau), y);

@@ -59,6 +59,7 @@ impl Dynamics<'_> {
         }
         for b in 0..m.bodies.len() {
             ws.body_c[b] = rotation_from(y, lay.body_q(b));
+            ws.body_kg[b] = m.body_mass(&self.rigging.masses, y, b);
         }
         for (a, att) in m.attachments.iter().enumerate() {
             let b = att.body;

@@ -122,7 +122,7 @@ impl Dynamics<'_> {
         field.add_forces(&ws.r[..n], &masses.node_kg, &mut ws.f[..n]);
         for b in 0..m.bodies.len() {
             let d = vec3_at(y, m.layout.body_r(b));
-            ws.body_f[b] += m.body_mass(masses, y, b).0 * field.difference(&d);
+            ws.body_f[b] += ws.body_kg[b].0 * field.difference(&d);
         }
     }
 
@@ -135,7 +135,7 @@ impl Dynamics<'_> {
         }
         for b in 0..m.bodies.len() {
             let r = ws.ref_r + vec3_at(y, m.layout.body_r(b));
-            ws.body_f[b] += m.body_mass(masses, y, b).0 * gravity::j2(&r, mu);
+            ws.body_f[b] += ws.body_kg[b].0 * gravity::j2(&r, mu);
         }
     }
 
@@ -144,9 +144,12 @@ impl Dynamics<'_> {
         let (m, ws) = (self.model, &mut *self.ws);
         for b in 0..m.bodies.len() {
             let r = ws.ref_r + vec3_at(y, m.layout.body_r(b));
-            let (_, inertia, _) = m.body_props(&self.rigging.masses, y, b);
+            // linear in the inertia: the compiled one, scaled after
             let mu = self.reference.mu_m3_s2;
-            ws.body_tau[b] += gravity_gradient::torque_body(&r, &ws.body_c[b], &inertia, mu);
+            let tau =
+                gravity_gradient::torque_body(&r, &ws.body_c[b], &m.bodies[b].inertia_body, mu);
+            let scale = ws.body_kg[b].1;
+            ws.body_tau[b] += if scale == 1.0 { tau } else { tau * scale };
         }
     }
 
@@ -207,18 +210,19 @@ impl Dynamics<'_> {
             d[2] = f.z * im;
         }
         for b in 0..m.bodies.len() {
-            let (mass, inertia, inv_inertia) = m.body_props(masses, y, b);
+            let (kg, scale) = ws.body_kg[b];
+            let props = m.props_of(b, kg, scale);
             let w = vec3_at(y, lay.body_w(b));
             put3(dy, lay.body_r(b), vec3_at(y, lay.body_v(b)));
-            put3(dy, lay.body_v(b), ws.body_f[b] / mass);
+            put3(dy, lay.body_v(b), ws.body_f[b] / props.mass_kg);
             let o = lay.body_q(b);
             let qd = quat_dot_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]], w);
             dy[o..o + 4].copy_from_slice(&qd);
-            let iw = inertia * w;
+            let iw = props.inertia_times(&w);
             put3(
                 dy,
                 lay.body_w(b),
-                inv_inertia * (ws.body_tau[b] - w.cross(&iw)),
+                props.inv_inertia_times(&(ws.body_tau[b] - w.cross(&iw))),
             );
         }
         dy[lay.dissipated()] = ws.p_dissipated;

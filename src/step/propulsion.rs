@@ -38,7 +38,8 @@ impl Dynamics<'_> {
         }
         let lay = &m.layout;
         let b = p.body;
-        let (mass, inertia, _) = m.body_props(&self.rigging.masses, y, b);
+        let props = m.body_props(&self.rigging.masses, y, b);
+        let (mass, inertia) = (props.mass_kg, props.inertia());
         let fields = energy::Fields {
             gravity: m.effects.gravity,
             j2: m.effects.j2,

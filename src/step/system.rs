@@ -46,7 +46,7 @@ impl System for Dynamics<'_> {
         let mut lap = Lap::start(self.ws.profile.is_some());
         let lay = self.model.layout;
         for b in 0..self.model.bodies.len() {
-            let (_, inertia, inv_inertia) = self.model.body_props(&self.rigging.masses, y, b);
+            let props = self.model.body_props(&self.rigging.masses, y, b);
             let o = lay.body_w(b);
             let w0 = Vec3::new(y[o], y[o + 1], y[o + 2]);
             let tau = self.ws.body_tau[b];
@@ -56,11 +56,13 @@ impl System for Dynamics<'_> {
             }
             let mut w1 = w0;
             for _ in 0..RATE_KICK_ITERATIONS {
-                w1 = w0 + half_h * (inv_inertia * (tau - w1.cross(&(inertia * w1))));
+                w1 = w0
+                    + half_h
+                        * props.inv_inertia_times(&(tau - w1.cross(&props.inertia_times(&w1))));
             }
             y[o..o + 3].copy_from_slice(w1.as_slice());
             // the next opening kick needs the rate derivative at w1, not at w0
-            let wd = inv_inertia * (tau - w1.cross(&(inertia * w1)));
+            let wd = props.inv_inertia_times(&(tau - w1.cross(&props.inertia_times(&w1))));
             dy[o..o + 3].copy_from_slice(wd.as_slice());
         }
         if let Some(p) = &mut self.ws.profile {
