@@ -2,7 +2,8 @@
 //! tether, two bodies, verlet): the 800 N burn for `--span` seconds
 //! (default 20) with the preset's gravity, J2 and gradient alone, then with
 //! drag (exponential or NRLMSISE-00), with solar pressure, and with both
-//! (the preset). Rounds are interleaved (`--rounds`, default 3) and each
+//! (the preset), and the preset with the slow forces evaluated at every
+//! substep instead of every `integrator.slow_step_s`. Rounds are interleaved (`--rounds`, default 3) and each
 //! row prints its CPU time per simulated second and its ratio to the first.
 //!
 //! `cargo run --release --example bench_environment [-- --span 20 --rounds 3]`
@@ -21,33 +22,46 @@ struct Variant {
     label: &'static str,
     effects: &'static str,
     atmosphere: &'static str,
+    /// `integrator.slow_step_s` (None: the default).
+    slow_step_s: Option<f64>,
 }
 
-const VARIANTS: [Variant; 5] = [
+const VARIANTS: [Variant; 6] = [
     Variant {
         label: "gravity, J2, gradient",
         effects: "\"gravity\", \"j2\", \"gravity_gradient\"",
         atmosphere: "nrlmsise00",
+        slow_step_s: None,
     },
     Variant {
         label: "+ drag (exponential)",
         effects: "\"gravity\", \"j2\", \"gravity_gradient\", \"drag\"",
         atmosphere: "exponential",
+        slow_step_s: None,
     },
     Variant {
         label: "+ drag (NRLMSISE-00)",
         effects: "\"gravity\", \"j2\", \"gravity_gradient\", \"drag\"",
         atmosphere: "nrlmsise00",
+        slow_step_s: None,
     },
     Variant {
         label: "+ srp",
         effects: "\"gravity\", \"j2\", \"gravity_gradient\", \"srp\"",
         atmosphere: "nrlmsise00",
+        slow_step_s: None,
     },
     Variant {
         label: "+ drag (NRLMSISE-00) + srp: the preset",
         effects: "\"gravity\", \"j2\", \"gravity_gradient\", \"drag\", \"srp\"",
         atmosphere: "nrlmsise00",
+        slow_step_s: None,
+    },
+    Variant {
+        label: "the preset, slow forces at every substep",
+        effects: "\"gravity\", \"j2\", \"gravity_gradient\", \"drag\", \"srp\"",
+        atmosphere: "nrlmsise00",
+        slow_step_s: Some(0.0),
     },
 ];
 
@@ -82,6 +96,11 @@ fn scene_text(v: &Variant) -> String {
         };
         text.push_str(&line);
         text.push('\n');
+        if line.starts_with("[integrator]") {
+            if let Some(s) = v.slow_step_s {
+                text.push_str(&format!("slow_step_s = {s:?}\n"));
+            }
+        }
     }
     text
 }

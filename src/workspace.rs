@@ -58,6 +58,9 @@ pub struct Workspace {
     pub altitude: AltitudeCache,
     /// The Sun's ephemeris around the last evaluation (srp only).
     pub sun: SunCache,
+    /// Verlet applies the slow forces (drag, srp) as kicks: `rhs` leaves
+    /// them out ([`crate::integrators::System::split_slow`]).
+    pub split_slow: bool,
     /// What the chaser met in the last evaluation.
     pub met: Met,
     /// Contact records, net-on-target sums and the broad phase's memory.

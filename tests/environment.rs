@@ -411,3 +411,104 @@ fn the_ledger_closes_over_an_orbit_with_every_effect_on() {
         assert!(worst < 1e-8 * e.environment_work_j.abs(), "{worst} J");
     }
 }
+
+/// [`everything_on_scene`] under verlet, its slow forces every `slow_s`
+/// (None: the scene's `effects` without drag and srp).
+fn verlet_scene(slow_s: Option<f64>) -> String {
+    // a stiffer tether than the dopri5 scene: ~2 ms substeps, five per interval
+    let text = everything_on_scene("exponential")
+        .replace("youngs_modulus_pa = 1e8", "youngs_modulus_pa = 2e10")
+        .replace(
+            "method = \"dopri5\"\nrtol = 1e-11\natol_m = 1e-9",
+            &format!(
+                "method = \"verlet\"\nslow_step_s = {}",
+                slow_s.unwrap_or(0.0)
+            ),
+        );
+    match slow_s {
+        Some(_) => text,
+        None => text
+            .replace(", \"drag\", \"srp\"]", "]")
+            .replace("[drag]\natmosphere = \"exponential\"\n", ""),
+    }
+}
+
+/// The `deorbit` preset at verlet `safety` with its slow forces every
+/// `slow_s` (None: without drag and srp), after 20 s of the 800 N burn:
+/// the chaser's ECI position and the relative position [m].
+fn deorbit_burn(safety: f64, slow_s: Option<f64>) -> (Vec3, Vec3) {
+    let preset = tethernet::scene::PRESETS
+        .iter()
+        .find(|(n, _)| *n == "deorbit")
+        .unwrap()
+        .1;
+    let mut text = preset.replace(
+        "[integrator]",
+        &format!(
+            "[integrator]\nsafety = {safety}\nslow_step_s = {}",
+            slow_s.unwrap_or(0.0)
+        ),
+    );
+    if slow_s.is_none() {
+        text = text.replace(", \"drag\", \"srp\"]", "]");
+        let (a, b) = (text.find("[drag]").unwrap(), text.find("[chaser]").unwrap());
+        text.replace_range(a..b, "");
+    }
+    let mut sim =
+        tethernet::sim::Simulation::new(&tethernet::scene::parse(&text, "deorbit").unwrap())
+            .unwrap();
+    sim.set_inputs(tethernet::forces::external::Inputs {
+        thrust_n: 800.0,
+        ..Default::default()
+    })
+    .unwrap();
+    for k in 1..=200 {
+        sim.advance_to(0.1 * k as f64).unwrap();
+    }
+    let o = sim.outputs();
+    (Vec3::from(o.chaser_r_eci_m), Vec3::from(o.rel_r_lvlh_m))
+}
+
+#[test]
+fn slow_force_kicks_follow_the_forces_of_every_substep() {
+    // the taut tether of the burn: drag and srp kicked every 10 ms (~150
+    // substeps) against evaluated at every substep. The kicks move the
+    // stack by less than 1% of what the environment moves it in 20 s
+    // (measured: 0.15%), and by a tenth of what a 10% shorter substep
+    // does (measured: a twentieth)
+    let every = deorbit_burn(0.9, Some(0.0));
+    let kicked = deorbit_burn(0.9, Some(0.01));
+    let other_step = deorbit_burn(0.8, Some(0.0));
+    let off = deorbit_burn(0.9, None);
+    let d = |a: &(Vec3, Vec3), b: &(Vec3, Vec3)| (a.0 - b.0).norm() + (a.1 - b.1).norm();
+    let (moved, apart, step) = (d(&every, &off), d(&kicked, &every), d(&other_step, &every));
+    eprintln!(
+        "environment moves the stack {moved:.3e} m; kicks change it by {apart:.3e} m, a 10% shorter substep by {step:.3e} m"
+    );
+    assert!(moved > 1e-6, "{moved} m");
+    assert!(apart < 1e-2 * moved, "{apart} m of {moved} m");
+    assert!(apart < 0.1 * step, "{apart} m against {step} m");
+}
+
+#[test]
+fn the_ledger_closes_with_slow_force_kicks() {
+    // verlet with the kicks over 300 s of the tumbling stack: the books
+    // close to 1e-6 of the environment's work, as without them
+    let run = |slow: f64| {
+        let text = verlet_scene(Some(slow));
+        let mut sim =
+            tethernet::sim::Simulation::new(&tethernet::scene::parse(&text, "verlet").unwrap())
+                .unwrap();
+        let e0 = sim.energy().balance_j();
+        for k in 1..=30 {
+            sim.advance_to(10.0 * k as f64).unwrap();
+        }
+        let e = sim.energy();
+        (e.balance_j() - e0, e.environment_work_j)
+    };
+    let (kicked, work) = run(0.01);
+    let (every, _) = run(0.0);
+    eprintln!("ledger drift {kicked:.3e} J with kicks, {every:.3e} J without, of {work:.3e} J");
+    assert!(work < -1e3, "drag worked: {work} J");
+    assert!(kicked.abs() < 1e-6 * work.abs(), "{kicked} J");
+}

@@ -74,6 +74,7 @@ fn settings(method: Method, step_s: Option<f64>, rtol: f64, atol: f64) -> Integr
         rtol,
         atol_m: atol,
         fixed_step: method == Method::Dopri5 && step_s.is_some(),
+        slow_step_s: 0.0,
     }
 }
 

@@ -1069,6 +1069,14 @@ fn integrator_settings_out_of_range_are_refused() {
         err(&with("safety = nan")),
         "integrator.safety = NaN: must be a finite number"
     );
+    assert_eq!(
+        err(&with("slow_step_s = -0.01")),
+        "integrator.slow_step_s = -0.01: must be in [0, 1] s (0: the slow forces at every substep)"
+    );
+    assert_eq!(
+        err(&with("slow_step_s = 2.0")),
+        "integrator.slow_step_s = 2: must be in [0, 1] s (0: the slow forces at every substep)"
+    );
 }
 
 #[test]

@@ -157,6 +157,7 @@ fn drift_with_fixed_step(model: &Model, reference: &Reference, h_s: f64, substep
     let verlet = Verlet {
         safety: 1.0,
         max_step_s: None,
+        slow_step_s: 0.0,
     };
     let mut st = State::initial(model, *reference);
     let mut y = model.y0.clone();

@@ -30,6 +30,15 @@ pub trait System {
             y[i] += half_h * dy[i];
         }
     }
+    /// Split the slow forces off `rhs` (`on`) or take them back; returns
+    /// whether there are any. Default: none.
+    fn split_slow(&mut self, _on: bool) -> bool {
+        false
+    }
+    /// The slow forces alone at `(t, y)`: their accelerations, rate
+    /// derivatives and ledger rates in `dy`'s velocity, rate and ledger
+    /// entries (the rest untouched).
+    fn slow_rhs(&mut self, _t: f64, _y: &[f64], _dy: &mut [f64]) {}
 }
 
 /// A failure inside an integrator.

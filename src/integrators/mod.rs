@@ -30,6 +30,7 @@ pub fn for_settings(s: &IntegratorSettings) -> Box<dyn Integrator + Send> {
         Method::Verlet => Box::new(Verlet {
             safety: s.safety,
             max_step_s: s.step_s,
+            slow_step_s: s.slow_step_s,
         }),
         Method::Rk4 => Box::new(Rk4 {
             step_s: s.step_s.unwrap_or(DEFAULT_STEP_S),

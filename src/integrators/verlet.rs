@@ -27,6 +27,8 @@ pub struct Verlet {
     pub safety: f64,
     /// Optional upper bound on the substep \[s\].
     pub max_step_s: Option<f64>,
+    /// Interval of the slow forces \[s\], see [`System::slow_rhs`]; 0: every substep.
+    pub slow_step_s: f64,
 }
 
 /// Most substeps one macro step may take: beyond, the scene is too stiff
@@ -45,9 +47,11 @@ impl Integrator for Verlet {
         work: &mut Work,
     ) -> Result<(), IntegrationError> {
         let t0 = *t;
-        let steps = self.substeps(sys, t0, y, t_end)?;
+        let (steps, per_slow) = self.split(sys, t0, y, t_end)?;
         let h = (t_end - t0) / steps as f64;
         let lay = sys.layout();
+        let mut slow = SlowKicks::new(per_slow, h, y.len());
+        slow.kick(sys, t0, y, 0.5);
         let (vel, omega, ledger) = (lay.vel(), lay.omega(), lay.ledger());
         let mut dy = vec![0.0; y.len()];
         sys.rhs(t0, y, &mut dy);
@@ -82,9 +86,15 @@ impl Integrator for Verlet {
             vel_ledger(y, &dy, c);
             sys.kick_implicit(y, c);
             sys.kick_rates(y, &mut dy, 0.5 * h);
+            if slow.due(s) {
+                slow.kick(sys, ts, y, if last { 0.5 } else { 1.0 });
+            }
             if !last {
                 open_rates(y, &dy);
             }
+        }
+        if per_slow > 0 {
+            sys.split_slow(false);
         }
         work.rhs_evals += steps as u64;
         work.steps += steps as u64;
@@ -94,6 +104,30 @@ impl Integrator for Verlet {
 }
 
 impl Verlet {
+    /// The substeps from `t0` to `t_end`, and how many of them make one
+    /// interval of the slow forces (0: no split, the slow forces are in
+    /// every `rhs`). A split takes whole intervals of at most
+    /// `slow_step_s`, each of whole substeps within the bound; it is only
+    /// worth it when an interval holds more than one substep.
+    fn split(
+        &self,
+        sys: &mut dyn System,
+        t0: f64,
+        y: &[f64],
+        t_end: f64,
+    ) -> Result<(usize, usize), IntegrationError> {
+        let steps = self.substeps(sys, t0, y, t_end)?;
+        if self.slow_step_s <= 0.0 {
+            return Ok((steps, 0));
+        }
+        let intervals = substeps(t_end - t0, self.slow_step_s);
+        let per = steps.div_ceil(intervals);
+        if per < 2 || !sys.split_slow(true) {
+            return Ok((steps, 0));
+        }
+        Ok((per * intervals, per))
+    }
+
     /// Equal substeps from `t0` to `t_end` within safety x the bound.
     fn substeps(
         &self,
@@ -120,6 +154,49 @@ impl Verlet {
             });
         }
         Ok(steps)
+    }
+}
+
+/// The slow forces as kicks (impulse multiple time stepping, "r-RESPA":
+/// Tuckerman, Berne & Martyna 1992): half an interval's impulse opens and
+/// closes the interval, a whole one joins two, each evaluated once at the
+/// substep where intervals meet. Their work enters the ledger the same way.
+struct SlowKicks {
+    /// Substeps per interval (0: no split).
+    per: usize,
+    /// The interval \[s\].
+    span_s: f64,
+    /// Their derivatives at the last evaluation.
+    dy: Vec<f64>,
+}
+
+impl SlowKicks {
+    fn new(per: usize, h: f64, n: usize) -> Self {
+        Self {
+            per,
+            span_s: per as f64 * h,
+            dy: if per > 0 { vec![0.0; n] } else { Vec::new() },
+        }
+    }
+
+    /// Whether substep `s` (0-based) closes an interval.
+    fn due(&self, s: usize) -> bool {
+        self.per > 0 && (s + 1).is_multiple_of(self.per)
+    }
+
+    /// Evaluate at `(t, y)` and kick by `share` of an interval.
+    fn kick(&mut self, sys: &mut dyn System, t: f64, y: &mut [f64], share: f64) {
+        if self.per == 0 {
+            return;
+        }
+        sys.slow_rhs(t, y, &mut self.dy);
+        let lay = sys.layout();
+        let c = share * self.span_s;
+        for r in [lay.vel(), lay.omega(), lay.ledger()] {
+            for (yi, di) in y[r.clone()].iter_mut().zip(&self.dy[r]) {
+                *yi += c * di;
+            }
+        }
     }
 }
 

@@ -47,6 +47,14 @@ pub enum Stage {
     Srp,
 }
 
+impl Stage {
+    /// Weak, smooth forces verlet may kick on a longer interval than its
+    /// substep ([`crate::integrators::System::slow_rhs`]).
+    pub fn is_slow(&self) -> bool {
+        matches!(self, Stage::Drag | Stage::Srp)
+    }
+}
+
 /// The density model of a drag scene.
 #[derive(Debug, Clone)]
 pub enum Atmosphere {
@@ -131,6 +139,8 @@ pub struct IntegratorSettings {
     pub atol_m: f64,
     /// Dopri5 without error control, at `step_s`.
     pub fixed_step: bool,
+    /// Verlet: interval of the slow forces \[s\] (0: every substep).
+    pub slow_step_s: f64,
 }
 
 impl From<&IntegratorSpec> for IntegratorSettings {
@@ -142,6 +152,7 @@ impl From<&IntegratorSpec> for IntegratorSettings {
             rtol: s.rtol,
             atol_m: s.atol_m,
             fixed_step: s.fixed_step,
+            slow_step_s: s.slow_step_s,
         }
     }
 }

@@ -728,6 +728,12 @@ pub struct IntegratorSpec {
     /// Dopri5: use the fixed `step_s` without error control (for convergence studies); default false.
     #[serde(default)]
     pub fixed_step: bool,
+    /// Verlet: interval of the slow forces (drag, solar pressure) \[s\], in
+    /// [0, 1]: they are evaluated and kicked once per interval around the
+    /// substeps (impulse multiple time stepping); 0 evaluates them at every
+    /// substep; default 0.01 s.
+    #[serde(default = "default_slow_step")]
+    pub slow_step_s: f64,
 }
 
 fn default_safety() -> f64 {
@@ -739,6 +745,9 @@ fn default_rtol() -> f64 {
 fn default_atol() -> f64 {
     1e-6
 }
+fn default_slow_step() -> f64 {
+    0.01
+}
 
 impl Default for IntegratorSpec {
     fn default() -> Self {
@@ -749,6 +758,7 @@ impl Default for IntegratorSpec {
             rtol: default_rtol(),
             atol_m: default_atol(),
             fixed_step: false,
+            slow_step_s: default_slow_step(),
         }
     }
 }

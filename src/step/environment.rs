@@ -7,7 +7,7 @@ use crate::environment::atmosphere::Profile;
 use crate::environment::shadow;
 use crate::forces::{drag, srp};
 use crate::math::{Vec3, vec3_at};
-use crate::model::{Atmosphere, Layout};
+use crate::model::{Atmosphere, Layout, Stage};
 use crate::workspace::Workspace;
 
 impl Dynamics<'_> {
@@ -95,6 +95,44 @@ impl Dynamics<'_> {
         for (b, shape) in &m.surfaces {
             let (f, tau) = srp::body(p, sm.cr_bodies, &s_hat, &ws.body_c[*b], shape);
             push_body(ws, &m.layout, *b, (f, tau), y);
+        }
+    }
+}
+
+impl Dynamics<'_> {
+    /// The slow stages alone at `(t, y)`: the accelerations and rate
+    /// derivatives of their loads (no gyroscopic term: the fast `rhs` has
+    /// it) and their power, into `dy`'s velocity, rate and ledger entries.
+    pub fn slow_rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        (self.ws.ref_r, self.ws.ref_v) = self.ws.ref_cache.state_at(self.reference, t);
+        self.kinematics(y);
+        self.clear_loads();
+        for stage in &self.model.stages {
+            match stage {
+                Stage::Drag => self.drag(t, y),
+                Stage::Srp => self.srp(t, y),
+                _ => {}
+            }
+        }
+        self.attachments();
+        let (m, masses, ws) = (self.model, &self.rigging.masses, &*self.ws);
+        let lay = m.layout;
+        let n = m.n_nodes();
+        let acc = dy[lay.node_v(0)..lay.node_v(n)].chunks_exact_mut(3);
+        for ((d, f), im) in acc.zip(&ws.f[..n]).zip(&masses.node_inv_kg) {
+            d.copy_from_slice((f * *im).as_slice());
+        }
+        for b in 0..m.bodies.len() {
+            let (kg, scale) = ws.body_kg[b];
+            let props = m.props_of(b, kg, scale);
+            let o = lay.body_v(b);
+            dy[o..o + 3].copy_from_slice((ws.body_f[b] / kg).as_slice());
+            let o = lay.body_w(b);
+            dy[o..o + 3].copy_from_slice(props.inv_inertia_times(&ws.body_tau[b]).as_slice());
+        }
+        dy[lay.ledger()].fill(0.0);
+        if let Some(k) = lay.environment_work() {
+            dy[k] = ws.p_environment;
         }
     }
 }

@@ -71,6 +71,7 @@ impl Dynamics<'_> {
                     self.contact(y);
                     lap.lap();
                 }
+                s if s.is_slow() && self.ws.split_slow => {}
                 Stage::Drag => self.drag(t, y),
                 Stage::Srp => self.srp(t, y),
             }

@@ -4,7 +4,7 @@
 use super::Dynamics;
 use crate::integrators::{Jacobian, System};
 use crate::math::Vec3;
-use crate::model::Layout;
+use crate::model::{Layout, Stage};
 use crate::profile::Lap;
 
 /// Fixed-point iterations of the implicit rate kick: each gains a factor
@@ -27,6 +27,16 @@ impl System for Dynamics<'_> {
 
     fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut Jacobian) -> bool {
         Dynamics::jacobian(self, t, y, jac)
+    }
+
+    fn split_slow(&mut self, on: bool) -> bool {
+        let any = self.model.stages.iter().any(Stage::is_slow);
+        self.ws.split_slow = on && any;
+        any
+    }
+
+    fn slow_rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        Dynamics::slow_rhs(self, t, y, dy)
     }
 
     fn kick_implicit(&mut self, y: &mut [f64], c: f64) {

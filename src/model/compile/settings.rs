@@ -41,6 +41,14 @@ pub(super) fn integrator(spec: &IntegratorSpec) -> R<IntegratorSettings> {
             "must be in [1e-15, 1e6] m",
         ));
     }
+    let slow = finite("integrator.slow_step_s", spec.slow_step_s)?;
+    if !(0.0..=1.0).contains(&slow) {
+        return Err(SceneError::value(
+            "integrator.slow_step_s",
+            slow,
+            "must be in [0, 1] s (0: the slow forces at every substep)",
+        ));
+    }
     if spec.fixed_step && spec.step_s.is_none() {
         return Err(SceneError::new(
             "integrator.fixed_step",
