@@ -96,10 +96,8 @@ fn scene_text(v: &Variant) -> String {
         };
         text.push_str(&line);
         text.push('\n');
-        if line.starts_with("[integrator]") {
-            if let Some(s) = v.slow_step_s {
-                text.push_str(&format!("slow_step_s = {s:?}\n"));
-            }
+        if let (true, Some(s)) = (line.starts_with("[integrator]"), v.slow_step_s) {
+            text.push_str(&format!("slow_step_s = {s:?}\n"));
         }
     }
     text
