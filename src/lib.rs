@@ -7,9 +7,9 @@
 //!
 //! | layer | modules |
 //! |---|---|
-//! | kernels and data | [`math`], [`codec`], [`orbit`] (Kepler, frames, reference orbit), [`scene`] (TOML as data, presets, overrides), [`contact`]'s pure kernels ([`contact::box_point`], [`contact::compound`], [`contact::hunt_crossley`], [`contact::friction`], [`contact::broad`]) |
+//! | kernels and data | [`math`], [`codec`], [`orbit`] (Kepler, frames, reference orbit, UTC epoch, WGS-84 altitude), [`environment`] (atmospheres, the Sun, the Earth's shadow), [`scene`] (TOML as data, presets, overrides), [`contact`]'s pure kernels ([`contact::box_point`], [`contact::compound`], [`contact::hunt_crossley`], [`contact::friction`], [`contact::broad`]) |
 //! | compiled model | [`model`]: flat arrays for nodes and segments, small body structs, the closing ring's rule ([`model::ring`]), the force stages the scene asked for; built once by `Model::build` (`model/compile/`, one file per phase), never written after |
-//! | force laws | [`forces`]: tension, gravity and J2, gravity gradient, host inputs (one file each) |
+//! | force laws | [`forces`]: tension, gravity and J2, gravity gradient, drag, solar pressure, host inputs, the energy of a body in the fields (one file each) |
 //! | run-time data | [`state`] (what advances and what a restored run needs), [`workspace`] (scratch and caches), [`profile`] (opt-in stage timing), [`contact::scratch`] |
 //! | the step | [`step`]: one right-hand side as ordered stages (kinematics, tension, the scene's stages, attachments, derivatives); the stability bound, the Jacobian, [`contact::stage`] and the other contact passes; [`integrators`] (verlet, rk4, dopri5, implicit) behind one trait |
 //! | bookkeeping | [`diagnostics`] (energy ledger, momenta, non-finite check), [`winch`] (commands, ramp, reeling), [`outputs`] |
@@ -18,9 +18,11 @@
 //!
 //! Where each law lives: tension `forces/tension.rs` (paper eq. 1-3),
 //! gravity `forces/gravity.rs`, gravity gradient `forces/gravity_gradient.rs`
-//! (eq. 18), contact `contact/hunt_crossley.rs` (eq. 6-10) and
-//! `contact/friction.rs` (eq. 12), the closing ring `model/ring.rs` and
-//! `winch.rs`. Design notes: docs/design.md.
+//! (eq. 18), drag `forces/drag.rs` (eq. 4-5), solar pressure
+//! `forces/srp.rs`, propellant `step/propulsion.rs`, contact
+//! `contact/hunt_crossley.rs` (eq. 6-10) and `contact/friction.rs` (eq. 12),
+//! the closing ring `model/ring.rs` and `winch.rs`. Design notes:
+//! docs/design.md; the orbital environment: docs/environment.md.
 
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
