@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{2cbaa7b1-8106-2cfd-6942-c18e8301c754}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{277c91e7-2dda-8a15-c388-6a71cf6d77e4}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -356,7 +356,7 @@
     <ScalarVariable name="energy.environment_work" valueReference="274" description="work done by drag and solar pressure since t = 0 (0 without them)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="chaser.mass" valueReference="275" description="chaser mass, falling as its thrusters burn propellant" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chaser.mass" valueReference="275" description="chaser mass with its lumped share of the tether, falling as its thrusters burn propellant" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
     <ScalarVariable name="chaser.propellant_used" valueReference="276" description="propellant the chaser has burnt since t = 0 (0 without propulsion)" causality="output" variability="continuous" initial="calculated">

@@ -469,7 +469,7 @@ pub static VARIABLES: &[Var] = &[
     output("target.h_tow_axial", 272, "N.m.s", "target angular momentum along the tow line (target to chaser centre of mass); no tether or net torque acts about it", O::TargetHTowAxial),
     output("target.h_tow_cross", 273, "N.m.s", "magnitude of the target angular momentum across the tow line (tumble, tail wagging)", O::TargetHTowCross),
     output("energy.environment_work", 274, "J", "work done by drag and solar pressure since t = 0 (0 without them)", O::Energy(E::EnvironmentWork)),
-    output("chaser.mass", 275, "kg", "chaser mass, falling as its thrusters burn propellant", O::ChaserMass),
+    output("chaser.mass", 275, "kg", "chaser mass with its lumped share of the tether, falling as its thrusters burn propellant", O::ChaserMass),
     output("chaser.propellant_used", 276, "kg", "propellant the chaser has burnt since t = 0 (0 without propulsion)", O::ChaserPropellantUsed),
     output("environment.density", 277, "kg/m3", "atmospheric density at the chaser (0 without drag)", O::Density),
     output("environment.sunlight", 278, "", "fraction of the Sun's disc in view at the reference point (1 without srp)", O::Sunlight),
