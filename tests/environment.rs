@@ -512,3 +512,35 @@ fn the_ledger_closes_with_slow_force_kicks() {
     assert!(work < -1e3, "drag worked: {work} J");
     assert!(kicked.abs() < 1e-6 * work.abs(), "{kicked} J");
 }
+
+#[test]
+fn a_restored_burn_continues_bit_for_bit_across_the_caches() {
+    // the deorbit burn saved 0.05 s before an NRLMSISE-00 anchor (30 s) and
+    // an altitude grid point: a fresh simulation restored from the bytes
+    // starts with empty caches and must continue with the same bits
+    let text = tethernet::scene::PRESETS
+        .iter()
+        .find(|(n, _)| *n == "deorbit")
+        .unwrap()
+        .1;
+    let scene = tethernet::scene::parse(text, "deorbit").unwrap();
+    let inputs = tethernet::forces::external::Inputs {
+        thrust_n: 800.0,
+        ..Default::default()
+    };
+    let mut a = tethernet::sim::Simulation::new(&scene).unwrap();
+    a.set_inputs(inputs.clone()).unwrap();
+    for k in 1..=599 {
+        a.advance_to(0.05 * k as f64).unwrap();
+    }
+    let saved = a.state().encode();
+    let mut b = tethernet::sim::Simulation::new(&scene).unwrap();
+    b.set_state(tethernet::state::State::decode(&saved, a.state().y.len()).unwrap())
+        .unwrap();
+    for k in 600..=610 {
+        a.advance_to(0.05 * k as f64).unwrap();
+        b.advance_to(0.05 * k as f64).unwrap();
+    }
+    assert_eq!(a.state().y, b.state().y, "bit-identical continuation");
+    assert!(a.state().y.iter().all(|x| x.is_finite()));
+}
