@@ -50,27 +50,13 @@ fn particle_energy(
     let y = &state.y;
     let lay = &model.layout;
     let n = model.n_nodes();
-    let fields = energy::Fields {
-        gravity: model.effects.gravity,
-        j2: model.effects.j2,
-        gradient: model.effects.gravity_gradient,
-        mu: state.reference.mu_m3_s2,
-    };
+    let fields = energy::Fields::of(model, state.reference.mu_m3_s2);
     if q < n {
         let (r, v) = (vec3_at(y, lay.node_r(q)), vec3_at(y, lay.node_v(q)));
         return energy::point(masses.node_kg[q], &(r_ref + r), &(v_ref + v), &fields);
     }
-    let b = q - n;
-    let props = model.body_props(masses, y, b);
-    let (mass, inertia) = (props.mass_kg, props.inertia());
-    let body = energy::Rigid {
-        mass,
-        inertia: &inertia,
-        c_eci_to_body: &rotation_from(y, lay.body_q(b)),
-        omega_body: &vec3_at(y, lay.body_w(b)),
-    };
-    let (r, v) = (vec3_at(y, lay.body_r(b)), vec3_at(y, lay.body_v(b)));
-    energy::body(&body, &(r_ref + r), &(v_ref + v), &fields)
+    let (kinetic, potential, _) = energy::body_at(model, masses, y, q - n, &fields, (r_ref, v_ref));
+    (kinetic, potential)
 }
 
 /// The energy ledger at `state`, the closing ring as `rigging` has it.

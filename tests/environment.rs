@@ -267,11 +267,12 @@ fn a_tether_across_the_flow_feels_the_cylinder_drag_and_along_it_none() {
 
 #[test]
 fn a_tilted_tether_in_a_density_gradient_feels_the_integrated_drag_and_torque() {
-    // 2 km at 45 deg between the radial and the orbit normal, 150 km up
-    // (scale height 22.5 km): the lower end meets 6% more density. The
+    // 2 km at 45 deg between the radial and the orbit normal, 165 km up,
+    // inside the 150-180 km band (scale height 22.5 km): the lower end
+    // meets 6% more density. The
     // truth: q(s) = 1/2 rho(h0 - s cos 45) v^2 c_d D along the thread,
     // its force and moment about the upper end, integrated by Simpson
-    let (h, l, d, cd, n) = (150e3, 2000.0, 0.003, 1.2, 200);
+    let (h, l, d, cd, n) = (165e3, 2000.0, 0.003, 1.2, 200);
     let c = std::f64::consts::FRAC_1_SQRT_2;
     // ECI x is up at the reference point: down and along +z
     let dir = [-c, 0.0, c];
@@ -493,7 +494,8 @@ fn slow_force_kicks_follow_the_forces_of_every_substep() {
 #[test]
 fn the_ledger_closes_with_slow_force_kicks() {
     // verlet with the kicks over 300 s of the tumbling stack: the books
-    // close to 1e-6 of the environment's work, as without them
+    // close to 1e-6 of the environment's work, within twice their drift
+    // without the kicks (whose run must differ: the split engaged)
     let run = |slow: f64| {
         let text = verlet_scene(Some(slow));
         let mut sim =
@@ -504,13 +506,22 @@ fn the_ledger_closes_with_slow_force_kicks() {
             sim.advance_to(10.0 * k as f64).unwrap();
         }
         let e = sim.energy();
-        (e.balance_j() - e0, e.environment_work_j)
+        (
+            e.balance_j() - e0,
+            e.environment_work_j,
+            sim.state().y.clone(),
+        )
     };
-    let (kicked, work) = run(0.01);
-    let (every, _) = run(0.0);
+    let (kicked, work, y_kicked) = run(0.01);
+    let (every, _, y_every) = run(0.0);
     eprintln!("ledger drift {kicked:.3e} J with kicks, {every:.3e} J without, of {work:.3e} J");
+    assert_ne!(y_kicked, y_every, "the kicks took over");
     assert!(work < -1e3, "drag worked: {work} J");
     assert!(kicked.abs() < 1e-6 * work.abs(), "{kicked} J");
+    assert!(
+        kicked.abs() < 2.0 * every.abs() + 1e-9 * work.abs(),
+        "{kicked} J vs {every} J"
+    );
 }
 
 #[test]

@@ -687,3 +687,50 @@ v_m_s = [0.2, -0.1, 0.05]
     assert!((v_off - expect).norm() < 1e-12);
     assert!((r_off - c.transpose() * r_l).norm() < 1e-9);
 }
+
+#[test]
+fn the_gravity_gradient_potential_closes_the_books_of_a_tumbling_body() {
+    // a long boom-like body (I_min 1e5, I_max 1e6 kg m^2) tumbling at
+    // orbit-like rates: the gradient torque trades about a joule between
+    // spin and attitude energy per orbit, which only MacCullagh's
+    // potential in the ledger pays back
+    let mut s = sim(&format!(
+        r#"
+name = "boom"
+effects = ["gravity", "gravity_gradient"]
+[orbit]
+{CIRCULAR_7000}
+[target]
+mass_kg = 1000.0
+inertia_kg_m2 = [1.0e5, 1.0e6, 1.0e6]
+size_m = [1.0, 1.0, 30.0]
+[target.initial]
+frame = "eci"
+q_frame_to_body = [0.3, -0.2, 0.5, 0.787400787401]
+omega_body_deg_s = [0.02, 0.05, -0.03]
+[integrator]
+method = "dopri5"
+rtol = 1e-12
+atol_m = 1e-10
+"#
+    ));
+    let e0 = s.energy();
+    let t_end = period(7.0e6) / 2.0;
+    let (mut drift, mut spin_swing) = (0.0_f64, 0.0_f64);
+    let spin = |s: &mut Simulation| {
+        let w = Vec3::from(s.outputs().target_omega_body_rad_s);
+        0.5 * (1.0e5 * w.x * w.x + 1.0e6 * w.y * w.y + 1.0e6 * w.z * w.z)
+    };
+    let spin0 = spin(&mut s);
+    for k in 1..=100 {
+        s.advance_to(t_end * k as f64 / 100.0).unwrap();
+        drift = drift.max((s.energy().balance_j() - e0.balance_j()).abs());
+        spin_swing = spin_swing.max((spin(&mut s) - spin0).abs());
+    }
+    eprintln!("spin energy swings by {spin_swing:.3e} J, the books by {drift:.3e} J");
+    assert!(spin_swing > 0.1, "the gradient must work: {spin_swing} J");
+    assert!(
+        drift < 1e-3 * spin_swing,
+        "{drift} J against {spin_swing} J"
+    );
+}

@@ -109,3 +109,64 @@ fn out_of_propellant_the_thrust_stops_with_a_warning() {
     let coasting = burn(&mut sim, f, 10.0);
     assert_eq!(coasting, v, "no thrust without propellant");
 }
+
+#[test]
+fn a_torque_spins_a_chaser_up_faster_as_its_inertia_falls_with_its_mass() {
+    // I = I_wet m / m_wet: under a constant torque tau about the spin
+    // (and thrust) axis, dw/dt = tau m_wet / (I_wet m(t)) with
+    // m(t) = m_wet - m_dot t, so w(T) = w0 + tau m_wet / (I_wet m_dot)
+    // ln(m_wet / m(T)); a constant inertia would give w0 + tau T / I_wet
+    let (wet, isp, f, t, tau, i_z) = (1300.0, 300.0, 800.0, 600.0, 2.0, 1300.0);
+    let mut sim = chaser(wet, 400.0, isp, "method = \"dopri5\"\nrtol = 1e-12");
+    let w0 = sim.outputs().chaser_omega_body_rad_s[2];
+    sim.set_inputs(Inputs {
+        thrust_n: f,
+        control_torque_body_n_m: Vec3::new(0.0, 0.0, tau),
+        ..Default::default()
+    })
+    .unwrap();
+    for k in 1..=60 {
+        sim.advance_to(t * k as f64 / 60.0).unwrap();
+    }
+    let o = sim.outputs();
+    let m_dot = f / (isp * G0);
+    let m_end = wet - m_dot * t;
+    assert!((o.chaser_mass_kg - m_end).abs() < 1e-9);
+    let want = w0 + tau * wet / (i_z * m_dot) * (wet / m_end).ln();
+    let constant_inertia = w0 + tau * t / i_z;
+    let w = o.chaser_omega_body_rad_s;
+    assert!((w[2] / want - 1.0).abs() < 1e-9, "{} vs {want} rad/s", w[2]);
+    assert!(
+        (w[2] - constant_inertia).abs() > 1e-3 * w[2],
+        "the scaling shows"
+    );
+    assert!(w[0].abs() < 1e-12 && w[1].abs() < 1e-12);
+}
+
+#[test]
+fn the_ledger_closes_through_a_burn_in_orbit() {
+    // the deorbit burn under dopri5: gravity, J2, gradient, drag, srp and a
+    // falling mass. The exhaust takes (m_dot / m) of the chaser's energy,
+    // some 7e6 W at -3e10 J: left out, the books would miss by 1e7 J
+    let text = tethernet::scene::PRESETS
+        .iter()
+        .find(|(n, _)| *n == "deorbit")
+        .unwrap()
+        .1
+        .replace(
+            "method = \"verlet\"",
+            "method = \"dopri5\"\nrtol = 1e-10\natol_m = 1e-9",
+        );
+    assert!(text.contains("dopri5"));
+    let mut sim = Simulation::new(&tethernet::scene::parse(&text, "deorbit").unwrap()).unwrap();
+    let e0 = sim.energy().balance_j();
+    burn(&mut sim, 800.0, 2.0);
+    let e = sim.energy();
+    let drift = (e.balance_j() - e0).abs();
+    eprintln!(
+        "external work {:.4e} J, environment {:.3e} J, ledger drift {drift:.3e} J",
+        e.external_work_j, e.environment_work_j
+    );
+    assert!(e.external_work_j.abs() > 1e6);
+    assert!(drift < 1e-9 * e.external_work_j.abs(), "{drift} J");
+}

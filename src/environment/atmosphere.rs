@@ -194,26 +194,26 @@ impl Profile {
     /// evaluation: exact for `Local`; for `Exponential` the band of `h_m`
     /// serves all of them (a smooth law where a tether crosses a band edge).
     pub fn near(&self, h_m: f64) -> NearProfile {
-        let (rho, slope_per_m) = match self {
+        let (rho_kg_m3, slope_per_m) = match self {
             Profile::Exponential => exponential_band(h_m),
             Profile::Local(a) => (self.density(h_m), a.slope_per_m),
         };
         NearProfile {
             h_m,
-            rho,
+            rho_kg_m3,
             slope_per_m,
         }
     }
 }
 
-/// rho = `rho` exp(`slope_per_m` (h - `h_m`)) about one altitude, with the
+/// rho = `rho_kg_m3` exp(`slope_per_m` (h - `h_m`)) about one altitude, with the
 /// exponential by series for the small arguments an evaluation meets.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NearProfile {
     /// Expansion altitude \[m\].
     pub h_m: f64,
     /// Density there \[kg/m^3\].
-    pub rho: f64,
+    pub rho_kg_m3: f64,
     /// d ln rho / dh \[1/m\].
     pub slope_per_m: f64,
 }
@@ -222,7 +222,7 @@ impl NearProfile {
     /// Density \[kg/m^3\] at geodetic altitude `h_m` \[m\].
     #[inline]
     pub fn density(&self, h_m: f64) -> f64 {
-        self.rho * exp_near_zero(self.slope_per_m * (h_m - self.h_m))
+        self.rho_kg_m3 * exp_near_zero(self.slope_per_m * (h_m - self.h_m))
     }
 }
 

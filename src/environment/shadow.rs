@@ -13,18 +13,18 @@ use crate::orbit::R_EARTH;
 /// Radius of the Sun \[m\] (IAU 2015 nominal).
 pub const R_SUN_M: f64 = 695_700_000.0;
 
-/// Fraction of sunlight in [0, 1] at ECI position `r_m` with the Sun at
-/// `r_sun_m` (both from the Earth's centre) \[m\].
-pub fn sunlit_fraction(r_m: &Vec3, r_sun_m: &Vec3) -> f64 {
+/// Fraction of sunlight in [0, 1] at position `r_eci_m` with the Sun at
+/// `r_sun_eci_m` (both from the Earth's centre, ECI) \[m\].
+pub fn sunlit_fraction(r_eci_m: &Vec3, r_sun_eci_m: &Vec3) -> f64 {
     // the day side: the shadow cones lie behind the Earth's centre
-    if r_m.dot(r_sun_m) >= 0.0 {
+    if r_eci_m.dot(r_sun_eci_m) >= 0.0 {
         return 1.0;
     }
-    let to_sun = r_sun_m - r_m;
-    let (d_sun, d_earth) = (to_sun.norm(), r_m.norm());
+    let to_sun = r_sun_eci_m - r_eci_m;
+    let (d_sun, d_earth) = (to_sun.norm(), r_eci_m.norm());
     let a = (R_SUN_M / d_sun).asin();
     let b = (R_EARTH / d_earth).min(1.0).asin();
-    let c = ((-r_m).dot(&to_sun) / (d_earth * d_sun))
+    let c = ((-r_eci_m).dot(&to_sun) / (d_earth * d_sun))
         .clamp(-1.0, 1.0)
         .acos();
     if c >= a + b {

@@ -54,7 +54,8 @@ pub const SUN_INTERVAL_S: f64 = 600.0;
 /// keeps the last interval), so it changes no number between runs.
 #[derive(Debug, Clone, Default)]
 pub struct SunCache {
-    interval: Option<(i64, Vec3, Vec3)>,
+    /// Epoch \[days after J2000\], grid index, and the Sun at both ends.
+    interval: Option<(f64, i64, Vec3, Vec3)>,
 }
 
 impl SunCache {
@@ -64,11 +65,11 @@ impl SunCache {
         let x = t_s / SUN_INTERVAL_S;
         let k = x.floor();
         let (a, b) = match self.interval {
-            Some((kk, a, b)) if kk == k as i64 => (a, b),
+            Some((e, kk, a, b)) if kk == k as i64 && e == epoch_days => (a, b),
             _ => {
                 let day = |k: f64| epoch_days + k * SUN_INTERVAL_S / 86_400.0;
                 let (a, b) = (position_eci(day(k)), position_eci(day(k + 1.0)));
-                self.interval = Some((k as i64, a, b));
+                self.interval = Some((epoch_days, k as i64, a, b));
                 (a, b)
             }
         };

@@ -48,16 +48,16 @@ pub fn half_segment(
 /// the law (see [`point_factor`]), and the reference's velocity \[m/s\]
 /// (the power is at absolute velocity).
 pub struct Nodes<'a> {
-    /// Position offsets \[m\].
-    pub r: &'a [Vec3],
-    /// Velocity offsets \[m/s\].
-    pub v: &'a [Vec3],
-    /// Velocity relative to the atmosphere \[m/s\].
-    pub flow: &'a [Vec3],
+    /// Position offsets, ECI axes \[m\].
+    pub r_m: &'a [Vec3],
+    /// Velocity offsets, ECI axes \[m/s\].
+    pub v_m_s: &'a [Vec3],
+    /// Velocity relative to the atmosphere, ECI axes \[m/s\].
+    pub flow_m_s: &'a [Vec3],
     /// [`point_factor`] of each point.
     pub factor: &'a [f64],
-    /// The reference orbit's velocity \[m/s\].
-    pub ref_v: Vec3,
+    /// The reference orbit's velocity, ECI \[m/s\].
+    pub ref_v_m_s: Vec3,
 }
 
 /// The part of [`half_segment`] that depends on the node alone, once per
@@ -85,14 +85,14 @@ pub fn threads(
     let each = seg.i.iter().zip(&seg.j).zip(cd_d_m.iter().zip(&seg.k_n_m));
     for ((&i, &j), (&cd_d, &k)) in each {
         let (i, j) = (i as usize, j as usize);
-        let d = p.r[j] - p.r[i];
+        let d = p.r_m[j] - p.r_m[i];
         let l2 = d.norm_squared();
         if k == 0.0 || l2 == 0.0 {
             continue;
         }
         let (inv_l2, half_cd_d) = (1.0 / l2, 0.5 * l2.sqrt() * cd_d);
         for e in [i, j] {
-            let v = p.flow[e];
+            let v = p.flow_m_s[e];
             let v_n = v - d * (d.dot(&v) * inv_l2);
             let mut scale = p.factor[e] * half_cd_d;
             if law == ThreadDragLaw::CrossFlow {
@@ -100,7 +100,7 @@ pub fn threads(
             }
             let fe = v_n * scale;
             f[e] += fe;
-            power += fe.dot(&(p.ref_v + p.v[e]));
+            power += fe.dot(&(p.ref_v_m_s + p.v_m_s[e]));
         }
     }
     power
@@ -193,11 +193,11 @@ mod tests {
                 .map(|k| point_factor(rho[k], &flow[k], law))
                 .collect();
             let nodes = Nodes {
-                r: &r,
-                v: &v,
-                flow: &flow,
+                r_m: &r,
+                v_m_s: &v,
+                flow_m_s: &flow,
                 factor: &factor,
-                ref_v,
+                ref_v_m_s: ref_v,
             };
             let mut f = vec![Vec3::zeros(); 4];
             let power = threads(&seg, &cd_d, law, &nodes, &mut f);

@@ -19,19 +19,25 @@ pub fn pressure(d_m: f64, lit: f64) -> f64 {
 }
 
 /// Force on a segment `l_m` (end to end) \[N\] of C_r D `cr_d_m` \[m\] under
-/// pressure `p` with the Sun along unit `s`.
+/// pressure `p_n_m2` \[N/m^2\] with the Sun along unit `s_eci`.
 #[inline]
-pub fn segment(p: f64, cr_d_m: f64, l_m: &Vec3, s: &Vec3) -> Vec3 {
-    s * (-p * cr_d_m * s.cross(l_m).norm())
+pub fn segment(p_n_m2: f64, cr_d_m: f64, l_m: &Vec3, s_eci: &Vec3) -> Vec3 {
+    s_eci * (-p_n_m2 * cr_d_m * s_eci.cross(l_m).norm())
 }
 
 /// Force on a body of outer boxes `shape` \[N\], ECI axes, and its torque
-/// about the centre of mass \[N m\], body axes, under pressure `p` with the
-/// Sun along unit `s_eci` and attitude `c_eci_to_body`.
-pub fn body(p: f64, cr: f64, s_eci: &Vec3, c_eci_to_body: &Mat3, shape: &Compound) -> (Vec3, Vec3) {
-    let (area, cp_body) = shape.projected_area(&(c_eci_to_body * s_eci));
-    let f = s_eci * (-p * cr * area);
-    (f, cp_body.cross(&(c_eci_to_body * f)))
+/// about the centre of mass \[N m\], body axes, under pressure `p_n_m2`
+/// \[N/m^2\] with the Sun along unit `s_eci` and attitude `c_eci_to_body`.
+pub fn body(
+    p_n_m2: f64,
+    cr: f64,
+    s_eci: &Vec3,
+    c_eci_to_body: &Mat3,
+    shape: &Compound,
+) -> (Vec3, Vec3) {
+    let (area_m2, cp_body_m) = shape.projected_area(&(c_eci_to_body * s_eci));
+    let f = s_eci * (-p_n_m2 * cr * area_m2);
+    (f, cp_body_m.cross(&(c_eci_to_body * f)))
 }
 
 #[cfg(test)]

@@ -14,7 +14,9 @@
 //! rotation was first order (tests/rigid_body.rs). Contact friction is
 //! kicked locally implicitly after each velocity kick
 //! ([`System::kick_implicit`]), so a tiny friction threshold v_s does not
-//! bound the step.
+//! bound the step. Slow forces (drag, solar pressure) may instead be kicked
+//! once per interval of several substeps ([`SlowKicks`]): one slow
+//! evaluation per interval, not counted in `rhs_evals`.
 
 use super::common::{IntegrationError, Integrator, System, substeps};
 use crate::math::{Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
@@ -82,12 +84,18 @@ impl Integrator for Verlet {
             let last = s + 1 == steps;
             let ts = if last { t_end } else { t0 + (s + 1) as f64 * h };
             sys.rhs(ts, y, &mut dy);
-            let c = if last { 0.5 * h } else { h };
+            // where slow intervals meet, the fused kick comes apart so the
+            // slow forces see the velocities at ts
+            let c = if last || slow.due(s) { 0.5 * h } else { h };
             vel_ledger(y, &dy, c);
             sys.kick_implicit(y, c);
             sys.kick_rates(y, &mut dy, 0.5 * h);
             if slow.due(s) {
                 slow.kick(sys, ts, y, if last { 0.5 } else { 1.0 });
+                if !last {
+                    vel_ledger(y, &dy, 0.5 * h);
+                    sys.kick_implicit(y, 0.5 * h);
+                }
             }
             if !last {
                 open_rates(y, &dy);
@@ -160,7 +168,8 @@ impl Verlet {
 /// The slow forces as kicks (impulse multiple time stepping, "r-RESPA":
 /// Tuckerman, Berne & Martyna 1992): half an interval's impulse opens and
 /// closes the interval, a whole one joins two, each evaluated once at the
-/// substep where intervals meet. Their work enters the ledger the same way.
+/// substep where intervals meet, between the closing and the opening half
+/// kicks of the fast forces. Their work enters the ledger the same way.
 struct SlowKicks {
     /// Substeps per interval (0: no split).
     per: usize,

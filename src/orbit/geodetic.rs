@@ -49,8 +49,10 @@ pub fn latitude_altitude(r_m: &Vec3) -> (f64, f64) {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LocalAltitude {
     h0_m: f64,
-    normal: Vec3,
-    inv_2r: f64,
+    /// Geodetic up at the point, ECI axes.
+    normal_eci: Vec3,
+    /// 1 / (2 |r_0|) \[1/m\].
+    inv_2r_per_m: f64,
 }
 
 impl LocalAltitude {
@@ -65,16 +67,16 @@ impl LocalAltitude {
         };
         Self {
             h0_m,
-            normal: Vec3::new(lat.cos() * cx, lat.cos() * cy, lat.sin()),
-            inv_2r: 0.5 / r0_m.norm(),
+            normal_eci: Vec3::new(lat.cos() * cx, lat.cos() * cy, lat.sin()),
+            inv_2r_per_m: 0.5 / r0_m.norm(),
         }
     }
 
     /// Altitude \[m\] of the point at offset `d_m` from the expansion point \[m\].
     #[inline]
     pub fn altitude(&self, d_m: &Vec3) -> f64 {
-        let up = self.normal.dot(d_m);
-        self.h0_m + up + (d_m.norm_squared() - up * up) * self.inv_2r
+        let up = self.normal_eci.dot(d_m);
+        self.h0_m + up + (d_m.norm_squared() - up * up) * self.inv_2r_per_m
     }
 }
 

@@ -99,8 +99,12 @@ impl Epoch {
         let s = self.second_of_day_s + t_s;
         let day = self.unix_day + s.div_euclid(DAY_S) as i64;
         let sec = s.rem_euclid(DAY_S);
-        // the civil year of `day`: its January 1st is the last one not after it
+        // the civil year of `day`: its January 1st is the last one not
+        // after it (the first guess is near; it may be off either way)
         let mut y = 1970 + day.div_euclid(366);
+        while days_from_civil(y, 1, 1) > day {
+            y -= 1;
+        }
         while days_from_civil(y + 1, 1, 1) <= day {
             y += 1;
         }
@@ -134,6 +138,31 @@ mod tests {
         let e = Epoch::parse("2024-12-31T23:00:00.5Z").unwrap();
         assert_eq!(e.day_of_year_and_seconds(0.0), (366, 82_800.5));
         assert_eq!(e.day_of_year_and_seconds(3_600.0), (1, 0.5));
+        // before 1970 too: a leap year's last day, a plain March 1st, a
+        // century that is not a leap year
+        for (utc, day) in [
+            ("1968-12-31T00:00:00Z", 366),
+            ("1969-01-01T00:00:00Z", 1),
+            ("1950-03-01T00:00:00Z", 60),
+            ("1900-12-31T00:00:00Z", 365),
+        ] {
+            assert_eq!(
+                Epoch::parse(utc).unwrap().day_of_year_and_seconds(0.0).0,
+                day,
+                "{utc}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_rotation_angle_matches_sofa_s_test_value() {
+        // SOFA's t_sofa_c: iauEra00(2400000.5, 54388.0) = 0.4022837240028158102
+        // rad, MJD 54388 = 2007-10-15T00:00 (UT1 taken as UTC)
+        let e = Epoch::parse("2007-10-15T00:00:00Z").unwrap();
+        let era = e
+            .earth_rotation_angle(0.0)
+            .rem_euclid(std::f64::consts::TAU);
+        assert!((era - 0.402_283_724_002_815_8).abs() < 1e-11, "{era}");
     }
 
     #[test]

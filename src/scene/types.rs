@@ -120,7 +120,7 @@ pub struct DragSpec {
     /// 81-day centred mean of F10.7 \[sfu\], > 0; default 150.
     #[serde(default = "default_f107")]
     pub f107_average_sfu: f64,
-    /// Daily Ap index, >= 0; default 15 (moderate).
+    /// Daily Ap index, in [0, 400]; default 15 (moderate).
     #[serde(default = "default_ap")]
     pub ap: f64,
     /// Thread law; default `paper`.

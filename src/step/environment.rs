@@ -34,11 +34,11 @@ impl Dynamics<'_> {
             *factor = drag::point_factor(rho, flow, dm.thread_law);
         }
         let nodes = drag::Nodes {
-            r: &ws.r,
-            v: &ws.v,
-            flow: &ws.v_flow,
+            r_m: &ws.r,
+            v_m_s: &ws.v,
+            flow_m_s: &ws.v_flow,
             factor: &ws.drag_factor,
-            ref_v,
+            ref_v_m_s: ref_v,
         };
         let power = drag::threads(
             &self.rigging.segments,

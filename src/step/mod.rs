@@ -140,17 +140,18 @@ impl Dynamics<'_> {
         }
     }
 
-    /// Gravity-gradient torque on every body.
+    /// Gravity-gradient torque on every body, and its force on the centre of mass.
     fn gravity_gradient(&mut self, y: &[f64]) {
         let (m, ws) = (self.model, &mut *self.ws);
         for b in 0..m.bodies.len() {
             let r = ws.ref_r + vec3_at(y, m.layout.body_r(b));
             // linear in the inertia: the compiled one, scaled after
-            let mu = self.reference.mu_m3_s2;
-            let tau =
-                gravity_gradient::torque_body(&r, &ws.body_c[b], &m.bodies[b].inertia_body, mu);
+            let (mu, inertia) = (self.reference.mu_m3_s2, &m.bodies[b].inertia_body);
+            let tau = gravity_gradient::torque_body(&r, &ws.body_c[b], inertia, mu);
+            let f = gravity_gradient::force_eci(&r, &ws.body_c[b], inertia, mu);
             let scale = ws.body_kg[b].1;
             ws.body_tau[b] += if scale == 1.0 { tau } else { tau * scale };
+            ws.body_f[b] += if scale == 1.0 { f } else { f * scale };
         }
     }
 

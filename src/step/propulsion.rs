@@ -8,7 +8,6 @@
 
 use super::Dynamics;
 use crate::forces::energy;
-use crate::math::{rotation_from, vec3_at};
 
 impl Dynamics<'_> {
     /// Whether the chaser's thrusters fire: always without propulsion,
@@ -25,36 +24,26 @@ impl Dynamics<'_> {
         let m = self.model;
         let Some(p) = &m.propulsion else { return };
         let inputs = self.inputs;
-        let rate = if burning {
+        let rate_kg_s = if burning {
             inputs.thrust_n.abs() / p.main_exhaust_m_s
                 + inputs.rcs_force_body_n.abs().sum() / p.rcs_exhaust_m_s
         } else {
             0.0
         };
         let ws = &mut *self.ws;
-        ws.propellant_rate_kg_s = rate;
-        if rate == 0.0 {
+        ws.propellant_rate_kg_s = rate_kg_s;
+        if rate_kg_s == 0.0 {
             return;
         }
-        let lay = &m.layout;
-        let b = p.body;
-        let props = m.body_props(&self.rigging.masses, y, b);
-        let (mass, inertia) = (props.mass_kg, props.inertia());
-        let fields = energy::Fields {
-            gravity: m.effects.gravity,
-            j2: m.effects.j2,
-            gradient: m.effects.gravity_gradient,
-            mu: self.reference.mu_m3_s2,
-        };
-        let body = energy::Rigid {
-            mass,
-            inertia: &inertia,
-            c_eci_to_body: &rotation_from(y, lay.body_q(b)),
-            omega_body: &vec3_at(y, lay.body_w(b)),
-        };
-        let r = ws.ref_r + vec3_at(y, lay.body_r(b));
-        let v = ws.ref_v + vec3_at(y, lay.body_v(b));
-        let (kinetic, potential) = energy::body(&body, &r, &v, &fields);
-        ws.p_external -= rate / mass * (kinetic + potential);
+        let fields = energy::Fields::of(m, self.reference.mu_m3_s2);
+        let (kinetic, potential, mass) = energy::body_at(
+            m,
+            &self.rigging.masses,
+            y,
+            p.body,
+            &fields,
+            (ws.ref_r, ws.ref_v),
+        );
+        ws.p_external -= rate_kg_s / mass * (kinetic + potential);
     }
 }
