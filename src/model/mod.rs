@@ -228,4 +228,17 @@ impl MassProps<'_> {
     pub fn inertia(&self) -> Mat3 {
         self.inertia_body * self.scale
     }
+    /// `f(I, I^-1)` (body axes): the compiled matrices themselves unless
+    /// the mass has changed, so a loop over them carries no branch.
+    #[inline]
+    pub fn with_matrices<R>(&self, f: impl FnOnce(&Mat3, &Mat3) -> R) -> R {
+        if self.scale == 1.0 {
+            f(self.inertia_body, self.inv_inertia_body)
+        } else {
+            f(
+                &(self.inertia_body * self.scale),
+                &(self.inv_inertia_body / self.scale),
+            )
+        }
+    }
 }

@@ -220,12 +220,8 @@ impl Dynamics<'_> {
             let o = lay.body_q(b);
             let qd = quat_dot_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]], w);
             dy[o..o + 4].copy_from_slice(&qd);
-            let iw = props.inertia_times(&w);
-            put3(
-                dy,
-                lay.body_w(b),
-                props.inv_inertia_times(&(ws.body_tau[b] - w.cross(&iw))),
-            );
+            let wd = props.with_matrices(|i, inv| inv * (ws.body_tau[b] - w.cross(&(i * w))));
+            put3(dy, lay.body_w(b), wd);
         }
         dy[lay.dissipated()] = ws.p_dissipated;
         dy[lay.external_work()] = ws.p_external;

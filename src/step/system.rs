@@ -56,7 +56,6 @@ impl System for Dynamics<'_> {
         let mut lap = Lap::start(self.ws.profile.is_some());
         let lay = self.model.layout;
         for b in 0..self.model.bodies.len() {
-            let props = self.model.body_props(&self.rigging.masses, y, b);
             let o = lay.body_w(b);
             let w0 = Vec3::new(y[o], y[o + 1], y[o + 2]);
             let tau = self.ws.body_tau[b];
@@ -64,15 +63,16 @@ impl System for Dynamics<'_> {
                 dy[o..o + 3].fill(0.0); // at rest and unloaded: stays so
                 continue;
             }
-            let mut w1 = w0;
-            for _ in 0..RATE_KICK_ITERATIONS {
-                w1 = w0
-                    + half_h
-                        * props.inv_inertia_times(&(tau - w1.cross(&props.inertia_times(&w1))));
-            }
+            let props = self.model.body_props(&self.rigging.masses, y, b);
+            let (w1, wd) = props.with_matrices(|i, inv| {
+                let mut w1 = w0;
+                for _ in 0..RATE_KICK_ITERATIONS {
+                    w1 = w0 + half_h * (inv * (tau - w1.cross(&(i * w1))));
+                }
+                // the next opening kick needs the rate derivative at w1, not at w0
+                (w1, inv * (tau - w1.cross(&(i * w1))))
+            });
             y[o..o + 3].copy_from_slice(w1.as_slice());
-            // the next opening kick needs the rate derivative at w1, not at w0
-            let wd = props.inv_inertia_times(&(tau - w1.cross(&props.inertia_times(&w1))));
             dy[o..o + 3].copy_from_slice(wd.as_slice());
         }
         if let Some(p) = &mut self.ws.profile {
