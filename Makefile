@@ -29,10 +29,10 @@ demo: fmu venv
 	$(VPY) examples/iod_capture.py $(DEMO_TOW_S)
 
 rust-test:
-	cargo fmt --check
-	cargo clippy --all-targets -- -D warnings
-	RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --document-private-items --quiet
-	cargo test --release
+	cargo fmt --all --check
+	cargo clippy --workspace --all-targets -- -D warnings
+	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --document-private-items --quiet
+	cargo test --release --workspace
 
 python-test: fmu venv
 	$(VPY) -m pytest tests/python -q

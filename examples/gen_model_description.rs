@@ -22,7 +22,7 @@ fn main() -> ExitCode {
             tethernet::fmi::variables_html(),
         ),
     ];
-    match tethernet::fmi::docs::readme_with_variables(&readme) {
+    match tethernet::fmi::readme_with_variables(&readme) {
         Some(fresh) => files.push((root.join("README.md"), fresh)),
         None => {
             eprintln!(

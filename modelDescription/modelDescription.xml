@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{277c91e7-2dda-8a15-c388-6a71cf6d77e4}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{d5d97163-a68a-798c-e585-cfaedfaf0088}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">

@@ -14,7 +14,7 @@
 //! | the step | [`step`]: one right-hand side as ordered stages (kinematics, tension, the scene's stages, attachments, derivatives); the stability bound, the Jacobian, [`contact::stage`] and the other contact passes; [`integrators`] (verlet, rk4, dopri5, implicit) behind one trait |
 //! | bookkeeping | [`diagnostics`] (energy ledger, momenta, non-finite check), [`winch`] (commands, ramp, reeling), [`outputs`] |
 //! | safe API | [`sim`]: what hosts drive (CLI, FMU adapter, tests) |
-//! | C ABI | `fmi`: the FMI 2.0 adapter, the only module with `unsafe` |
+//! | C ABI | `fmi`: the plant's variable table and its [`fmi2::Model`], on the FMI 2.0 adapter crate `fmi2` (`fmu/fmi2/`, shared with the GNC controller); the exported functions are the only `unsafe` of this crate |
 //!
 //! Where each law lives: tension `forces/tension.rs` (paper eq. 1-3),
 //! gravity `forces/gravity.rs`, gravity gradient `forces/gravity_gradient.rs`

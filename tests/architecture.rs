@@ -8,14 +8,18 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-/// Longest function in `src/` (signature to closing brace) [lines].
+/// Longest function in the crates' sources (signature to closing brace) [lines].
 const MAX_FUNCTION_LINES: usize = 80;
 
 type Module = Vec<String>;
 
-/// Every `.rs` file under `src/` but the binaries (not modules of the crate), by module path.
-fn modules() -> BTreeMap<Module, PathBuf> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+/// The source roots of the workspace's crates: the plant and the FMI adapter.
+const CRATES: [&str; 2] = ["src", "fmu/fmi2/src"];
+
+/// Every `.rs` file under `root` (a crate's `src/`) but the binaries (not
+/// modules of the crate), by module path.
+fn modules(root: &Path) -> BTreeMap<Module, PathBuf> {
+    let root = root.to_path_buf();
     let mut out = BTreeMap::new();
     let mut dirs = vec![root.clone()];
     while let Some(d) = dirs.pop() {
@@ -220,8 +224,9 @@ struct Crate {
 }
 
 impl Crate {
-    fn load() -> Self {
-        let files = modules();
+    /// The crate whose sources are under `src` (relative to the workspace root).
+    fn load(src: &str) -> Self {
+        let files = modules(&Path::new(env!("CARGO_MANIFEST_DIR")).join(src));
         let code: BTreeMap<Module, String> =
             files.iter().map(|(m, p)| (m.clone(), code(p))).collect();
         let defs = code
@@ -367,7 +372,16 @@ fn cycles(edges: &BTreeMap<Module, BTreeSet<Module>>) -> Vec<String> {
 
 #[test]
 fn no_file_imports_a_file_that_imports_it() {
-    let krate = Crate::load();
+    for src in &CRATES[1..] {
+        let edges = Crate::load(src).edges();
+        let found = cycles(&edges);
+        assert!(
+            found.is_empty(),
+            "import cycles in {src}:\n{}",
+            found.join("\n")
+        );
+    }
+    let krate = Crate::load(CRATES[0]);
     let edges = krate.edges();
     assert!(edges.len() > 50, "found only {} files", edges.len());
     // the resolver sees real imports: the step imports the model, the
@@ -430,9 +444,11 @@ fn functions(code: &str) -> Vec<(usize, String, usize)> {
 
 #[test]
 fn every_function_reads_in_a_screen() {
-    let krate = Crate::load();
     let bin = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/bin");
-    let mut files: Vec<PathBuf> = krate.files.values().cloned().collect();
+    let mut files: Vec<PathBuf> = CRATES
+        .iter()
+        .flat_map(|src| Crate::load(src).files.into_values())
+        .collect();
     for e in std::fs::read_dir(bin).expect("src/bin readable") {
         files.push(e.expect("entry").path());
     }

@@ -255,8 +255,8 @@ fn xml_follows_the_fmi2_schema_order_and_the_table() {
 fn readme_variable_section_is_generated_from_the_table() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let readme = std::fs::read_to_string(root.join("README.md")).expect("README.md");
-    let fresh = tethernet::fmi::docs::readme_with_variables(&readme)
-        .expect("README has the variable markers");
+    let fresh =
+        tethernet::fmi::readme_with_variables(&readme).expect("README has the variable markers");
     assert!(
         readme == fresh,
         "README.md's variable section is stale: run `cargo run --release --example gen_model_description`"

@@ -1,69 +1,12 @@
-//! The variable table: one row per FMI scalar variable. It drives the
-//! get/set dispatch of the adapter AND the generated `modelDescription.xml`
-//! (and the HTML variable list), so the two cannot drift apart.
+//! The plant's variable table: one row per FMI scalar variable. It drives
+//! the adapter's get/set dispatch AND the generated `modelDescription.xml`
+//! (and the HTML and README variable lists), so they cannot drift apart.
 //!
 //! Value references are unique over all types: parameters 1.., inputs
 //! 100.., outputs 200... Vectors are 1-based (`rcs.force[1]` is body x).
 //! Quaternions rotate ECI to body, scalar last (SPEC section 1).
 
-/// FMI 2.0 base type of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum VarType {
-    /// `fmi2Real`.
-    Real,
-    /// `fmi2Integer`.
-    Integer,
-    /// `fmi2Boolean`.
-    Boolean,
-    /// `fmi2String`.
-    String,
-    /// Read and written with `fmi2GetInteger`/`fmi2SetInteger`.
-    Enumeration,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-/// FMI causality.
-pub enum Causality {
-    /// Set by the host before the run.
-    Parameter,
-    /// Set by the host between steps.
-    Input,
-    /// Computed by the FMU.
-    Output,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-/// FMI variability.
-pub enum Variability {
-    /// Fixed after initialization.
-    Fixed,
-    /// Changes only at communication points (Integer and Boolean outputs).
-    Discrete,
-    /// A continuous-time quantity.
-    Continuous,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-/// FMI `initial` attribute.
-pub enum Initial {
-    /// The start value is the value.
-    Exact,
-    /// Computed from other values.
-    Calculated,
-}
-
-/// Start value (only inputs and parameters have one).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Start {
-    /// No start value.
-    None,
-    /// A Real start value.
-    Real(f64),
-    /// An Integer or Enumeration start value.
-    Integer(i32),
-    /// A String start value.
-    String(&'static str),
-}
+pub use fmi2::variables::{Causality, Enumeration, Initial, Start, VarType, Variability};
 
 /// Parameters (causality parameter, variability fixed).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -190,30 +133,8 @@ pub enum Slot {
     Output(Output),
 }
 
-/// One row of the table.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Var {
-    /// The variable's name (structured naming convention).
-    pub name: &'static str,
-    /// Value reference, unique over all types.
-    pub vr: u32,
-    /// Base type.
-    pub ty: VarType,
-    /// Causality.
-    pub causality: Causality,
-    /// Variability.
-    pub variability: Variability,
-    /// `None` for inputs (the standard forbids `initial` there).
-    pub initial: Option<Initial>,
-    /// Start value.
-    pub start: Start,
-    /// Unit name from [`UNITS`], or "" when dimensionless.
-    pub unit: &'static str,
-    /// What the variable is, for the XML and the docs.
-    pub description: &'static str,
-    /// Where its value lives.
-    pub slot: Slot,
-}
+/// A row of the plant's table.
+pub type Var = fmi2::variables::Var<Slot>;
 
 const fn input(
     name: &'static str,
@@ -222,18 +143,7 @@ const fn input(
     description: &'static str,
     i: Input,
 ) -> Var {
-    Var {
-        name,
-        vr,
-        ty: VarType::Real,
-        causality: Causality::Input,
-        variability: Variability::Continuous,
-        initial: None,
-        start: Start::Real(0.0),
-        unit,
-        description,
-        slot: Slot::Input(i),
-    }
+    Var::input(name, vr, unit, description, Slot::Input(i))
 }
 
 const fn output(
@@ -243,21 +153,9 @@ const fn output(
     description: &'static str,
     o: Output,
 ) -> Var {
-    Var {
-        name,
-        vr,
-        ty: VarType::Real,
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        initial: Some(Initial::Calculated),
-        start: Start::None,
-        unit,
-        description,
-        slot: Slot::Output(o),
-    }
+    Var::output(name, vr, unit, description, Slot::Output(o))
 }
 
-/// Integer and Boolean outputs are discrete (FMI 2.0 forbids continuous).
 const fn output_discrete(
     name: &'static str,
     vr: u32,
@@ -265,11 +163,7 @@ const fn output_discrete(
     description: &'static str,
     o: Output,
 ) -> Var {
-    Var {
-        ty,
-        variability: Variability::Discrete,
-        ..output(name, vr, "", description, o)
-    }
+    Var::output_discrete(name, vr, ty, description, Slot::Output(o))
 }
 
 const fn param(
@@ -281,26 +175,22 @@ const fn param(
     description: &'static str,
     p: Param,
 ) -> Var {
-    Var {
-        name,
-        vr,
-        ty,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        start,
-        unit,
-        description,
-        slot: Slot::Param(p),
+    let v = Var::param(name, vr, ty, start, unit, description, Slot::Param(p));
+    match ty {
+        VarType::Enumeration => v.enumeration(SOLVER_METHOD),
+        _ => v,
     }
 }
+
+/// The enumeration type of `solver.method`.
+pub const SOLVER_METHOD: &str = "SolverMethod";
 
 use crate::scene::{DEFAULT_PRESET, Method, or_list};
 use EnergyTerm as E;
 use Input as I;
 use Output as O;
 use Param as P;
-use VarType::{Boolean, Enumeration, Integer, Real, String as Str};
+use VarType::{Boolean, Enumeration as Enum, Integer, Real, String as Str};
 
 /// Closing winches the FMU can command: inputs `winch[1..=WINCH_INPUTS].reeled`.
 /// A scene with more winches is refused when the instance builds it.
@@ -368,7 +258,7 @@ pub const UNITS: &[(&str, [i32; 4])] = &[
 pub static VARIABLES: &[Var] = &[
     // parameters: set before or during initialization; 0 (or -1) keeps the scene's value
     param("scene", 1, Str, Start::String(DEFAULT_PRESET), "", "scene: a preset (deploy, tug, iod, iod_fixed_point, deorbit) or a .toml path, relative paths resolved in the FMU resources", P::Scene),
-    param("solver.method", 2, Enumeration, Start::Integer(1), "", "integrator (1 = the scene's own)", P::Method),
+    param("solver.method", 2, Enum, Start::Integer(1), "", "integrator (1 = the scene's own)", P::Method),
     param("solver.rtol", 3, Real, Start::Real(0.0), "", "dopri5 relative tolerance (0 = the scene's)", P::Rtol),
     param("solver.atol", 4, Real, Start::Real(0.0), "m", "dopri5 absolute tolerance (0 = the scene's)", P::Atol),
     param("solver.step", 5, Real, Start::Real(0.0), "s", "integrator step or step bound (0 = the scene's or automatic)", P::Step),
@@ -483,6 +373,15 @@ pub fn by_vr(vr: u32) -> Option<&'static Var> {
 /// The row named `name`, if any.
 pub fn by_name(name: &str) -> Option<&'static Var> {
     VARIABLES.iter().find(|v| v.name == name)
+}
+
+/// The `SolverMethod` enumeration of the model description.
+pub fn enumerations() -> Vec<Enumeration> {
+    vec![Enumeration {
+        name: SOLVER_METHOD,
+        description: "integration scheme",
+        items: solver_methods(),
+    }]
 }
 
 #[cfg(test)]

@@ -1,22 +1,23 @@
-//! The 34 common and Co-Simulation functions of FMI 2.0, unprefixed, as C
-//! symbols. Every entry point is a few lines: null check, the mode check
-//! from the one table in [`super::modes`], `catch_unwind` around a safe
-//! [`Instance`] method, the `Result` mapped to an `fmi2Status` and logged.
-//! A panic becomes `fmi2Fatal` plus a log line, never an abort.
+//! The 34 common and Co-Simulation functions of FMI 2.0 for any [`Model`],
+//! as generic functions; [`crate::export_fmi2`] makes them the C symbols
+//! of one model's shared library. Every entry point is a few lines: null
+//! check, the mode check from the one table in [`crate::modes`],
+//! `catch_unwind` around a safe [`Instance`] method, the `Result` mapped to
+//! an `fmi2Status` and logged. A panic becomes `fmi2Fatal` plus a log
+//! line, never an abort.
 //!
 //! Safety: every function follows the FMI 2.0 contract: `c` is NULL or an
 //! instance from `fmi2Instantiate` not yet freed, array arguments hold the
 //! stated number of elements, strings are NUL-terminated. Nothing else is
 //! assumed; no global or thread-local mutable state exists.
 
-#![allow(non_snake_case, clippy::missing_safety_doc)]
-
-use super::fmu_state::FmuState;
-use super::instance::{FmiError, FmiResult, Instance, error};
-use super::log::{self, Category, Logger};
-use super::modes::{Func, Mode};
-use super::resources;
-use super::types::*;
+use crate::instance::Instance;
+use crate::log::{self, Category, Logger};
+use crate::model::{FmiError, FmiResult, Model, error};
+use crate::modes::{Func, Mode};
+use crate::resources;
+use crate::state::{self, FmuState};
+use crate::types::*;
 use std::ffi::{CStr, CString, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr::null_mut;
@@ -24,9 +25,9 @@ use std::ptr::null_mut;
 /// Tags a live FMU state so a foreign pointer is refused.
 const SAVED_MAGIC: u64 = 0x7465_7468_6e65_7431;
 
-struct Saved {
+struct Saved<S> {
     magic: u64,
-    st: FmuState,
+    st: FmuState<S>,
 }
 
 fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
@@ -37,15 +38,15 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Null check, mode check, catch_unwind, status mapping and logging.
-unsafe fn with(
+unsafe fn with<M: Model>(
     c: fmi2Component,
     f: Func,
-    body: impl FnOnce(&mut Instance) -> FmiResult,
+    body: impl FnOnce(&mut Instance<M>) -> FmiResult,
 ) -> fmi2Status {
     if c.is_null() {
         return fmi2Status::Error;
     }
-    let p = c as *mut Instance;
+    let p = c as *mut Instance<M>;
     let name = f.name();
     // SAFETY: `c` is a live instance (FMI contract).
     let mode = unsafe { (*p).mode };
@@ -109,8 +110,8 @@ unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, FmiError> {
     unsafe { p.as_mut() }.ok_or_else(|| error(format!("{what} is NULL")))
 }
 
-unsafe fn saved<'a>(s: fmi2FMUstate) -> Result<&'a mut Saved, FmiError> {
-    let p = s as *mut Saved;
+unsafe fn saved<'a, M: Model>(s: fmi2FMUstate) -> Result<&'a mut Saved<M::State>, FmiError> {
+    let p = s as *mut Saved<M::State>;
     match unsafe { p.as_mut() } {
         Some(x) if x.magic == SAVED_MAGIC => Ok(x),
         Some(_) => Err(error("FMUstate is not an FMU state of this FMU")),
@@ -119,7 +120,7 @@ unsafe fn saved<'a>(s: fmi2FMUstate) -> Result<&'a mut Saved, FmiError> {
 }
 
 /// Store `st` in `*slot`, reusing the state already there.
-unsafe fn store(slot: *mut fmi2FMUstate, st: FmuState) -> FmiResult {
+unsafe fn store<M: Model>(slot: *mut fmi2FMUstate, st: FmuState<M::State>) -> FmiResult {
     let slot = unsafe { out(slot, "FMUstate")? };
     if slot.is_null() {
         *slot = Box::into_raw(Box::new(Saved {
@@ -127,7 +128,7 @@ unsafe fn store(slot: *mut fmi2FMUstate, st: FmuState) -> FmiResult {
             st,
         })) as fmi2FMUstate;
     } else {
-        unsafe { saved(*slot)? }.st = st;
+        unsafe { saved::<M>(*slot)? }.st = st;
     }
     Ok(fmi2Status::OK)
 }
@@ -136,30 +137,36 @@ fn worst(a: fmi2Status, b: fmi2Status) -> fmi2Status {
     a.max(b)
 }
 
+/// The blob of a captured state.
+fn serialized<M: Model>(st: &FmuState<M::State>) -> Vec<u8> {
+    st.serialize(
+        M::info(),
+        &crate::xml::guid(M::info()),
+        &M::encode(&st.model),
+    )
+}
+
 // ---- common functions ----
 
-#[unsafe(no_mangle)]
 /// `"default"`: the standard's platform types.
-pub extern "C" fn fmi2GetTypesPlatform() -> *const fmi2Char {
+pub fn fmi2GetTypesPlatform() -> *const fmi2Char {
     c"default".as_ptr()
 }
 
-#[unsafe(no_mangle)]
 /// `"2.0"`.
-pub extern "C" fn fmi2GetVersion() -> *const fmi2Char {
+pub fn fmi2GetVersion() -> *const fmi2Char {
     c"2.0".as_ptr()
 }
 
-#[unsafe(no_mangle)]
 /// Switch log categories on or off (all of them when `nCategories` is 0); errors and warnings are on until switched off.
-pub unsafe extern "C" fn fmi2SetDebugLogging(
+pub unsafe fn fmi2SetDebugLogging<M: Model>(
     c: fmi2Component,
     loggingOn: fmi2Boolean,
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::SetDebugLogging, |inst| {
+        with::<M>(c, Func::SetDebugLogging, |inst| {
             let on = loggingOn != FMI2_FALSE;
             if nCategories == 0 {
                 inst.log.set_all(on);
@@ -186,9 +193,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     }
 }
 
-#[unsafe(no_mangle)]
 /// A new Co-Simulation instance, or NULL with a logged reason (wrong GUID, type or resource URI).
-pub unsafe extern "C" fn fmi2Instantiate(
+pub unsafe fn fmi2Instantiate<M: Model>(
     instanceName: fmi2String,
     fmuType: c_int,
     fmuGUID: fmi2String,
@@ -199,7 +205,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 ) -> fmi2Component {
     let _ = visible;
     catch_unwind(|| unsafe {
-        instantiate(
+        instantiate::<M>(
             instanceName,
             fmuType,
             fmuGUID,
@@ -211,7 +217,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     .unwrap_or(null_mut())
 }
 
-unsafe fn instantiate(
+unsafe fn instantiate<M: Model>(
     instance_name: fmi2String,
     fmu_type: c_int,
     guid: fmi2String,
@@ -248,7 +254,7 @@ unsafe fn instantiate(
             "fmuType = {fmu_type}: expected fmi2CoSimulation ({FMI2_CO_SIMULATION}); this FMU has no Model Exchange interface"
         ));
     }
-    let expected = super::guid();
+    let expected = crate::xml::guid(M::info());
     let given = (!guid.is_null()).then(|| {
         unsafe { CStr::from_ptr(guid) }
             .to_string_lossy()
@@ -285,22 +291,20 @@ unsafe fn instantiate(
         Category::Events,
         &format!("fmi2Instantiate: resources in {dir}"),
     );
-    Box::into_raw(Box::new(Instance::new(log, resource_dir))) as fmi2Component
+    Box::into_raw(Box::new(Instance::<M>::new(log, resource_dir))) as fmi2Component
 }
 
-#[unsafe(no_mangle)]
 /// Free the instance; NULL is ignored.
-pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
     if c.is_null() {
         return;
     }
     // SAFETY: `c` came from fmi2Instantiate and is freed once (FMI contract).
-    let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Instance) }));
+    let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Instance<M>) }));
 }
 
-#[unsafe(no_mangle)]
-/// Start and stop time of the experiment; a tolerance is logged and ignored (set `solver.rtol`).
-pub unsafe extern "C" fn fmi2SetupExperiment(
+/// Start and stop time of the experiment; a tolerance is logged and ignored (models have their own tolerance parameters).
+pub unsafe fn fmi2SetupExperiment<M: Model>(
     c: fmi2Component,
     toleranceDefined: fmi2Boolean,
     tolerance: fmi2Real,
@@ -311,60 +315,55 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     let tol = (toleranceDefined != FMI2_FALSE).then_some(tolerance);
     let stop = (stopTimeDefined != FMI2_FALSE).then_some(stopTime);
     unsafe {
-        with(c, Func::SetupExperiment, |i| {
+        with::<M>(c, Func::SetupExperiment, |i| {
             i.setup_experiment(tol, startTime, stop)
         })
     }
 }
 
-#[unsafe(no_mangle)]
 /// Enter initialization mode: parameters and inputs may be set.
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        with(
+        with::<M>(
             c,
             Func::EnterInitializationMode,
-            Instance::enter_initialization,
+            Instance::<M>::enter_initialization,
         )
     }
 }
 
-#[unsafe(no_mangle)]
-/// Build the scene from the parameters; on a scene error the instance stays in initialization mode.
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+/// Make the model ready from its parameters; on an error the instance stays in initialization mode.
+pub unsafe fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        with(
+        with::<M>(
             c,
             Func::ExitInitializationMode,
-            Instance::exit_initialization,
+            Instance::<M>::exit_initialization,
         )
     }
 }
 
-#[unsafe(no_mangle)]
 /// Stop stepping; outputs stay readable.
-pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    unsafe { with(c, Func::Terminate, Instance::terminate) }
+pub unsafe fn fmi2Terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { with::<M>(c, Func::Terminate, Instance::<M>::terminate) }
 }
 
-#[unsafe(no_mangle)]
 /// Back to the just-instantiated state (logger settings kept).
-pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    unsafe { with(c, Func::Reset, Instance::reset) }
+pub unsafe fn fmi2Reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { with::<M>(c, Func::Reset, Instance::<M>::reset) }
 }
 
 // ---- getters and setters ----
 
-#[unsafe(no_mangle)]
 /// Real parameters, inputs and outputs (outputs at the last communication point).
-pub unsafe extern "C" fn fmi2GetReal(
+pub unsafe fn fmi2GetReal<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::GetReal, |inst| {
+        with::<M>(c, Func::GetReal, |inst| {
             let (vrs, vals) = (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?);
             for (r, v) in vrs.iter().zip(vals) {
                 *v = inst.get_real(*r)?;
@@ -374,16 +373,15 @@ pub unsafe extern "C" fn fmi2GetReal(
     }
 }
 
-#[unsafe(no_mangle)]
 /// Integer and Enumeration parameters and outputs.
-pub unsafe extern "C" fn fmi2GetInteger(
+pub unsafe fn fmi2GetInteger<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::GetInteger, |inst| {
+        with::<M>(c, Func::GetInteger, |inst| {
             let (vrs, vals) = (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?);
             for (r, v) in vrs.iter().zip(vals) {
                 *v = inst.get_integer(*r)?;
@@ -393,16 +391,15 @@ pub unsafe extern "C" fn fmi2GetInteger(
     }
 }
 
-#[unsafe(no_mangle)]
-/// Boolean outputs (`contact.impact`).
-pub unsafe extern "C" fn fmi2GetBoolean(
+/// Boolean parameters, inputs and outputs.
+pub unsafe fn fmi2GetBoolean<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::GetBoolean, |inst| {
+        with::<M>(c, Func::GetBoolean, |inst| {
             let (vrs, vals) = (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?);
             for (r, v) in vrs.iter().zip(vals) {
                 *v = if inst.get_boolean(*r)? {
@@ -416,35 +413,33 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     }
 }
 
-#[unsafe(no_mangle)]
-/// The `scene` parameter; the strings live until the next call on the instance.
-pub unsafe extern "C" fn fmi2GetString(
+/// String variables; the strings live until the next call on the instance.
+pub unsafe fn fmi2GetString<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::GetString, |inst| {
+        with::<M>(c, Func::GetString, |inst| {
             let (vrs, vals) = (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?);
             for (r, v) in vrs.iter().zip(vals) {
-                *v = inst.get_string(*r)?;
+                *v = inst.get_string(*r)?.as_ptr();
             }
             Ok(fmi2Status::OK)
         })
     }
 }
 
-#[unsafe(no_mangle)]
 /// Real parameters (before initialization ends) and inputs; non-finite values are refused.
-pub unsafe extern "C" fn fmi2SetReal(
+pub unsafe fn fmi2SetReal<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::SetReal, |inst| {
+        with::<M>(c, Func::SetReal, |inst| {
             let (vrs, vals) = (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?);
             vrs.iter().zip(vals).try_fold(fmi2Status::OK, |s, (r, v)| {
                 Ok(worst(s, inst.set_real(*r, *v)?))
@@ -453,16 +448,15 @@ pub unsafe extern "C" fn fmi2SetReal(
     }
 }
 
-#[unsafe(no_mangle)]
-/// Integer and Enumeration parameters.
-pub unsafe extern "C" fn fmi2SetInteger(
+/// Integer and Enumeration parameters and inputs.
+pub unsafe fn fmi2SetInteger<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::SetInteger, |inst| {
+        with::<M>(c, Func::SetInteger, |inst| {
             let (vrs, vals) = (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?);
             vrs.iter().zip(vals).try_fold(fmi2Status::OK, |s, (r, v)| {
                 Ok(worst(s, inst.set_integer(*r, *v)?))
@@ -471,16 +465,15 @@ pub unsafe extern "C" fn fmi2SetInteger(
     }
 }
 
-#[unsafe(no_mangle)]
-/// No Boolean variable is settable: always an error naming it.
-pub unsafe extern "C" fn fmi2SetBoolean(
+/// Boolean parameters and inputs.
+pub unsafe fn fmi2SetBoolean<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::SetBoolean, |inst| {
+        with::<M>(c, Func::SetBoolean, |inst| {
             let (vrs, vals) = (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?);
             vrs.iter().zip(vals).try_fold(fmi2Status::OK, |s, (r, v)| {
                 Ok(worst(s, inst.set_boolean(*r, *v != FMI2_FALSE)?))
@@ -489,16 +482,15 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     }
 }
 
-#[unsafe(no_mangle)]
-/// The `scene` parameter.
-pub unsafe extern "C" fn fmi2SetString(
+/// String parameters and inputs.
+pub unsafe fn fmi2SetString<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::SetString, |inst| {
+        with::<M>(c, Func::SetString, |inst| {
             let (vrs, vals) = (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?);
             vrs.iter()
                 .zip(vals)
@@ -520,41 +512,38 @@ pub unsafe extern "C" fn fmi2SetString(
 
 // ---- FMU state ----
 
-#[unsafe(no_mangle)]
 /// Capture the whole instance state (reusing `*FMUstate` when it holds one).
-pub unsafe extern "C" fn fmi2GetFMUstate(
+pub unsafe fn fmi2GetFMUstate<M: Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::GetFmuState, |inst| {
-            store(FMUstate, inst.get_fmu_state())
+        with::<M>(c, Func::GetFmuState, |inst| {
+            store::<M>(FMUstate, inst.get_fmu_state())
         })
     }
 }
 
-#[unsafe(no_mangle)]
-/// Restore a captured state; a state of other parameter values is refused.
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+/// Restore a captured state (the model names a state it refuses).
+pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     unsafe {
-        with(c, Func::SetFmuState, |inst| {
-            inst.set_fmu_state(&saved(FMUstate)?.st)
+        with::<M>(c, Func::SetFmuState, |inst| {
+            inst.set_fmu_state(&saved::<M>(FMUstate)?.st)
         })
     }
 }
 
-#[unsafe(no_mangle)]
 /// Free a captured state; NULL is ignored.
-pub unsafe extern "C" fn fmi2FreeFMUstate(
+pub unsafe fn fmi2FreeFMUstate<M: Model>(
     c: fmi2Component,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::FreeFmuState, |_| {
+        with::<M>(c, Func::FreeFmuState, |_| {
             let slot = out(FMUstate, "FMUstate")?;
             if !slot.is_null() {
-                saved(*slot)?;
-                drop(Box::from_raw(*slot as *mut Saved));
+                saved::<M>(*slot)?;
+                drop(Box::from_raw(*slot as *mut Saved<M::State>));
                 *slot = null_mut();
             }
             Ok(fmi2Status::OK)
@@ -562,32 +551,30 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     }
 }
 
-#[unsafe(no_mangle)]
 /// Bytes of the serialized state.
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::SerializedFmuStateSize, |_| {
-            *out(size, "size")? = saved(FMUstate)?.st.serialize(&super::guid()).len();
+        with::<M>(c, Func::SerializedFmuStateSize, |_| {
+            *out(size, "size")? = serialized::<M>(&saved::<M>(FMUstate)?.st).len();
             Ok(fmi2Status::OK)
         })
     }
 }
 
-#[unsafe(no_mangle)]
 /// Serialize a captured state into `serializedState` (at least the size above).
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+pub unsafe fn fmi2SerializeFMUstate<M: Model>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::SerializeFmuState, |_| {
-            let bytes = saved(FMUstate)?.st.serialize(&super::guid());
+        with::<M>(c, Func::SerializeFmuState, |_| {
+            let bytes = serialized::<M>(&saved::<M>(FMUstate)?.st);
             if size < bytes.len() {
                 return Err(error(format!(
                     "size = {size}: expected >= {} (fmi2SerializedFMUstateSize)",
@@ -601,28 +588,38 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     }
 }
 
-#[unsafe(no_mangle)]
 /// A captured state from serialized bytes; a foreign, truncated or corrupted blob is refused.
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
     c: fmi2Component,
     serializedState: *const fmi2Byte,
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::DeSerializeFmuState, |_| {
+        with::<M>(c, Func::DeSerializeFmuState, |_| {
             let bytes = slice(serializedState as *const u8, size, "serializedState")?;
-            let st = FmuState::deserialize(bytes, &super::guid()).map_err(error)?;
-            store(FMUstate, st)
+            let (frame, payload) =
+                state::deserialize(bytes, M::info(), &crate::xml::guid(M::info()))
+                    .map_err(error)?;
+            let model = M::decode(payload).map_err(error)?;
+            store::<M>(
+                FMUstate,
+                FmuState {
+                    model,
+                    mode: frame.mode,
+                    t_host_s: frame.t_host_s,
+                    t_start_s: frame.t_start_s,
+                    t_stop_s: frame.t_stop_s,
+                },
+            )
         })
     }
 }
 
 // ---- not provided (declared so in modelDescription.xml) ----
 
-#[unsafe(no_mangle)]
 /// Not provided (`providesDirectionalDerivative = false`): an error.
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
     c: fmi2Component,
     _vUnknown_ref: *const fmi2ValueReference,
     _nUnknown: usize,
@@ -632,7 +629,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::GetDirectionalDerivative, |_| {
+        with::<M>(c, Func::GetDirectionalDerivative, |_| {
             Err(error(
                 "not provided (providesDirectionalDerivative = false)",
             ))
@@ -640,9 +637,8 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     }
 }
 
-#[unsafe(no_mangle)]
 /// Not provided (`canInterpolateInputs = false`): an error.
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
@@ -650,7 +646,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _value: *const fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::SetRealInputDerivatives, |_| {
+        with::<M>(c, Func::SetRealInputDerivatives, |_| {
             Err(error(
                 "not provided (canInterpolateInputs = false): inputs are held constant over a step",
             ))
@@ -658,9 +654,8 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     }
 }
 
-#[unsafe(no_mangle)]
 /// Not provided (`maxOutputDerivativeOrder = 0`): an error.
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+pub unsafe fn fmi2GetRealOutputDerivatives<M: Model>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
@@ -668,7 +663,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _value: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::GetRealOutputDerivatives, |_| {
+        with::<M>(c, Func::GetRealOutputDerivatives, |_| {
             Err(error("not provided (maxOutputDerivativeOrder = 0)"))
         })
     }
@@ -676,26 +671,24 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 
 // ---- stepping and status ----
 
-#[unsafe(no_mangle)]
 /// Advance from `currentCommunicationPoint` by `communicationStepSize`; a failed step leaves the instance in Error at the last good state.
-pub unsafe extern "C" fn fmi2DoStep(
+pub unsafe fn fmi2DoStep<M: Model>(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
     communicationStepSize: fmi2Real,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::DoStep, |i| {
+        with::<M>(c, Func::DoStep, |i| {
             i.do_step(currentCommunicationPoint, communicationStepSize)
         })
     }
 }
 
-#[unsafe(no_mangle)]
 /// Steps run synchronously: nothing to cancel, an error.
-pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2CancelStep<M: Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        with(c, Func::CancelStep, |_| {
+        with::<M>(c, Func::CancelStep, |_| {
             Err(error(
                 "steps run synchronously (canRunAsynchronuously = false): no step to cancel",
             ))
@@ -712,15 +705,14 @@ fn discard(what: &str, kind: c_int) -> FmiError {
     }
 }
 
-#[unsafe(no_mangle)]
 /// Steps are synchronous: no asynchronous status to report, Discard.
-pub unsafe extern "C" fn fmi2GetStatus(
+pub unsafe fn fmi2GetStatus<M: Model>(
     c: fmi2Component,
     s: c_int,
     value: *mut fmi2Status,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::GetStatus, |inst| {
+        with::<M>(c, Func::GetStatus, |inst| {
             let v = out(value, "value")?;
             match s {
                 FMI2_DO_STEP_STATUS => {
@@ -737,15 +729,14 @@ pub unsafe extern "C" fn fmi2GetStatus(
     }
 }
 
-#[unsafe(no_mangle)]
 /// `fmi2LastSuccessfulTime`: the host time reached; other kinds Discard.
-pub unsafe extern "C" fn fmi2GetRealStatus(
+pub unsafe fn fmi2GetRealStatus<M: Model>(
     c: fmi2Component,
     s: c_int,
     value: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::GetRealStatus, |inst| {
+        with::<M>(c, Func::GetRealStatus, |inst| {
             let v = out(value, "value")?;
             match s {
                 FMI2_LAST_SUCCESSFUL_TIME => {
@@ -758,30 +749,28 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     }
 }
 
-#[unsafe(no_mangle)]
 /// No integer status: Discard.
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
+pub unsafe fn fmi2GetIntegerStatus<M: Model>(
     c: fmi2Component,
     s: c_int,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::GetIntegerStatus, |_| {
+        with::<M>(c, Func::GetIntegerStatus, |_| {
             out(value, "value")?;
             Err(discard("Integer", s))
         })
     }
 }
 
-#[unsafe(no_mangle)]
 /// `fmi2Terminated`: false (the FMU never asks to stop); other kinds Discard.
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
+pub unsafe fn fmi2GetBooleanStatus<M: Model>(
     c: fmi2Component,
     s: c_int,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::GetBooleanStatus, |_| {
+        with::<M>(c, Func::GetBooleanStatus, |_| {
             let v = out(value, "value")?;
             match s {
                 // the model never asks the master to end the simulation
@@ -795,15 +784,14 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     }
 }
 
-#[unsafe(no_mangle)]
 /// No string status: Discard.
-pub unsafe extern "C" fn fmi2GetStringStatus(
+pub unsafe fn fmi2GetStringStatus<M: Model>(
     c: fmi2Component,
     s: c_int,
     value: *mut fmi2String,
 ) -> fmi2Status {
     unsafe {
-        with(c, Func::GetStringStatus, |_| {
+        with::<M>(c, Func::GetStringStatus, |_| {
             out(value, "value")?;
             Err(discard("String", s))
         })

@@ -1,25 +1,22 @@
 //! `modelDescription.xml` (FMI 2.0, elements in fmi2ModelDescription.xsd
-//! order), the GUID and the HTML variable list, all generated from the
-//! variable table in [`super::variables`].
+//! order), the GUID and the HTML variable list, all generated from a
+//! model's [`Info`] and its variable table.
 
-use super::hash::{fnv1a64, fnv1a64_from};
-use super::log::CATEGORIES;
-use super::variables::{
-    Causality, Initial, Start, UNITS, VARIABLES, Var, VarType, Variability, solver_methods,
-};
+use crate::hash::{fnv1a64, fnv1a64_from};
+use crate::log::CATEGORIES;
+use crate::model::Info;
+use crate::variables::{Causality, Initial, Start, Var, VarType, Variability};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, BytesText, Event};
-
-/// Default experiment: start, stop and communication step \[s\].
-pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 10.0, 0.01);
+use std::fmt::Debug;
 
 /// The interface as text: what the GUID hashes.
-fn interface_text() -> String {
-    let mut s = String::from("tethernet FMI 2.0 CS\n");
-    for v in VARIABLES {
+fn interface_text<S: Debug>(info: &Info<S>) -> String {
+    let mut s = format!("{} FMI 2.0 CS {}\n", info.model_name, info.model_identifier);
+    for v in info.variables {
         s += &format!("{v:?}\n");
     }
-    s += &format!("{:?}\n{UNITS:?}\n", solver_methods());
+    s += &format!("{:?}\n{:?}\n", (info.enumerations)(), info.units);
     for c in CATEGORIES {
         s += c.1;
     }
@@ -27,8 +24,8 @@ fn interface_text() -> String {
 }
 
 /// `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}` from two FNV-1a 64 hashes of the interface.
-pub fn guid() -> String {
-    let text = interface_text();
+pub fn guid<S: Debug>(info: &Info<S>) -> String {
+    let text = interface_text(info);
     let h1 = fnv1a64(text.as_bytes());
     let h2 = fnv1a64_from(h1 ^ 0x9e37_79b9_7f4a_7c15, text.as_bytes());
     let x = ((h1 as u128) << 64) | h2 as u128;
@@ -108,11 +105,12 @@ pub(crate) fn start_text(s: Start) -> Option<String> {
         Start::None => None,
         Start::Real(x) => Some(num(x)),
         Start::Integer(i) => Some(i.to_string()),
+        Start::Boolean(b) => Some(b.to_string()),
         Start::String(t) => Some(t.to_string()),
     }
 }
 
-fn variable(x: &mut X, v: &Var) {
+fn variable<S>(x: &mut X, v: &Var<S>) {
     let vr = v.vr.to_string();
     let mut attrs = vec![
         ("name", v.name),
@@ -129,8 +127,8 @@ fn variable(x: &mut X, v: &Var) {
     x.start("ScalarVariable", &attrs);
     let start = start_text(v.start);
     let mut a: Vec<(&str, &str)> = Vec::new();
-    if v.ty == VarType::Enumeration {
-        a.push(("declaredType", "SolverMethod"));
+    if let Some(t) = v.declared_type {
+        a.push(("declaredType", t));
     }
     if !v.unit.is_empty() {
         a.push(("unit", v.unit));
@@ -143,39 +141,32 @@ fn variable(x: &mut X, v: &Var) {
 }
 
 /// The whole `modelDescription.xml`.
-pub fn model_description() -> String {
+pub fn model_description<S: Debug>(info: &Info<S>) -> String {
     let mut x = X(Writer::new_with_indent(Vec::new(), b' ', 2));
     x.ev(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)));
-    let guid = guid();
+    let guid = guid(info);
     x.start(
         "fmiModelDescription",
         &[
             ("fmiVersion", "2.0"),
-            ("modelName", "tethernet"),
+            ("modelName", info.model_name),
             ("guid", &guid),
-            ("description", env!("CARGO_PKG_DESCRIPTION")),
-            ("version", env!("CARGO_PKG_VERSION")),
-            (
-                "generationTool",
-                concat!(
-                    "tethernet ",
-                    env!("CARGO_PKG_VERSION"),
-                    " (examples/gen_model_description.rs)"
-                ),
-            ),
+            ("description", info.description),
+            ("version", info.version),
+            ("generationTool", info.generation_tool),
             ("variableNamingConvention", "structured"),
             ("numberOfEventIndicators", "0"),
         ],
     );
-    co_simulation(&mut x);
-    unit_definitions(&mut x);
-    type_definitions(&mut x);
+    co_simulation(&mut x, info.model_identifier);
+    unit_definitions(&mut x, info.units);
+    type_definitions(&mut x, info);
     x.start("LogCategories", &[]);
     for (_, name, description) in CATEGORIES {
         x.empty("Category", &[("name", name), ("description", description)]);
     }
     x.end("LogCategories");
-    let (t0, t1, h) = DEFAULT_EXPERIMENT;
+    let (t0, t1, h) = info.default_experiment;
     x.empty(
         "DefaultExperiment",
         &[
@@ -185,11 +176,11 @@ pub fn model_description() -> String {
         ],
     );
     x.start("ModelVariables", &[]);
-    for v in VARIABLES {
+    for v in info.variables {
         variable(&mut x, v);
     }
     x.end("ModelVariables");
-    model_structure(&mut x);
+    model_structure(&mut x, info.variables);
     x.end("fmiModelDescription");
     let mut s = String::from_utf8(x.0.into_inner()).expect("UTF-8");
     s.push('\n');
@@ -197,11 +188,11 @@ pub fn model_description() -> String {
 }
 
 /// What the FMU can do as a Co-Simulation slave.
-fn co_simulation(x: &mut X) {
+fn co_simulation(x: &mut X, model_identifier: &str) {
     x.empty(
         "CoSimulation",
         &[
-            ("modelIdentifier", "tethernet"),
+            ("modelIdentifier", model_identifier),
             ("needsExecutionTool", "false"),
             ("canHandleVariableCommunicationStepSize", "true"),
             ("canInterpolateInputs", "false"),
@@ -217,9 +208,12 @@ fn co_simulation(x: &mut X) {
 }
 
 /// Every unit of the table as SI base-unit exponents.
-fn unit_definitions(x: &mut X) {
+fn unit_definitions(x: &mut X, units: &[(&str, [i32; 4])]) {
+    if units.is_empty() {
+        return;
+    }
     x.start("UnitDefinitions", &[]);
-    for (name, [kg, m, s, rad]) in UNITS {
+    for (name, [kg, m, s, rad]) in units {
         x.start("Unit", &[("name", name)]);
         let vals =
             [("kg", *kg), ("m", *m), ("s", *s), ("rad", *rad)].map(|(k, e)| (k, e.to_string()));
@@ -234,36 +228,39 @@ fn unit_definitions(x: &mut X) {
     x.end("UnitDefinitions");
 }
 
-/// The `SolverMethod` enumeration of `solver.method`.
-fn type_definitions(x: &mut X) {
-    x.start("TypeDefinitions", &[]);
-    x.start(
-        "SimpleType",
-        &[
-            ("name", "SolverMethod"),
-            ("description", "integration scheme"),
-        ],
-    );
-    x.start("Enumeration", &[]);
-    for (value, name, description) in solver_methods() {
-        x.empty(
-            "Item",
-            &[
-                ("name", name),
-                ("value", &value.to_string()),
-                ("description", description),
-            ],
-        );
+/// The model's enumeration types.
+fn type_definitions<S>(x: &mut X, info: &Info<S>) {
+    let types = (info.enumerations)();
+    if types.is_empty() {
+        return;
     }
-    x.end("Enumeration");
-    x.end("SimpleType");
+    x.start("TypeDefinitions", &[]);
+    for t in &types {
+        x.start(
+            "SimpleType",
+            &[("name", t.name), ("description", t.description)],
+        );
+        x.start("Enumeration", &[]);
+        for (value, name, description) in &t.items {
+            x.empty(
+                "Item",
+                &[
+                    ("name", name),
+                    ("value", &value.to_string()),
+                    ("description", description),
+                ],
+            );
+        }
+        x.end("Enumeration");
+        x.end("SimpleType");
+    }
     x.end("TypeDefinitions");
 }
 
 /// Outputs and initial unknowns: every output (all are calculated), by
 /// 1-based index.
-fn model_structure(x: &mut X) {
-    let outputs: Vec<String> = VARIABLES
+fn model_structure<S>(x: &mut X, variables: &[Var<S>]) {
+    let outputs: Vec<String> = variables
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
@@ -280,23 +277,25 @@ fn model_structure(x: &mut X) {
     x.end("ModelStructure");
 }
 
-/// A self-contained HTML page listing the variables and the shipped scenes.
-pub fn variables_html() -> String {
+/// A self-contained HTML page listing the variables and the model's further lists.
+pub fn variables_html<S: Debug>(info: &Info<S>) -> String {
     let mut x = X(Writer::new_with_indent(Vec::new(), b' ', 1));
+    let title = format!("{} FMU: variables", info.model_name);
     x.ev(Event::DocType(BytesText::from_escaped("html")));
     x.start("html", &[("lang", "en")]);
     x.start("head", &[]);
     x.empty("meta", &[("charset", "utf-8")]);
-    x.text_elem("title", &[], "tethernet FMU: variables");
+    x.text_elem("title", &[], &title);
     x.end("head");
     x.start("body", &[]);
-    x.text_elem("h1", &[], "tethernet FMU: variables");
+    x.text_elem("h1", &[], &title);
     x.text_elem(
         "p",
         &[],
         &format!(
-            "Generated from the variable table (src/fmi/variables.rs). GUID {}.",
-            guid()
+            "Generated from the variable table ({}). GUID {}.",
+            info.table_source,
+            guid(info)
         ),
     );
     for (title, c) in [
@@ -305,27 +304,16 @@ pub fn variables_html() -> String {
         ("Outputs", Causality::Output),
     ] {
         x.text_elem("h2", &[], title);
-        variable_table(&mut x, c);
+        variable_table(&mut x, info.variables, c);
     }
-    x.text_elem("h2", &[], "solver.method");
-    x.start("ul", &[]);
-    for (value, name, description) in solver_methods() {
-        x.text_elem("li", &[], &format!("{value} = {name}: {description}"));
+    for (title, items) in (info.html_sections)() {
+        x.text_elem("h2", &[], &title);
+        x.start("ul", &[]);
+        for item in &items {
+            x.text_elem("li", &[], item);
+        }
+        x.end("ul");
     }
-    x.end("ul");
-    x.text_elem(
-        "h2",
-        &[],
-        "Scenes shipped (resources/scenes/*.toml, also built into the library)",
-    );
-    x.start("ul", &[]);
-    for (name, text) in crate::scene::PRESETS {
-        let description = crate::scene::parse(text, name)
-            .map(|s| s.description)
-            .unwrap_or_default();
-        x.text_elem("li", &[], &format!("{name}: {description}"));
-    }
-    x.end("ul");
     x.end("body");
     x.end("html");
     let mut s = String::from_utf8(x.0.into_inner()).expect("UTF-8");
@@ -334,7 +322,7 @@ pub fn variables_html() -> String {
 }
 
 /// The HTML table of the variables of causality `c`.
-fn variable_table(x: &mut X, c: Causality) {
+fn variable_table<S>(x: &mut X, variables: &[Var<S>], c: Causality) {
     x.start("table", &[("border", "1")]);
     x.start("tr", &[]);
     for h in [
@@ -349,7 +337,7 @@ fn variable_table(x: &mut X, c: Causality) {
         x.text_elem("th", &[], h);
     }
     x.end("tr");
-    for v in VARIABLES.iter().filter(|v| v.causality == c) {
+    for v in variables.iter().filter(|v| v.causality == c) {
         x.start("tr", &[]);
         let cells = [
             v.name.to_string(),

@@ -1,49 +1,66 @@
-//! One FMU instance as a safe Rust object: parameters, inputs, the
-//! simulation built at `fmi2ExitInitializationMode`, the output cache and
-//! the time bookkeeping. Every method returns `Result`; the ABI layer maps
-//! it to an `fmi2Status` and logs the message. No FMI pointer lives here.
-//!
-//! Host time t = t_start + simulation time; after a step the host time is
-//! exactly `currentCommunicationPoint + h`, so the next communication point
-//! matches bit for bit.
+//! The plant behind the FMI adapter: parameters (the scene and its
+//! overrides), inputs, the simulation built at `fmi2ExitInitializationMode`
+//! and the output cache, as a [`fmi2::Model`] with the table of
+//! [`super::variables`].
 
-use super::fmu_state::FmuState;
-use super::hash::fnv1a64;
-use super::log::{Category, Logger};
-use super::modes::Mode;
-use super::types::fmi2Status;
-use super::variables::{
-    self, Causality, EnergyTerm, Input, Output, Param, Slot, Start, Var, VarType,
-};
+use super::variables::{self, EnergyTerm, Input, Output, Param, Slot, Start, VARIABLES, Var};
+use crate::codec::{Reader, Writer};
 use crate::forces::external::Inputs;
 use crate::outputs::Outputs;
 use crate::scene::{Overrides, SceneError};
 use crate::sim::Simulation;
-use std::ffi::CString;
+use crate::state::State;
+use fmi2::hash::fnv1a64;
+use fmi2::log::{Category, Logger};
+use fmi2::types::fmi2Status;
+use fmi2::{FmiError, FmiResult, Info, Step, StepError, error};
+use std::ffi::{CStr, CString};
 use std::path::PathBuf;
 
-/// Host times within this relative margin (of max(|t|, 1 s)) are the same
-/// communication point: hosts add step sizes in floating point.
-const TIME_TOLERANCE_REL: f64 = 1e-9;
+/// The plant as the adapter sees it.
+pub static INFO: Info<Slot> = Info {
+    model_name: "tethernet",
+    model_identifier: "tethernet",
+    description: env!("CARGO_PKG_DESCRIPTION"),
+    version: env!("CARGO_PKG_VERSION"),
+    generation_tool: concat!(
+        "tethernet ",
+        env!("CARGO_PKG_VERSION"),
+        " (examples/gen_model_description.rs)"
+    ),
+    table_source: "src/fmi/variables.rs",
+    variables: VARIABLES,
+    units: variables::UNITS,
+    enumerations: variables::enumerations,
+    default_experiment: (0.0, 10.0, 0.01),
+    state_magic: b"TNETFMU\0",
+    // 3: the adapter's framing and the plant's part split
+    state_version: 3,
+    html_sections,
+};
 
-/// A failed call: the status to return and the sentence to log.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FmiError {
-    /// The status to return.
-    pub status: fmi2Status,
-    /// The sentence to log, naming the argument, the value and what was expected.
-    pub message: String,
-}
-
-/// What every safe instance method returns.
-pub type FmiResult = Result<fmi2Status, FmiError>;
-
-/// An fmi2Error with `message`.
-pub fn error(message: impl Into<String>) -> FmiError {
-    FmiError {
-        status: fmi2Status::Error,
-        message: message.into(),
-    }
+/// The solver methods and the scenes shipped, for the HTML page.
+fn html_sections() -> Vec<(String, Vec<String>)> {
+    let methods = variables::solver_methods()
+        .iter()
+        .map(|(value, name, description)| format!("{value} = {name}: {description}"))
+        .collect();
+    let scenes = crate::scene::PRESETS
+        .iter()
+        .map(|(name, text)| {
+            let description = crate::scene::parse(text, name)
+                .map(|s| s.description)
+                .unwrap_or_default();
+            format!("{name}: {description}")
+        })
+        .collect();
+    vec![
+        ("solver.method".to_string(), methods),
+        (
+            "Scenes shipped (resources/scenes/*.toml, also built into the library)".to_string(),
+            scenes,
+        ),
+    ]
 }
 
 /// Parameter values as the host set them (sentinels: 0 or -1 = the scene's).
@@ -92,7 +109,9 @@ impl Params {
                     Start::Real(x) => *p.real_mut(slot).expect("real parameter") = x,
                     Start::Integer(i) => *p.int_mut(slot).expect("integer parameter") = i,
                     Start::String(s) => p.scene = s.to_string(),
-                    Start::None => unreachable!("parameter {} without start", v.name),
+                    Start::None | Start::Boolean(_) => {
+                        unreachable!("parameter {} without a start of its type", v.name)
+                    }
                 }
             }
         }
@@ -192,20 +211,32 @@ fn winches_present(sim: Option<&Simulation>) -> usize {
     sim.map_or(0, |s| s.model().winches())
 }
 
-/// One FMU instance: parameters, inputs, the simulation once built, the output cache.
-pub struct Instance {
-    /// The host's logger and the categories switched on.
-    pub log: Logger,
-    /// Where the instance is in the FMI state machine.
-    pub mode: Mode,
+/// The inputs at their start values: every winch input present, at 0.
+fn start_inputs() -> Inputs {
+    Inputs {
+        winch_reeled_m: vec![0.0; variables::WINCH_INPUTS],
+        ..Default::default()
+    }
+}
+
+/// The plant's part of an FMU state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlantState {
+    /// FNV-1a of the parameter values: a state only fits the same configuration.
+    pub config_hash: u64,
+    /// Bit k: the absent-winch warning for winch k was given.
+    pub winch_warned: u8,
+    /// `None` before the simulation is built.
+    pub state: Option<State>,
+}
+
+/// Parameters, inputs, the simulation once built, the output cache.
+pub struct Plant {
     resource_dir: Option<PathBuf>,
     params: Params,
     /// `params.scene` as returned by `fmi2GetString`.
     scene_c: CString,
     inputs: Inputs,
-    t_start_s: f64,
-    t_stop_s: Option<f64>,
-    t_host_s: f64,
     sim: Option<Simulation>,
     cache: Option<Snapshot>,
     /// A warning was logged while applying inputs (a clamped winch): the
@@ -215,122 +246,8 @@ pub struct Instance {
     winch_warned: u8,
 }
 
-/// The inputs at their start values: every winch input present, at 0.
-fn start_inputs() -> Inputs {
-    Inputs {
-        winch_reeled_m: vec![0.0; variables::WINCH_INPUTS],
-        ..Default::default()
-    }
-}
-
-impl Instance {
-    /// A new instance logging through `log`, its resources at `resource_dir`.
-    pub fn new(log: Logger, resource_dir: Option<PathBuf>) -> Self {
-        let params = Params::start();
-        Self {
-            log,
-            mode: Mode::Instantiated,
-            resource_dir,
-            scene_c: CString::new(params.scene.clone()).unwrap_or_default(),
-            params,
-            inputs: start_inputs(),
-            t_start_s: 0.0,
-            t_stop_s: None,
-            t_host_s: 0.0,
-            sim: None,
-            cache: None,
-            warned: false,
-            winch_warned: 0,
-        }
-    }
-
-    /// Back to the just-instantiated state: time, parameters, inputs (the
-    /// logger settings and the resource directory stay).
-    pub fn reset(&mut self) -> FmiResult {
-        let params = Params::start();
-        self.mode = Mode::Instantiated;
-        self.scene_c = CString::new(params.scene.clone()).unwrap_or_default();
-        self.params = params;
-        self.inputs = start_inputs();
-        (self.t_start_s, self.t_stop_s, self.t_host_s) = (0.0, None, 0.0);
-        self.invalidate();
-        self.winch_warned = 0;
-        self.event("reset to the instantiated state");
-        Ok(fmi2Status::OK)
-    }
-
-    fn event(&self, msg: &str) {
-        self.log.log(fmi2Status::OK, Category::Events, msg);
-    }
-
-    /// `fmi2SetupExperiment`: the experiment's start and optional stop time \[s\].
-    pub fn setup_experiment(
-        &mut self,
-        tolerance: Option<f64>,
-        start_s: f64,
-        stop_s: Option<f64>,
-    ) -> FmiResult {
-        if !start_s.is_finite() {
-            return Err(error(format!(
-                "startTime = {start_s}: expected a finite time"
-            )));
-        }
-        if let Some(stop) = stop_s
-            && !(stop.is_finite() && stop >= start_s)
-        {
-            return Err(error(format!(
-                "stopTime = {stop}: expected a finite time >= startTime = {start_s}"
-            )));
-        }
-        if let Some(tol) = tolerance {
-            self.event(&format!(
-                "tolerance = {tol} ignored: set solver.rtol instead"
-            ));
-        }
-        self.t_start_s = start_s;
-        self.t_host_s = start_s;
-        self.t_stop_s = stop_s;
-        Ok(fmi2Status::OK)
-    }
-
-    /// `fmi2EnterInitializationMode`.
-    pub fn enter_initialization(&mut self) -> FmiResult {
-        self.mode = Mode::InitializationMode;
-        self.event("entered initialization mode");
-        Ok(fmi2Status::OK)
-    }
-
-    /// Build the simulation from the parameters; on failure stay in
-    /// initialization mode so the host may correct a parameter (or reset).
-    pub fn exit_initialization(&mut self) -> FmiResult {
-        self.ensure_sim()?;
-        for k in 0..self.inputs.winch_reeled_m.len() {
-            self.warn_absent_winch(k, self.inputs.winch_reeled_m[k]);
-        }
-        self.refresh();
-        self.mode = Mode::StepComplete;
-        let sim = self.sim.as_ref().expect("built");
-        let m = sim.model();
-        self.event(&format!(
-            "scene `{}` built: {} nodes, {} segments, {} bodies, integrator {}; t = {} s",
-            m.name,
-            m.n_nodes(),
-            m.rigging.segments.len(),
-            m.bodies.len(),
-            m.integrator.method.name(),
-            self.t_host_s
-        ));
-        Ok(fmi2Status::OK)
-    }
-
-    /// `fmi2Terminate`.
-    pub fn terminate(&mut self) -> FmiResult {
-        self.mode = Mode::Terminated;
-        self.event("terminated");
-        Ok(fmi2Status::OK)
-    }
-
-    fn ensure_sim(&mut self) -> Result<&mut Simulation, FmiError> {
+impl Plant {
+    fn ensure_sim(&mut self, log: &Logger) -> Result<&mut Simulation, FmiError> {
         if self.sim.is_none() {
             let scene = &self.params.scene;
             let built = self
@@ -355,8 +272,7 @@ impl Instance {
             .map_err(|e| error(e.message))?;
         // clamped winch commands: the core clamps, the host hears of it here
         for w in sim.take_warnings() {
-            self.log
-                .log(fmi2Status::Warning, Category::StatusWarning, &w);
+            log.log(fmi2Status::Warning, Category::StatusWarning, &w);
             self.warned = true;
         }
         Ok(sim)
@@ -373,91 +289,23 @@ impl Instance {
         }
     }
 
-    fn snapshot(&mut self) -> Result<&Snapshot, FmiError> {
+    fn snapshot(&mut self, log: &Logger) -> Result<&Snapshot, FmiError> {
         if self.cache.is_none() {
-            self.ensure_sim()?;
+            self.ensure_sim(log)?;
             self.refresh();
         }
         Ok(self.cache.as_ref().expect("refreshed"))
     }
 
-    fn var(vr: u32, types: &[VarType], what: &str) -> Result<&'static Var, FmiError> {
-        variables::by_vr(vr)
-            .filter(|v| types.contains(&v.ty))
-            .ok_or_else(|| {
-                error(format!(
-                    "value reference {vr}: expected the value reference of {what} variable"
-                ))
-            })
-    }
-
-    /// The Real variable `vr`.
-    pub fn get_real(&mut self, vr: u32) -> Result<f64, FmiError> {
-        let v = Self::var(vr, &[VarType::Real], "a Real")?;
-        Ok(match v.slot {
-            Slot::Param(p) => self.params.real(p).expect("real parameter"),
-            Slot::Input(i) => *input_mut(&mut self.inputs, i),
-            Slot::Output(o) => output_real(&self.snapshot()?.outputs, o),
-        })
-    }
-
-    /// The Integer or Enumeration variable `vr`.
-    pub fn get_integer(&mut self, vr: u32) -> Result<i32, FmiError> {
-        let v = Self::var(
-            vr,
-            &[VarType::Integer, VarType::Enumeration],
-            "an Integer or Enumeration",
-        )?;
-        Ok(match v.slot {
-            Slot::Param(p) => self.params.int(p).expect("integer parameter"),
-            Slot::Output(Output::ContactCount) => self.snapshot()?.outputs.contact_count,
-            Slot::Output(Output::RhsEvals) => {
-                self.snapshot()?.rhs_evals.min(i32::MAX as u64) as i32
-            }
-            s => unreachable!("integer slot {s:?}"),
-        })
-    }
-
-    /// The Boolean variable `vr`.
-    pub fn get_boolean(&mut self, vr: u32) -> Result<bool, FmiError> {
-        let v = Self::var(vr, &[VarType::Boolean], "a Boolean")?;
-        match v.slot {
-            Slot::Output(Output::ContactImpact) => Ok(self.snapshot()?.outputs.contact_impact),
-            s => unreachable!("boolean slot {s:?}"),
-        }
-    }
-
-    /// The String variable `vr`, valid until the next call on the instance.
-    pub fn get_string(&mut self, vr: u32) -> Result<*const std::ffi::c_char, FmiError> {
-        Self::var(vr, &[VarType::String], "a String")?;
-        Ok(self.scene_c.as_ptr())
-    }
-
-    /// Parameters only before the simulation runs; outputs never.
-    fn check_settable(&self, v: &Var) -> Result<(), FmiError> {
-        match v.causality {
-            Causality::Output => Err(error(format!("{} is an output: it cannot be set", v.name))),
-            Causality::Parameter
-                if !matches!(self.mode, Mode::Instantiated | Mode::InitializationMode) =>
-            {
-                Err(error(format!(
-                    "{} is a fixed parameter: it can be set only before fmi2ExitInitializationMode, the instance is in mode {:?}",
-                    v.name, self.mode
-                )))
-            }
-            _ => Ok(()),
-        }
-    }
-
     /// Warn once per winch that a nonzero command on a winch the scene does
     /// not have has no effect; `true` when it warned.
-    fn warn_absent_winch(&mut self, k: usize, x: f64) -> bool {
+    fn warn_absent_winch(&mut self, k: usize, x: f64, log: &Logger) -> bool {
         let present = winches_present(self.sim.as_ref());
         if x == 0.0 || k < present || self.winch_warned & (1 << k) != 0 {
             return false;
         }
         self.winch_warned |= 1 << k;
-        self.log.log(
+        log.log(
             fmi2Status::Warning,
             Category::StatusWarning,
             &format!(
@@ -473,14 +321,88 @@ impl Instance {
         self.sim = None;
         self.cache = None;
     }
+}
 
-    /// Set the Real variable `vr` to `x`.
-    pub fn set_real(&mut self, vr: u32, x: f64) -> FmiResult {
-        let v = Self::var(vr, &[VarType::Real], "a Real")?;
-        self.check_settable(v)?;
-        if !x.is_finite() {
-            return Err(error(format!("{} = {x}: expected a finite value", v.name)));
+impl fmi2::Model for Plant {
+    type Slot = Slot;
+    type State = PlantState;
+
+    fn info() -> &'static Info<Slot> {
+        &INFO
+    }
+
+    fn new(resource_dir: Option<PathBuf>) -> Self {
+        let params = Params::start();
+        Self {
+            resource_dir,
+            scene_c: CString::new(params.scene.clone()).unwrap_or_default(),
+            params,
+            inputs: start_inputs(),
+            sim: None,
+            cache: None,
+            warned: false,
+            winch_warned: 0,
         }
+    }
+
+    fn reset(&mut self) {
+        let params = Params::start();
+        self.scene_c = CString::new(params.scene.clone()).unwrap_or_default();
+        self.params = params;
+        self.inputs = start_inputs();
+        self.invalidate();
+        self.winch_warned = 0;
+    }
+
+    /// Build the simulation from the parameters.
+    fn initialize(&mut self, log: &Logger) -> Result<String, FmiError> {
+        self.ensure_sim(log)?;
+        for k in 0..self.inputs.winch_reeled_m.len() {
+            self.warn_absent_winch(k, self.inputs.winch_reeled_m[k], log);
+        }
+        self.refresh();
+        let m = self.sim.as_ref().expect("built").model();
+        Ok(format!(
+            "scene `{}` built: {} nodes, {} segments, {} bodies, integrator {}",
+            m.name,
+            m.n_nodes(),
+            m.rigging.segments.len(),
+            m.bodies.len(),
+            m.integrator.method.name(),
+        ))
+    }
+
+    fn get_real(&mut self, v: &Var, log: &Logger) -> Result<f64, FmiError> {
+        Ok(match v.slot {
+            Slot::Param(p) => self.params.real(p).expect("real parameter"),
+            Slot::Input(i) => *input_mut(&mut self.inputs, i),
+            Slot::Output(o) => output_real(&self.snapshot(log)?.outputs, o),
+        })
+    }
+
+    fn get_integer(&mut self, v: &Var, log: &Logger) -> Result<i32, FmiError> {
+        Ok(match v.slot {
+            Slot::Param(p) => self.params.int(p).expect("integer parameter"),
+            Slot::Output(Output::ContactCount) => self.snapshot(log)?.outputs.contact_count,
+            Slot::Output(Output::RhsEvals) => {
+                self.snapshot(log)?.rhs_evals.min(i32::MAX as u64) as i32
+            }
+            s => unreachable!("integer slot {s:?}"),
+        })
+    }
+
+    fn get_boolean(&mut self, v: &Var, log: &Logger) -> Result<bool, FmiError> {
+        match v.slot {
+            Slot::Output(Output::ContactImpact) => Ok(self.snapshot(log)?.outputs.contact_impact),
+            s => unreachable!("boolean slot {s:?}"),
+        }
+    }
+
+    fn get_string(&mut self, _v: &Var) -> Result<&CStr, FmiError> {
+        Ok(&self.scene_c)
+    }
+
+    fn set_real(&mut self, v: &Var, x: f64, log: &Logger) -> FmiResult {
         match v.slot {
             Slot::Param(p) => {
                 *self.params.real_mut(p).expect("real parameter") = x;
@@ -490,27 +412,20 @@ impl Instance {
             Slot::Input(i) => {
                 *input_mut(&mut self.inputs, i) = x;
                 // before the scene is built the winch count is unknown:
-                // exit_initialization checks the inputs then
+                // initialize checks the inputs then
                 if let Input::Winch(k) = i
                     && self.sim.is_some()
-                    && self.warn_absent_winch(k, x)
+                    && self.warn_absent_winch(k, x, log)
                 {
                     return Ok(fmi2Status::Warning);
                 }
                 Ok(fmi2Status::OK)
             }
-            Slot::Output(_) => unreachable!("checked settable"),
+            Slot::Output(_) => unreachable!("the adapter refuses to set outputs"),
         }
     }
 
-    /// Set the Integer or Enumeration variable `vr` to `x`.
-    pub fn set_integer(&mut self, vr: u32, x: i32) -> FmiResult {
-        let v = Self::var(
-            vr,
-            &[VarType::Integer, VarType::Enumeration],
-            "an Integer or Enumeration",
-        )?;
-        self.check_settable(v)?;
+    fn set_integer(&mut self, v: &Var, x: i32, _log: &Logger) -> FmiResult {
         let Slot::Param(p) = v.slot else {
             unreachable!("only parameters are settable integers")
         };
@@ -526,17 +441,11 @@ impl Instance {
         Ok(fmi2Status::OK)
     }
 
-    /// Set the Boolean variable `vr`: none is settable.
-    pub fn set_boolean(&mut self, vr: u32, _x: bool) -> FmiResult {
-        let v = Self::var(vr, &[VarType::Boolean], "a Boolean")?;
-        self.check_settable(v)?;
-        unreachable!("no settable Boolean variable")
+    fn set_boolean(&mut self, v: &Var, _x: bool, _log: &Logger) -> FmiResult {
+        unreachable!("no settable Boolean variable ({})", v.name)
     }
 
-    /// Set the String variable `vr` to `s`.
-    pub fn set_string(&mut self, vr: u32, s: &str) -> FmiResult {
-        let v = Self::var(vr, &[VarType::String], "a String")?;
-        self.check_settable(v)?;
+    fn set_string(&mut self, v: &Var, s: &str, _log: &Logger) -> FmiResult {
         self.params.scene = s.to_string();
         self.scene_c =
             CString::new(s).map_err(|_| error(format!("{} contains a NUL byte", v.name)))?;
@@ -544,42 +453,20 @@ impl Instance {
         Ok(fmi2Status::OK)
     }
 
-    /// Advance from `current` by `h` with the scene's integrator.
-    pub fn do_step(&mut self, current_s: f64, h_s: f64) -> FmiResult {
-        if !(h_s > 0.0 && h_s.is_finite()) {
-            return Err(error(format!(
-                "communicationStepSize = {h_s} s: expected a finite value > 0"
-            )));
-        }
-        let tol = TIME_TOLERANCE_REL * self.t_host_s.abs().max(1.0);
-        if !current_s.is_finite() || (current_s - self.t_host_s).abs() > tol {
-            return Err(error(format!(
-                "currentCommunicationPoint = {current_s} s: expected the FMU time {} s (tolerance {tol:e} s)",
-                self.t_host_s
-            )));
-        }
-        let t_end = current_s + h_s;
-        if let Some(stop) = self.t_stop_s
-            && t_end > stop + TIME_TOLERANCE_REL * stop.abs().max(1.0)
-        {
-            return Err(error(format!(
-                "currentCommunicationPoint + communicationStepSize = {t_end} s: expected <= the stop time {stop} s of fmi2SetupExperiment"
-            )));
-        }
-        let t_start = self.t_start_s;
+    fn do_step(&mut self, step: &Step, log: &Logger) -> Result<fmi2Status, StepError> {
+        let t_end = step.current_s + step.h_s;
         self.warned = false;
-        let sim = self.ensure_sim()?;
+        let sim = self.ensure_sim(log).map_err(StepError::Refused)?;
         let evals0 = sim.state().work.rhs_evals;
-        if let Err(e) = sim.advance_to(t_end - t_start) {
-            self.mode = Mode::Error;
-            return Err(error(format!(
-                "step from t = {current_s} s by h = {h_s} s failed {e}"
-            )));
+        if let Err(e) = sim.advance_to(t_end - step.t_start_s) {
+            return Err(StepError::Failed(error(format!(
+                "step from t = {} s by h = {} s failed {e}",
+                step.current_s, step.h_s
+            ))));
         }
         let (evals, steps) = (sim.state().work.rhs_evals - evals0, sim.state().work.steps);
-        self.t_host_s = t_end;
         self.refresh();
-        self.log.log(
+        log.log(
             fmi2Status::OK,
             Category::Solver,
             &format!("fmi2DoStep: t = {t_end} s, {evals} force evaluations this step, {steps} steps in total"),
@@ -591,26 +478,16 @@ impl Instance {
         })
     }
 
-    /// Host time reached by the last successful step \[s\].
-    pub fn last_successful_time(&self) -> f64 {
-        self.t_host_s
-    }
-
-    /// The whole instance as a value (`fmi2GetFMUstate`).
-    pub fn get_fmu_state(&self) -> FmuState {
-        FmuState {
+    fn save(&self) -> PlantState {
+        PlantState {
             config_hash: self.params.hash(),
-            mode: self.mode,
-            t_host_s: self.t_host_s,
-            t_start_s: self.t_start_s,
-            t_stop_s: self.t_stop_s,
             winch_warned: self.winch_warned,
             state: self.sim.as_ref().map(|s| s.state().clone()),
         }
     }
 
-    /// Restore `st` (`fmi2SetFMUstate`); a state of other parameter values is refused.
-    pub fn set_fmu_state(&mut self, st: &FmuState) -> FmiResult {
+    /// A state of other parameter values is refused.
+    fn restore(&mut self, st: &PlantState, log: &Logger) -> FmiResult {
         if st.config_hash != self.params.hash() {
             return Err(error(format!(
                 "FMU state was taken with other parameter values (configuration hash {:016x}, this instance {:016x})",
@@ -625,23 +502,56 @@ impl Instance {
                 self.inputs
                     .winch_reeled_m
                     .resize(variables::WINCH_INPUTS, 0.0);
-                let sim = self.ensure_sim()?;
+                let sim = self.ensure_sim(log)?;
                 sim.set_state(s.clone()).map_err(|e| error(e.message))?;
             }
             None => self.invalidate(),
         }
-        self.mode = st.mode;
-        self.t_host_s = st.t_host_s;
-        self.t_start_s = st.t_start_s;
-        self.t_stop_s = st.t_stop_s;
         self.winch_warned = st.winch_warned;
         self.refresh();
-        self.event(&format!(
-            "FMU state restored: t = {} s, mode {:?}",
-            self.t_host_s, self.mode
-        ));
         Ok(fmi2Status::OK)
     }
+
+    /// `config hash u64 | winch warned u8 | has state u8 | State::encode`.
+    fn encode(st: &PlantState) -> Vec<u8> {
+        let mut w = Writer::default();
+        w.put_u64(st.config_hash);
+        w.put_u8(st.winch_warned);
+        w.put_u8(st.state.is_some() as u8);
+        if let Some(s) = &st.state {
+            w.put_bytes(&s.encode());
+        }
+        w.bytes
+    }
+
+    fn decode(bytes: &[u8]) -> Result<PlantState, String> {
+        let mut r = Reader::new(bytes, 0, "FMU state");
+        let config_hash = r.get_u64()?;
+        let winch_warned = r.get_u8()?;
+        let state = match r.get_u8()? {
+            0 => {
+                r.finish()?;
+                None
+            }
+            1 => Some(decode_payload(r.take(r.remaining())?)?),
+            v => return Err(format!("FMU state flag {v}, expected 0 or 1")),
+        };
+        Ok(PlantState {
+            config_hash,
+            winch_warned,
+            state,
+        })
+    }
+}
+
+/// The state in a payload; its vector length is the payload's second word
+/// (the simulation checks that it fits the model).
+fn decode_payload(payload: &[u8]) -> Result<State, String> {
+    let n_y = payload
+        .get(8..16)
+        .map(|s| u64::from_le_bytes(s.try_into().expect("8 bytes")) as usize)
+        .ok_or("state payload truncated")?;
+    State::decode(payload, n_y)
 }
 
 fn input_mut(i: &mut Inputs, slot: Input) -> &mut f64 {
