@@ -21,8 +21,9 @@ $(STAMP): $(REQS)
 	touch $@
 
 fmu:
-	cargo build --release
+	cargo build --release --workspace
 	$(PYTHON) fmu/package.py
+	$(PYTHON) fmu/package.py --model tethernet_gnc
 
 # the paper's IOD capture + 400 s tow and the fixed-point comparison (plots in out/)
 demo: fmu venv

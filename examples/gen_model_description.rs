@@ -1,7 +1,7 @@
 //! Writes `modelDescription/modelDescription.xml`,
 //! `fmu/documentation/variables.html` and the README's variable section
-//! from the variable table.
-//! With `--check`, writes nothing and exits 1 when either file is stale.
+//! from the plant's variable table.
+//! With `--check`, writes nothing and exits 1 when a file is stale.
 //!
 //! `cargo run --release --example gen_model_description [-- --check]`
 
@@ -12,7 +12,13 @@ fn main() -> ExitCode {
     let check = std::env::args().skip(1).any(|a| a == "--check");
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let readme = std::fs::read_to_string(root.join("README.md")).unwrap_or_default();
-    let mut files = vec![
+    let Some(readme) = tethernet::fmi::readme_with_variables(&readme) else {
+        eprintln!(
+            "gen_model_description: README.md lacks the <!-- variables:begin --> / <!-- variables:end --> markers"
+        );
+        return ExitCode::FAILURE;
+    };
+    let files = [
         (
             root.join("modelDescription/modelDescription.xml"),
             tethernet::fmi::model_description(),
@@ -21,43 +27,11 @@ fn main() -> ExitCode {
             root.join("fmu/documentation/variables.html"),
             tethernet::fmi::variables_html(),
         ),
+        (root.join("README.md"), readme),
     ];
-    match tethernet::fmi::readme_with_variables(&readme) {
-        Some(fresh) => files.push((root.join("README.md"), fresh)),
-        None => {
-            eprintln!(
-                "gen_model_description: README.md lacks the <!-- variables:begin --> / <!-- variables:end --> markers"
-            );
-            return ExitCode::FAILURE;
-        }
-    }
-    let mut stale = false;
-    for (path, fresh) in &files {
-        let current = std::fs::read_to_string(path).unwrap_or_default();
-        if check {
-            if &current != fresh {
-                eprintln!(
-                    "gen_model_description: {} is stale; run `cargo run --release --example gen_model_description`",
-                    path.display()
-                );
-                stale = true;
-            }
-        } else if &current != fresh {
-            if let Err(e) = std::fs::write(path, fresh) {
-                eprintln!(
-                    "gen_model_description: cannot write {}: {e}",
-                    path.display()
-                );
-                return ExitCode::FAILURE;
-            }
-            println!("wrote {}", path.display());
-        } else {
-            println!("{} is up to date", path.display());
-        }
-    }
-    if stale {
-        ExitCode::FAILURE
-    } else {
+    if fmi2::docs::write_or_check(&files, check, "gen_model_description") {
         ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
     }
 }

@@ -1,14 +1,17 @@
 #!/usr/bin/env python3
-"""Package the FMI 2.0 Co-Simulation FMU: target/fmu/tethernet.fmu.
+"""Package an FMI 2.0 Co-Simulation FMU of this repository.
 
-Run after `cargo build --release`. The archive holds
+`--model tethernet` (the plant, default): target/fmu/tethernet.fmu with
   modelDescription.xml            (modelDescription/modelDescription.xml)
   binaries/linux64/tethernet.so   (target/release/libtethernet.so)
   resources/scenes/*.toml         (src/scene/presets/)
   documentation/index.html, variables.html (fmu/documentation/)
-Before zipping, the committed XML and variables.html are checked against a
-fresh generation from the variable table (`cargo run --release --example
-gen_model_description -- --check`); `--no-check` skips that.
+`--model tethernet_gnc` (the GNC controller): target/fmu/tethernet_gnc.fmu with
+  modelDescription.xml, binaries/linux64/tethernet_gnc.so, documentation/
+  from examples/gnc/ and target/release/libtethernet_gnc.so.
+Run after `cargo build --release --workspace`. Before zipping, the
+committed XML and variable list are checked against a fresh generation from
+the model's variable table; `--no-check` skips that.
 Exits non-zero with a message when an input is missing or stale.
 """
 
@@ -26,44 +29,64 @@ def fail(msg: str) -> None:
     sys.exit(1)
 
 
+# what each FMU is made of: library, XML, documentation, resources, and the
+# command that regenerates (with --check: checks) the generated files
+MODELS = {
+    "tethernet": {
+        "so": ROOT / "target" / "release" / "libtethernet.so",
+        "xml": ROOT / "modelDescription" / "modelDescription.xml",
+        "docs": ROOT / "fmu" / "documentation",
+        "resources": {"scenes": sorted((ROOT / "src" / "scene" / "presets").glob("*.toml"))},
+        "gen": ["cargo", "run", "--quiet", "--release", "--example", "gen_model_description"],
+    },
+    "tethernet_gnc": {
+        "so": ROOT / "target" / "release" / "libtethernet_gnc.so",
+        "xml": ROOT / "examples" / "gnc" / "modelDescription.xml",
+        "docs": ROOT / "examples" / "gnc" / "documentation",
+        "resources": {},
+        "gen": ["cargo", "run", "--quiet", "--release", "-p", "tethernet-gnc", "--example", "gen_description"],
+    },
+}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--model", choices=sorted(MODELS), default="tethernet", help="which FMU")
     ap.add_argument("--no-check", action="store_true", help="skip the staleness check of the generated files")
-    ap.add_argument("--out", type=Path, default=ROOT / "target" / "fmu" / "tethernet.fmu", help="output path")
+    ap.add_argument("--out", type=Path, help="output path (default target/fmu/MODEL.fmu)")
     args = ap.parse_args()
-
-    so = ROOT / "target" / "release" / "libtethernet.so"
-    xml = ROOT / "modelDescription" / "modelDescription.xml"
-    doc_dir = ROOT / "fmu" / "documentation"
-    docs = [doc_dir / "index.html", doc_dir / "variables.html"]
-    scenes = sorted((ROOT / "src" / "scene" / "presets").glob("*.toml"))
+    m = MODELS[args.model]
+    out = args.out or ROOT / "target" / "fmu" / f"{args.model}.fmu"
+    so, xml = m["so"], m["xml"]
+    docs = [m["docs"] / "index.html", m["docs"] / "variables.html"]
+    gen = " ".join(m["gen"])
 
     if not so.is_file():
-        fail(f"{so} is missing: run `cargo build --release` first")
+        fail(f"{so} is missing: run `cargo build --release --workspace` first")
     if not xml.is_file():
-        fail(f"{xml} is missing: run `cargo run --release --example gen_model_description`")
+        fail(f"{xml} is missing: run `{gen}`")
     for d in docs:
         if not d.is_file():
-            fail(f"{d} is missing: run `cargo run --release --example gen_model_description`")
-    if not scenes:
+            fail(f"{d} is missing: run `{gen}`")
+    if args.model == "tethernet" and not m["resources"]["scenes"]:
         fail("no scene presets in src/scene/presets/")
     if not args.no_check:
-        cmd = ["cargo", "run", "--quiet", "--release", "--example", "gen_model_description", "--", "--check"]
-        r = subprocess.run(cmd, cwd=ROOT)
+        r = subprocess.run(m["gen"] + ["--", "--check"], cwd=ROOT)
         if r.returncode != 0:
-            fail(f"{xml.relative_to(ROOT)} or the documentation is stale (or `{' '.join(cmd)}` failed): regenerate them")
+            fail(f"{xml.relative_to(ROOT)} or the documentation is stale (or `{gen} -- --check` failed): run `{gen}`")
 
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = args.out.with_suffix(".fmu.tmp")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_suffix(".fmu.tmp")
     with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED) as z:
         z.write(xml, "modelDescription.xml")
-        z.write(so, "binaries/linux64/tethernet.so")
-        for s in scenes:
-            z.write(s, f"resources/scenes/{s.name}")
+        z.write(so, f"binaries/linux64/{args.model}.so")
+        for folder, files in m["resources"].items():
+            for f in files:
+                z.write(f, f"resources/{folder}/{f.name}")
         for d in docs:
             z.write(d, f"documentation/{d.name}")
-    tmp.replace(args.out)
-    print(f"wrote {args.out.relative_to(ROOT) if args.out.is_relative_to(ROOT) else args.out}")
+    tmp.replace(out)
+    print(f"wrote {out.relative_to(ROOT) if out.is_relative_to(ROOT) else out}")
 
 
 if __name__ == "__main__":

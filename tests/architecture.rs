@@ -13,8 +13,8 @@ const MAX_FUNCTION_LINES: usize = 80;
 
 type Module = Vec<String>;
 
-/// The source roots of the workspace's crates: the plant and the FMI adapter.
-const CRATES: [&str; 2] = ["src", "fmu/fmi2/src"];
+/// The source roots of the workspace's crates: the plant, the FMI adapter, the GNC controller.
+const CRATES: [&str; 3] = ["src", "fmu/fmi2/src", "examples/gnc/src"];
 
 /// Every `.rs` file under `root` (a crate's `src/`) but the binaries (not
 /// modules of the crate), by module path.

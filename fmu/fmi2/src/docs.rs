@@ -65,3 +65,28 @@ pub fn readme_with_variables<S>(readme: &str, info: &Info<S>) -> Option<String> 
         &readme[b..]
     ))
 }
+
+/// Write each (path, fresh text) that differs, or with `check` only report
+/// the stale ones; `tool` names the program in its messages. Returns
+/// whether every file is (now) fresh.
+pub fn write_or_check(files: &[(std::path::PathBuf, String)], check: bool, tool: &str) -> bool {
+    let mut fresh_all = true;
+    for (path, fresh) in files {
+        let current = std::fs::read_to_string(path).unwrap_or_default();
+        if &current == fresh {
+            println!("{} is up to date", path.display());
+        } else if check {
+            eprintln!(
+                "{tool}: {} is stale; run it without --check",
+                path.display()
+            );
+            fresh_all = false;
+        } else if let Err(e) = std::fs::write(path, fresh) {
+            eprintln!("{tool}: cannot write {}: {e}", path.display());
+            fresh_all = false;
+        } else {
+            println!("wrote {}", path.display());
+        }
+    }
+    fresh_all
+}
