@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{d5d97163-a68a-798c-e585-cfaedfaf0088}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{120f24b7-90e0-6759-f50b-6a627301f924}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -368,6 +368,12 @@
     <ScalarVariable name="environment.sunlight" valueReference="278" description="fraction of the Sun&apos;s disc in view at the reference point (1 without srp)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
+    <ScalarVariable name="contact.body_distance" valueReference="279" description="closest distance between the chaser&apos;s and the target&apos;s boxes, minus the deepest penetration when they overlap (0 without both bodies)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.body_force" valueReference="280" description="magnitude of the chaser-target contact force (0 without effect body_contact)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -450,6 +456,8 @@
       <Unknown index="102"/>
       <Unknown index="103"/>
       <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -531,6 +539,8 @@
       <Unknown index="102"/>
       <Unknown index="103"/>
       <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

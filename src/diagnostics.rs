@@ -70,6 +70,12 @@ pub fn energy(model: &Model, rigging: &Rigging, state: &State) -> Energy {
             .collect();
         e.elastic_j += crate::contact::query::elastic_energy(model, cm, &state.y, &r);
     }
+    if let (Some(law), Some(pair)) = (&model.body_contact, &model.pair) {
+        let poses = crate::contact::body_pair::poses(&model.layout, pair, &state.y);
+        let mut touches = vec![];
+        crate::contact::body_pair::touches(pair, &poses, &mut touches);
+        e.elastic_j += crate::contact::body_pair::elastic_energy(law, &touches);
+    }
     e
 }
 

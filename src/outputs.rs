@@ -71,6 +71,12 @@ pub struct Outputs {
     pub density_kg_m3: f64,
     /// Fraction of the Sun's disc in view at the reference point (1 without srp).
     pub sunlit: f64,
+    /// Closest distance between the chaser's and the target's boxes, minus
+    /// the deepest penetration when they overlap \[m\] (0 without both).
+    pub body_distance_m: f64,
+    /// Magnitude of the body-body contact force on the target \[N\] (0
+    /// without effect `body_contact`).
+    pub body_contact_force_n: f64,
 }
 
 fn arr(v: Vec3) -> [f64; 3] {
@@ -145,6 +151,7 @@ pub fn compute(model: &Model, rigging: &Rigging, state: &State, ev: &Evaluated) 
     if let Some(t) = model.roles.target {
         target(model, y, t, &lvlh, &mut o);
     }
+    body_pair(model, y, &mut o);
     o.contact_force_n = arr(lvlh.c * contact.target_force_eci_n);
     o.contact_torque_n_m = arr(contact.target_torque_body_n_m);
     o.contact_count = contact.target_count.min(i32::MAX as usize) as i32;
@@ -160,6 +167,20 @@ pub fn compute(model: &Model, rigging: &Rigging, state: &State, ev: &Evaluated) 
         })
         .collect();
     o
+}
+
+/// The closest distance between the chaser's and the target's boxes and
+/// the force of their contact.
+fn body_pair(model: &Model, y: &[f64], o: &mut Outputs) {
+    let Some(pair) = &model.pair else { return };
+    let poses = crate::contact::body_pair::poses(&model.layout, pair, y);
+    o.body_distance_m = crate::contact::body_pair::distance(pair, &poses);
+    if let Some(law) = &model.body_contact {
+        let mut touches = vec![];
+        crate::contact::body_pair::touches(pair, &poses, &mut touches);
+        let loads = crate::contact::body_pair::loads(law, &poses, &touches);
+        o.body_contact_force_n = loads.force_n[1].norm();
+    }
 }
 
 /// Tether tension at its first end and the largest of each part.

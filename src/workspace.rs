@@ -63,6 +63,10 @@ pub struct Workspace {
     pub split_slow: bool,
     /// What the chaser met in the last evaluation.
     pub met: Met,
+    /// Where the chaser's and target's boxes overlap (body_contact only).
+    pub touches: Vec<crate::contact::box_box::Touch>,
+    /// Magnitude of the contact force on the target from the chaser \[N\].
+    pub body_contact_n: f64,
     /// Contact records, net-on-target sums and the broad phase's memory.
     pub contact: Scratch,
     /// Upper bound on how far any point moved \[m\] since the contact stage

@@ -1339,3 +1339,35 @@ fn random_preset_mutations_never_panic() {
         "built {built}, refused {refused}"
     );
 }
+
+#[test]
+fn body_contact_is_validated() {
+    let e = "effects = [\"gravity\", \"j2\", \"gravity_gradient\"]";
+    let on = "effects = [\"gravity\", \"body_contact\"]";
+    assert!(
+        build(&set(e, on)).is_ok(),
+        "the effect with its defaults builds"
+    );
+    let table = |body: &str| format!("{on}\n[body_contact]\n{body}");
+    assert_eq!(
+        err(&format!("{BASE}\n[body_contact]\nstiffness_n_m1_5 = 1e6\n")),
+        "body_contact: the [body_contact] table needs \"body_contact\" in effects"
+    );
+    assert_has(
+        &err(&set(e, &table("stiffness_n_m1_5 = -1.0"))),
+        &["body_contact.stiffness_n_m1_5", "-1", "> 0"],
+    );
+    assert_has(
+        &err(&set(e, &table("hysteresis_alpha_s_m = nan"))),
+        &["body_contact.hysteresis_alpha_s_m", "NaN"],
+    );
+    assert_has(
+        &err(&set(e, &table("stiffnes_n_m1_5 = 1.0"))),
+        &["stiffnes_n_m1_5", "unknown"],
+    );
+    let alone = without(&set(e, on), "target");
+    assert_eq!(
+        err(&alone),
+        "effects = \"body_contact\": needs both a [chaser] and a [target]"
+    );
+}

@@ -7,6 +7,8 @@
 //! the locally implicit friction kick ([`kick`]), and what the ledger and
 //! the step bound ask of a configuration ([`query`], [`estimate`]).
 
+pub mod body_pair;
+pub mod box_box;
 pub mod box_point;
 pub mod broad;
 pub mod compound;

@@ -595,6 +595,8 @@ fn output_real(o: &Outputs, slot: Output) -> f64 {
         Output::ChaserPropellantUsed => o.chaser_propellant_used_kg,
         Output::Density => o.density_kg_m3,
         Output::Sunlight => o.sunlit,
+        Output::BodyDistance => o.body_distance_m,
+        Output::BodyContactForce => o.body_contact_force_n,
         Output::ContactCount | Output::ContactImpact | Output::RhsEvals => {
             unreachable!("not a Real output")
         }

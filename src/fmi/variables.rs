@@ -120,6 +120,10 @@ pub enum Output {
     Density,
     /// `environment.sunlight`.
     Sunlight,
+    /// `contact.body_distance`.
+    BodyDistance,
+    /// `contact.body_force`.
+    BodyContactForce,
 }
 
 /// Where a variable's value lives.
@@ -363,6 +367,8 @@ pub static VARIABLES: &[Var] = &[
     output("chaser.propellant_used", 276, "kg", "propellant the chaser has burnt since t = 0 (0 without propulsion)", O::ChaserPropellantUsed),
     output("environment.density", 277, "kg/m3", "atmospheric density at the chaser (0 without drag)", O::Density),
     output("environment.sunlight", 278, "", "fraction of the Sun's disc in view at the reference point (1 without srp)", O::Sunlight),
+    output("contact.body_distance", 279, "m", "closest distance between the chaser's and the target's boxes, minus the deepest penetration when they overlap (0 without both bodies)", O::BodyDistance),
+    output("contact.body_force", 280, "N", "magnitude of the chaser-target contact force (0 without effect body_contact)", O::BodyContactForce),
 ];
 
 /// The row of value reference `vr`, if any.

@@ -20,8 +20,8 @@ pub use layout::Layout;
 pub use parts::{Attachment, Body, BodyRole, Masses, NodeLabel, Rigging, SegmentKind, Segments};
 pub use ring::{ClosingRing, Span};
 pub use settings::{
-    Atmosphere, ContactModel, DragModel, Effects, IntegratorSettings, OrbitModel, Propulsion,
-    SrpModel, Stage,
+    Atmosphere, BodyContactModel, BodyPair, ContactModel, DragModel, Effects, IntegratorSettings,
+    OrbitModel, Propulsion, SrpModel, Stage,
 };
 
 use crate::math::{Mat3, Vec3, body_point, rotation_from, vec3_at};
@@ -73,6 +73,10 @@ pub struct Model {
     pub stages: Vec<Stage>,
     /// Contact settings; `None` when the contact effect is off.
     pub contact: Option<ContactModel>,
+    /// Chaser-target contact; `None` when the body_contact effect is off.
+    pub body_contact: Option<BodyContactModel>,
+    /// The chaser and the target with their shapes; `None` unless both exist.
+    pub pair: Option<BodyPair>,
     /// Drag settings; `None` when the drag effect is off.
     pub drag: Option<DragModel>,
     /// Solar pressure settings; `None` when the srp effect is off.

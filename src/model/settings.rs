@@ -25,6 +25,8 @@ pub struct Effects {
     pub drag: bool,
     /// Solar radiation pressure.
     pub srp: bool,
+    /// Chaser-target box contact.
+    pub body_contact: bool,
 }
 
 /// One stage of the right-hand side beyond tension; only the stages a scene
@@ -45,6 +47,8 @@ pub enum Stage {
     Drag,
     /// Solar radiation pressure on threads and bodies.
     Srp,
+    /// Chaser against target, [`crate::contact::body_pair`].
+    BodyContact,
 }
 
 impl Stage {
@@ -86,6 +90,25 @@ pub struct SrpModel {
     pub segment_cr_d_m: Vec<f64>,
     /// C_r of the bodies' boxes.
     pub cr_bodies: f64,
+}
+
+/// The chaser and the target with their contact shapes (scenes with both).
+#[derive(Debug, Clone)]
+pub struct BodyPair {
+    /// The two bodies (chaser, target).
+    pub bodies: [usize; 2],
+    /// Their shapes (compounds of boxes).
+    pub shapes: [crate::contact::compound::Compound; 2],
+}
+
+/// The `body_contact` effect after validation: the Hunt-Crossley law of
+/// each manifold point between the [`BodyPair`]'s boxes.
+#[derive(Debug, Clone)]
+pub struct BodyContactModel {
+    /// Stiffness of each point \[N/m^1.5\].
+    pub k_c: f64,
+    /// Hysteresis factor lambda = 1.5 alpha k_c \[N s/m^2.5\].
+    pub lambda: f64,
 }
 
 /// Contact settings after validation (scene `[contact]`, SPEC section 3).

@@ -43,6 +43,9 @@ pub struct Scene {
     pub drag: Option<DragSpec>,
     /// Reflectivity of the `srp` effect; default: all defaults.
     pub srp: Option<SrpSpec>,
+    /// Stiffness and hysteresis of the `body_contact` effect; default: all defaults.
+    #[serde(default)]
+    pub body_contact: Option<BodyContactSpec>,
 }
 
 /// Effects a scene can switch on.
@@ -64,6 +67,40 @@ pub enum Effect {
     /// Solar radiation pressure with the Earth's shadow (needs an orbit
     /// with an epoch; `[srp]`).
     Srp,
+    /// Hunt-Crossley contact between the chaser's and the target's boxes
+    /// (needs both bodies; `[body_contact]`).
+    BodyContact,
+}
+
+/// The `[body_contact]` table: Hunt-Crossley between the chaser's and the
+/// target's boxes at every point of their contact manifold.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodyContactSpec {
+    /// k_c of each manifold point \[N/m^1.5\], > 0; default 1e6 (an
+    /// assumption: structure and insulation blankets, a few cm at 1 kN).
+    #[serde(default = "default_body_stiffness")]
+    pub stiffness_n_m1_5: f64,
+    /// Hysteresis alpha \[s/m\], >= 0 (restitution e ~ 1 - alpha v); default
+    /// 0.2 (an assumption, within the 0.08-0.32 s/m the paper quotes for metals).
+    #[serde(default = "default_body_alpha")]
+    pub hysteresis_alpha_s_m: f64,
+}
+
+fn default_body_stiffness() -> f64 {
+    1e6
+}
+fn default_body_alpha() -> f64 {
+    0.2
+}
+
+impl Default for BodyContactSpec {
+    fn default() -> Self {
+        Self {
+            stiffness_n_m1_5: default_body_stiffness(),
+            hysteresis_alpha_s_m: default_body_alpha(),
+        }
+    }
 }
 
 /// Density model of the `drag` effect.

@@ -16,6 +16,7 @@
 //! `kinematics.rs` and the [`crate::integrators::System`] implementation in
 //! `system.rs`.
 
+mod bodies;
 pub mod bound;
 mod environment;
 pub mod jacobian;
@@ -74,6 +75,7 @@ impl Dynamics<'_> {
                 s if s.is_slow() && self.ws.split_slow => {}
                 Stage::Drag => self.drag(t, y),
                 Stage::Srp => self.srp(t, y),
+                Stage::BodyContact => self.body_contact(y),
             }
         }
         t_other += lap.lap();

@@ -5,7 +5,9 @@ use super::settings::effect_name;
 use crate::contact::compound::{Compound, OrientedBox};
 use crate::contact::hunt_crossley::{hertz_stiffness, lambda};
 use crate::math::{quat_from_xyzw, v3};
-use crate::model::{Attachment, Body, BodyRole, ContactModel, Effects, Roles};
+use crate::model::{
+    Attachment, Body, BodyContactModel, BodyPair, BodyRole, ContactModel, Effects, Roles,
+};
 use crate::scene::{BodySpec, ContactBody, ContactSpec, Effect, Scene, SceneError};
 
 /// A body's contact shape from its `box` entries (default: one box of `size_m`).
@@ -184,11 +186,11 @@ pub(super) fn add_shapes(
             colliding.push(bodies[b].name());
         }
     }
-    // drag and solar pressure act on every body's boxes too
+    // drag, solar pressure and body contact act on every body's boxes too
     let surfaces = scene
         .effects
         .iter()
-        .any(|e| matches!(e, Effect::Drag | Effect::Srp));
+        .any(|e| matches!(e, Effect::Drag | Effect::Srp | Effect::BodyContact));
     for (name, spec) in [("chaser", &scene.chaser), ("target", &scene.target)] {
         if let Some(s) = spec
             && !s.boxes.is_empty()
@@ -220,4 +222,56 @@ pub(super) fn set_points(
             cm.points.push((n_nodes + a) as u32);
         }
     }
+}
+
+/// The chaser and the target with their shapes, when the scene has both.
+pub(super) fn body_pair(scene: &Scene, roles: &Roles) -> R<Option<BodyPair>> {
+    let (Some(c), Some(t), Some(cs), Some(ts)) =
+        (roles.chaser, roles.target, &scene.chaser, &scene.target)
+    else {
+        return Ok(None);
+    };
+    Ok(Some(BodyPair {
+        bodies: [c, t],
+        shapes: [shape("chaser", cs)?, shape("target", ts)?],
+    }))
+}
+
+/// The `body_contact` effect's law (it needs the [`BodyPair`]).
+pub(super) fn body_contact(
+    scene: &Scene,
+    effects: &Effects,
+    pair: Option<&BodyPair>,
+) -> R<Option<BodyContactModel>> {
+    if !effects.body_contact {
+        if scene.body_contact.is_some() {
+            return Err(SceneError::new(
+                "body_contact",
+                "the [body_contact] table needs \"body_contact\" in effects",
+            ));
+        }
+        return Ok(None);
+    }
+    if pair.is_none() {
+        return Err(SceneError::value(
+            "effects",
+            effect_name(Effect::BodyContact),
+            "needs both a [chaser] and a [target]",
+        ));
+    }
+    let spec = scene.body_contact.clone().unwrap_or_default();
+    let k_c = positive(
+        "body_contact.stiffness_n_m1_5",
+        spec.stiffness_n_m1_5,
+        "N/m^1.5",
+    )?;
+    let alpha = non_negative(
+        "body_contact.hysteresis_alpha_s_m",
+        spec.hysteresis_alpha_s_m,
+        "s/m",
+    )?;
+    Ok(Some(BodyContactModel {
+        k_c,
+        lambda: lambda(alpha, k_c),
+    }))
 }

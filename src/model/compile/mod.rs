@@ -79,6 +79,8 @@ impl Model {
             &numbered.segments.kind,
             &parts.bld.seg_diameter_m,
         )?;
+        let pair = contact::body_pair(scene, &parts.roles)?;
+        let body_contact = contact::body_contact(scene, &effects, pair.as_ref())?;
         let stages = stages(&effects, &parts, contact_model.is_some());
         let wet_kg = parts
             .roles
@@ -110,6 +112,8 @@ impl Model {
             effects,
             stages,
             contact: contact_model,
+            body_contact,
+            pair,
             drag: env.drag,
             srp: env.srp,
             propulsion,
@@ -174,6 +178,7 @@ fn stages(effects: &Effects, parts: &Parts, contact: bool) -> Vec<Stage> {
         (contact, Stage::Contact),
         (effects.drag, Stage::Drag),
         (effects.srp, Stage::Srp),
+        (effects.body_contact, Stage::BodyContact),
     ]
     .into_iter()
     .filter_map(|(on, stage)| on.then_some(stage))

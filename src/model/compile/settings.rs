@@ -68,6 +68,7 @@ pub(super) fn effect_name(e: Effect) -> &'static str {
         Effect::Friction => "\"friction\"",
         Effect::Drag => "\"drag\"",
         Effect::Srp => "\"srp\"",
+        Effect::BodyContact => "\"body_contact\"",
     }
 }
 
@@ -90,6 +91,7 @@ pub(super) fn effects(scene: &Scene, has_orbit: bool) -> R<Effects> {
             Effect::Friction => effects.friction = true,
             Effect::Drag => effects.drag = true,
             Effect::Srp => effects.srp = true,
+            Effect::BodyContact => effects.body_contact = true,
         }
     }
     if effects.gravity && !has_orbit {
