@@ -1,8 +1,8 @@
-//! What the orbital environment costs on the `deorbit` preset (20-segment
+//! What the orbital environment costs on the `deorbit` preset (10-segment
 //! tether, two bodies, verlet): the 800 N burn for `--span` seconds
 //! (default 20) with the preset's gravity, J2 and gradient alone, then with
 //! drag (exponential or NRLMSISE-00), with solar pressure, and with both
-//! (the preset), and the preset with the slow forces evaluated at every
+//! (and body-body contact: the preset), and the preset with the slow forces evaluated at every
 //! substep instead of every `integrator.slow_step_s`. Rounds are interleaved (`--rounds`, default 3) and each
 //! row prints its CPU time per simulated second and its ratio to the first.
 //!
@@ -16,7 +16,7 @@ use common::{arg, cpu_seconds};
 
 /// The preset's effects line, and what each variant puts in its place.
 const PRESET_EFFECTS: &str =
-    "effects = [\"gravity\", \"j2\", \"gravity_gradient\", \"drag\", \"srp\"]";
+    "effects = [\"gravity\", \"j2\", \"gravity_gradient\", \"drag\", \"srp\", \"body_contact\"]";
 
 struct Variant {
     label: &'static str,
@@ -26,7 +26,7 @@ struct Variant {
     slow_step_s: Option<f64>,
 }
 
-const VARIANTS: [Variant; 6] = [
+const VARIANTS: [Variant; 7] = [
     Variant {
         label: "gravity, J2, gradient",
         effects: "\"gravity\", \"j2\", \"gravity_gradient\"",
@@ -52,14 +52,20 @@ const VARIANTS: [Variant; 6] = [
         slow_step_s: None,
     },
     Variant {
-        label: "+ drag (NRLMSISE-00) + srp: the preset",
+        label: "+ drag (NRLMSISE-00) + srp",
         effects: "\"gravity\", \"j2\", \"gravity_gradient\", \"drag\", \"srp\"",
         atmosphere: "nrlmsise00",
         slow_step_s: None,
     },
     Variant {
+        label: "+ body contact: the preset",
+        effects: "\"gravity\", \"j2\", \"gravity_gradient\", \"drag\", \"srp\", \"body_contact\"",
+        atmosphere: "nrlmsise00",
+        slow_step_s: None,
+    },
+    Variant {
         label: "the preset, slow forces at every substep",
-        effects: "\"gravity\", \"j2\", \"gravity_gradient\", \"drag\", \"srp\"",
+        effects: "\"gravity\", \"j2\", \"gravity_gradient\", \"drag\", \"srp\", \"body_contact\"",
         atmosphere: "nrlmsise00",
         slow_step_s: Some(0.0),
     },
@@ -82,7 +88,8 @@ fn scene_text(v: &Variant) -> String {
         if line.starts_with('[') {
             let table = line.trim_matches(['[', ']']);
             skip = (table == "drag" && !v.effects.contains("drag"))
-                || (table == "srp" && !v.effects.contains("srp"));
+                || (table == "srp" && !v.effects.contains("srp"))
+                || (table == "body_contact" && !v.effects.contains("body_contact"));
         }
         if skip {
             continue;

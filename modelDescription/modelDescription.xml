@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{120f24b7-90e0-6759-f50b-6a627301f924}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{f501499c-7168-dbb4-bac6-a050d8eaef10}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -31,6 +31,9 @@
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
@@ -374,6 +377,12 @@
     <ScalarVariable name="contact.body_force" valueReference="280" description="magnitude of the chaser-target contact force (0 without effect body_contact)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="chaser.altitude" valueReference="281" description="chaser altitude above the WGS-84 ellipsoid (0 in free space)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="chaser.flight_path_angle" valueReference="282" description="chaser inertial flight path angle: ECI velocity above the local horizontal, negative descending (0 in free space)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -458,6 +467,8 @@
       <Unknown index="104"/>
       <Unknown index="105"/>
       <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -541,6 +552,8 @@
       <Unknown index="104"/>
       <Unknown index="105"/>
       <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

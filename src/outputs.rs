@@ -77,6 +77,11 @@ pub struct Outputs {
     /// Magnitude of the body-body contact force on the target \[N\] (0
     /// without effect `body_contact`).
     pub body_contact_force_n: f64,
+    /// Chaser altitude above the WGS-84 ellipsoid \[m\] (0 in free space).
+    pub chaser_altitude_m: f64,
+    /// Chaser inertial flight path angle, velocity above the local
+    /// horizontal (ECI) \[rad\] (0 in free space).
+    pub chaser_flight_path_angle_rad: f64,
 }
 
 fn arr(v: Vec3) -> [f64; 3] {
@@ -145,6 +150,11 @@ pub fn compute(model: &Model, rigging: &Rigging, state: &State, ev: &Evaluated) 
         }
         o.chaser_r_eci_m = arr(r_abs);
         o.chaser_v_eci_m_s = arr(v_abs);
+        if model.orbit.is_some() {
+            o.chaser_altitude_m = crate::orbit::geodetic::latitude_altitude(&r_abs).1;
+            o.chaser_flight_path_angle_rad =
+                (r_abs.dot(&v_abs) / (r_abs.norm() * v_abs.norm())).asin();
+        }
         o.chaser_q_eci_to_body = quat_of(y, lay.body_q(c));
         o.chaser_omega_body_rad_s = arr(vec3_at(y, lay.body_w(c)));
     }

@@ -443,7 +443,9 @@ fn deorbit_burn(safety: f64, slow_s: Option<f64>) -> (Vec3, Vec3) {
         .find(|(n, _)| *n == "deorbit")
         .unwrap()
         .1;
-    let mut text = preset.replace(
+    // 20 segments as measured below (the preset's 10 take 4x longer
+    // substeps: the kicks then move it by 1.7%, a seventh of the step's effect)
+    let mut text = preset.replace("segments = 10 ", "segments = 20 ").replace(
         "[integrator]",
         &format!(
             "[integrator]\nsafety = {safety}\nslow_step_s = {}",
@@ -451,8 +453,15 @@ fn deorbit_burn(safety: f64, slow_s: Option<f64>) -> (Vec3, Vec3) {
         ),
     );
     if slow_s.is_none() {
-        text = text.replace(", \"drag\", \"srp\"]", "]");
-        let (a, b) = (text.find("[drag]").unwrap(), text.find("[chaser]").unwrap());
+        assert!(
+            text.contains(", \"drag\", \"srp\""),
+            "the preset's effects changed"
+        );
+        text = text.replace(", \"drag\", \"srp\"", "");
+        let (a, b) = (
+            text.find("[drag]").unwrap(),
+            text.find("[body_contact]").unwrap(),
+        );
         text.replace_range(a..b, "");
     }
     let mut sim =

@@ -734,3 +734,33 @@ atol_m = 1e-10
         "{drift} J against {spin_swing} J"
     );
 }
+
+#[test]
+fn chaser_altitude_and_flight_path_angle_outputs_follow_the_elements() {
+    // equatorial orbit, a quarter turn past perigee: r = a (1 - e^2) on the
+    // equator (geodetic altitude r - a_WGS84), tan(gamma) = e sin(nu) / (1 + e cos(nu))
+    let (a, e) = (7.2e6, 0.1);
+    let orbit = format!("[orbit.elements]\na_m = {a:e}\ne = {e}\ni_deg = 0.0\nnu_deg = 90.0");
+    let text = target_scene(&orbit, "\"gravity\"", "r_m = [0.0, 0.0, 0.0]", 1e-12)
+        .replace("[target", "[chaser");
+    let mut s = sim(&text);
+    let o = s.outputs();
+    let h = a * (1.0 - e * e) - tethernet::orbit::geodetic::WGS84_A_M;
+    assert!(
+        (o.chaser_altitude_m - h).abs() < 1e-6,
+        "{} m vs {h} m",
+        o.chaser_altitude_m
+    );
+    assert!((o.chaser_flight_path_angle_rad - e.atan()).abs() < 1e-12);
+    // at nu = 270 deg (past apogee) it descends at the mirror angle
+    let ecc_anomaly = 2.0 * (((1.0 - e) / (1.0 + e)).sqrt() * (PI / 4.0).tan()).atan();
+    let t_perigee_to_here = (ecc_anomaly - e * ecc_anomaly.sin()) / (2.0 * PI) * period(a);
+    s.advance_to(period(a) - 2.0 * t_perigee_to_here).unwrap();
+    let o = s.outputs();
+    assert!(
+        (o.chaser_flight_path_angle_rad + e.atan()).abs() < 1e-8,
+        "{}",
+        o.chaser_flight_path_angle_rad
+    );
+    assert!((o.chaser_altitude_m - h).abs() < 1e-3);
+}

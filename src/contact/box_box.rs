@@ -54,6 +54,10 @@ fn parry_box(b: &PlacedBox) -> (Pose, Cuboid) {
 
 /// The points where `a` and `b` overlap, appended to `out`.
 pub fn touches(a: &PlacedBox, b: &PlacedBox, out: &mut Vec<Touch>) {
+    // bounding spheres apart: no overlap (the usual case costs a few flops)
+    if (b.center_m - a.center_m).norm_squared() > (a.half_m.norm() + b.half_m.norm()).powi(2) {
+        return;
+    }
     let (pa, ca) = parry_box(a);
     let (pb, cb) = parry_box(b);
     let mut manifold = ContactManifold::<(), ()>::new();

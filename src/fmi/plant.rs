@@ -597,6 +597,8 @@ fn output_real(o: &Outputs, slot: Output) -> f64 {
         Output::Sunlight => o.sunlit,
         Output::BodyDistance => o.body_distance_m,
         Output::BodyContactForce => o.body_contact_force_n,
+        Output::ChaserAltitude => o.chaser_altitude_m,
+        Output::ChaserFlightPathAngle => o.chaser_flight_path_angle_rad,
         Output::ContactCount | Output::ContactImpact | Output::RhsEvals => {
             unreachable!("not a Real output")
         }

@@ -124,6 +124,10 @@ pub enum Output {
     BodyDistance,
     /// `contact.body_force`.
     BodyContactForce,
+    /// `chaser.altitude`.
+    ChaserAltitude,
+    /// `chaser.flight_path_angle`.
+    ChaserFlightPathAngle,
 }
 
 /// Where a variable's value lives.
@@ -254,6 +258,7 @@ pub const UNITS: &[(&str, [i32; 4])] = &[
     ("m", [0, 1, 0, 0]),
     ("m/s", [0, 1, -1, 0]),
     ("s", [0, 0, 1, 0]),
+    ("rad", [0, 0, 0, 1]),
     ("rad/s", [0, 0, -1, 1]),
 ];
 
@@ -369,6 +374,8 @@ pub static VARIABLES: &[Var] = &[
     output("environment.sunlight", 278, "", "fraction of the Sun's disc in view at the reference point (1 without srp)", O::Sunlight),
     output("contact.body_distance", 279, "m", "closest distance between the chaser's and the target's boxes, minus the deepest penetration when they overlap (0 without both bodies)", O::BodyDistance),
     output("contact.body_force", 280, "N", "magnitude of the chaser-target contact force (0 without effect body_contact)", O::BodyContactForce),
+    output("chaser.altitude", 281, "m", "chaser altitude above the WGS-84 ellipsoid (0 in free space)", O::ChaserAltitude),
+    output("chaser.flight_path_angle", 282, "rad", "chaser inertial flight path angle: ECI velocity above the local horizontal, negative descending (0 in free space)", O::ChaserFlightPathAngle),
 ];
 
 /// The row of value reference `vr`, if any.

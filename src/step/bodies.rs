@@ -12,6 +12,14 @@ impl Dynamics<'_> {
             return;
         };
         let lay = &m.layout;
+        ws.touches.clear();
+        ws.body_contact_n = 0.0;
+        // bounding spheres apart (the usual case): nothing to do
+        let [a, b] = pair.bodies;
+        let apart_m = (vec3_at(y, lay.body_r(b)) - vec3_at(y, lay.body_r(a))).norm();
+        if apart_m > pair.shapes[0].bound_radius_m + pair.shapes[1].bound_radius_m {
+            return;
+        }
         let poses = pair.bodies.map(|b| Pose {
             r_m: vec3_at(y, lay.body_r(b)),
             v_m_s: vec3_at(y, lay.body_v(b)),
