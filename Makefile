@@ -10,7 +10,7 @@ FMU := target/fmu/tethernet.fmu
 # towing time of the demo [s]: the paper's 400 s (about 70 s wall on one core)
 DEMO_TOW_S ?= 400
 
-.PHONY: venv fmu demo test rust-test python-test examples clean-out bench
+.PHONY: venv fmu demo demo-deorbit test rust-test python-test examples clean-out bench
 
 venv: $(STAMP)
 
@@ -28,6 +28,11 @@ fmu:
 # the paper's IOD capture + 400 s tow and the fixed-point comparison (plots in out/)
 demo: fmu venv
 	$(VPY) examples/iod_capture.py $(DEMO_TOW_S)
+
+# the paper's section 4.1 through libcosim: 1300 s burn under the GNC FMU,
+# coast to 120 km, the same burn without recovery (figures and plots in out/)
+demo-deorbit: fmu venv
+	$(VPY) examples/deorbit_figures.py
 
 rust-test:
 	cargo fmt --all --check

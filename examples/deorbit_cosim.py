@@ -43,6 +43,13 @@ RECORD_PLANT = [
     "chaser.v_eci[3]",
     "chaser.mass",
     "chaser.propellant_used",
+    "chaser.altitude",
+    "chaser.flight_path_angle",
+    "contact.body_distance",
+    "contact.body_force",
+    "rel.r_lvlh[1]",
+    "rel.r_lvlh[2]",
+    "rel.r_lvlh[3]",
     "energy.kinetic",
     "energy.elastic",
     "energy.potential",
@@ -99,8 +106,11 @@ def couplings(plant: Fmu, gnc: Fmu):
     return reads, drives
 
 
-def run(burn_s: float, coast_s: float, h: float, recovery: bool, start_s: float = 60.0, plant_params=None):
-    """The scenario; returns (rows as dicts, wall seconds split by plant, controller, master)."""
+def run(burn_s: float, coast_s: float, h: float, recovery: bool, start_s: float = 60.0, plant_params=None, until_altitude_m=None):
+    """The scenario; returns (rows as dicts, wall seconds split by plant,
+    controller, master). With `until_altitude_m` it stops after the burn as
+    soon as the chaser is below that altitude (`coast_s` is then the most
+    it coasts)."""
     work = pathlib.Path(tempfile.mkdtemp(prefix="deorbit_"))
     try:
         plant = Fmu(PLANT, "plant", work)
@@ -133,6 +143,8 @@ def run(burn_s: float, coast_s: float, h: float, recovery: bool, start_s: float 
             wall["controller"] += c - b
             wall["plant"] += d - c
             wall["master"] += (b - a) + (time.perf_counter() - d)
+            if until_altitude_m is not None and t > start_s + burn_s and row["chaser.altitude"] < until_altitude_m:
+                break
         wall["total"] = time.perf_counter() - t0
         for s in (plant, gnc):
             s.slave.terminate()
@@ -184,10 +196,15 @@ def osp_structure(burn_s: float, h: float, recovery: bool, start_s: float = 60.0
     return "\n".join(lines)
 
 
-def run_libcosim(osp_path: pathlib.Path, duration_s: float, h: float, every: int = 10):
-    """The OSP system through libcosim; the recorded variables every `every` steps."""
+def run_libcosim(osp_path: pathlib.Path, duration_s: float, h: float, every: int = 10, until_altitude_m=None):
+    """The OSP system through libcosim; the recorded variables every `every`
+    steps, until `duration_s` or, with `until_altitude_m`, the first record
+    after t = 100 s with the chaser below that altitude."""
     from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.WARNING)
 
     ex = CosimExecution.from_osp_config_file(str(osp_path))
     plant = ex.slave_index_from_instance_name("plant")
@@ -206,6 +223,8 @@ def run_libcosim(osp_path: pathlib.Path, duration_s: float, h: float, every: int
             values = observer.last_real_values(s, [r for _, r in pairs])
             row.update({name: x for (name, _), x in zip(pairs, values)})
         rows.append(row)
+        if until_altitude_m is not None and row["time"] > 100.0 and row["chaser.altitude"] < until_altitude_m:
+            break
     return rows
 
 

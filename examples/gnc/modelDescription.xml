@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet_gnc" guid="{b8605336-c7c0-cacc-4e95-0872f6f2b7f8}" description="The paper&apos;s de-orbit GNC (Benvenuto, Lavagna &amp; Salvi 2016, section 4.1) as an FMI 2.0 Co-Simulation FMU for the tethernet plant: attitude PD in absolute and relative modes, PWM RCS position PD, event-driven burn and post-burn recovery" version="0.1.0" generationTool="tethernet-gnc 0.1.0 (examples/gnc)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet_gnc" guid="{ffa576aa-cdc0-9417-0df0-dca917b529b4}" description="The paper&apos;s de-orbit GNC (Benvenuto, Lavagna &amp; Salvi 2016, section 4.1) as an FMI 2.0 Co-Simulation FMU for the tethernet plant: attitude PD in absolute and relative modes, PWM RCS position PD, event-driven burn and post-burn recovery" version="0.1.0" generationTool="tethernet-gnc 0.1.0 (examples/gnc)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet_gnc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -63,7 +63,7 @@
     <ScalarVariable name="attitude.kp" valueReference="6" description="attitude proportional gain per radian of pointing error (assumption)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude.kd" valueReference="7" description="attitude rate gain per rad/s (assumption)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="attitude.kd" valueReference="7" description="attitude rate gain per rad/s of body rate off the orbit rate (the targets turn with the orbit; assumption)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s" start="600"/>
     </ScalarVariable>
     <ScalarVariable name="attitude.torque_max" valueReference="8" description="largest control torque, norm (assumption: reaction wheels)" causality="parameter" variability="fixed" initial="exact">

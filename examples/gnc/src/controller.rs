@@ -148,9 +148,16 @@ impl Controller {
         };
         let (error, _) = laws::pointing_error(&q, &set.thrust_axis_body, &target);
         self.pointing_error_rad = error;
+        // both targets (anti-velocity, the tether line) turn with the orbit
+        let r2 = s.chaser_r_eci.norm_squared();
+        let omega_orbit_eci = if r2 > 0.0 {
+            s.chaser_r_eci.cross(&s.chaser_v_eci) / r2
+        } else {
+            Vec3::zeros()
+        };
         let torque = laws::point_axis(
             &q,
-            &s.chaser_omega_body,
+            (&s.chaser_omega_body, &omega_orbit_eci),
             &set.thrust_axis_body,
             &target,
             &set.attitude,

@@ -57,16 +57,21 @@ pub fn pointing_error(
 }
 
 /// PD torque \[N m, body\]: turns `axis_body` onto `target_eci` and damps
-/// the body rates `omega_body` \[rad/s\], saturated in norm.
+/// the body rates `omega_body` \[rad/s\] toward `omega_ref_eci` (the rate
+/// the target direction turns at, ECI axes: the orbit's for the
+/// anti-velocity), saturated in norm. Without the reference rate a PD
+/// trails a turning target by kd w / kp (0.7 deg at the orbit rate with the
+/// default gains).
 pub fn point_axis(
     q_eci_to_body: &UnitQuaternion<f64>,
-    omega_body: &Vec3,
+    (omega_body, omega_ref_eci): (&Vec3, &Vec3),
     axis_body: &Vec3,
     target_eci: &Vec3,
     g: &AttitudeGains,
 ) -> Vec3 {
     let (_, rot) = pointing_error(q_eci_to_body, axis_body, target_eci);
-    let tau = rot * g.kp_n_m_rad - omega_body * g.kd_n_m_s_rad;
+    let omega_ref_body = q_eci_to_body * omega_ref_eci;
+    let tau = rot * g.kp_n_m_rad - (omega_body - omega_ref_body) * g.kd_n_m_s_rad;
     let n = tau.norm();
     if n > g.torque_max_n_m {
         tau * (g.torque_max_n_m / n)
@@ -159,14 +164,37 @@ mod tests {
         let (angle, rot) = pointing_error(&q, &-Vec3::y(), &Vec3::x());
         assert!((angle - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
         assert!((rot - Vec3::z() * std::f64::consts::FRAC_PI_2).norm() < 1e-12);
-        let tau = point_axis(&q, &Vec3::zeros(), &-Vec3::y(), &Vec3::x(), &g);
+        let tau = point_axis(
+            &q,
+            (&Vec3::zeros(), &Vec3::zeros()),
+            &-Vec3::y(),
+            &Vec3::x(),
+            &g,
+        );
         assert!(
             (tau - Vec3::z() * 5.0).norm() < 1e-12,
             "saturated at 5 N m: {tau:?}"
         );
         // aligned and spinning: only damping
-        let tau = point_axis(&q, &Vec3::new(0.0, 0.0, 0.01), &Vec3::x(), &Vec3::x(), &g);
+        let tau = point_axis(
+            &q,
+            (&Vec3::new(0.0, 0.0, 0.01), &Vec3::zeros()),
+            &Vec3::x(),
+            &Vec3::x(),
+            &g,
+        );
         assert!((tau - Vec3::new(0.0, 0.0, -1.0)).norm() < 1e-12);
+        // aligned and turning with the target: no torque; a turned body
+        // sees the reference rate in its own axes
+        let q = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
+        let w_ref_eci = Vec3::new(0.0, 0.0, 1e-3);
+        let w_body = q * w_ref_eci;
+        assert!(
+            (w_body - Vec3::new(0.0, -1e-3, 0.0)).norm() < 1e-15,
+            "{w_body:?}"
+        );
+        let tau = point_axis(&q, (&w_body, &w_ref_eci), &Vec3::x(), &Vec3::x(), &g);
+        assert!(tau.norm() < 1e-12, "{tau:?}");
         // a turned body: the error is measured in body axes
         let q = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.3);
         let (angle, _) = pointing_error(&q, &Vec3::x(), &(q.inverse() * Vec3::x()));

@@ -145,7 +145,7 @@ pub static VARIABLES: &[Var] = &[
     real("burn.thrust", 4, 800.0, "N", "main thrust during the burn (Table 2: 2 x 400 N)", P::BurnThrust),
     real("burn.ignite_error", 5, 0.087266, "rad", "largest pointing error at ignition (assumption: 5 deg)", P::IgniteError),
     real("attitude.kp", 6, 50.0, "N.m", "attitude proportional gain per radian of pointing error (assumption)", P::AttitudeKp),
-    real("attitude.kd", 7, 600.0, "N.m.s", "attitude rate gain per rad/s (assumption)", P::AttitudeKd),
+    real("attitude.kd", 7, 600.0, "N.m.s", "attitude rate gain per rad/s of body rate off the orbit rate (the targets turn with the orbit; assumption)", P::AttitudeKd),
     real("attitude.torque_max", 8, 20.0, "N.m", "largest control torque, norm (assumption: reaction wheels)", P::TorqueMax),
     real("range.target", 9, 103.0, "m", "distance held between the centres of mass (deorbit: 100 m of tether and two 1.5 m half-sides)", P::Range),
     real("range.kp", 10, 2.0, "N/m", "range proportional gain (assumption)", P::RangeKp),
