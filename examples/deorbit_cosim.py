@@ -50,6 +50,9 @@ RECORD_PLANT = [
     "rel.r_lvlh[1]",
     "rel.r_lvlh[2]",
     "rel.r_lvlh[3]",
+    "sun.direction_eci[1]",
+    "sun.direction_eci[2]",
+    "sun.direction_eci[3]",
     "energy.kinetic",
     "energy.elastic",
     "energy.potential",
@@ -57,7 +60,7 @@ RECORD_PLANT = [
     "energy.external_work",
     "energy.environment_work",
 ]
-RECORD_GNC = ["thrust", "gnc.mode", "gnc.pointing_error", "gnc.thrust_loss", "gnc.rcs_duty", "rcs.force[1]", "rcs.force[2]", "rcs.force[3]"]
+RECORD_GNC = ["thrust", "gnc.mode", "gnc.pointing_error", "gnc.thrust_loss", "gnc.rcs_duty", "gnc.sun_incidence", "rcs.force[1]", "rcs.force[2]", "rcs.force[3]"]
 
 
 class Fmu:
@@ -106,7 +109,7 @@ def couplings(plant: Fmu, gnc: Fmu):
     return reads, drives
 
 
-def run(burn_s: float, coast_s: float, h: float, recovery: bool, start_s: float = 60.0, plant_params=None, until_altitude_m=None):
+def run(burn_s: float, coast_s: float, h: float, recovery: bool, start_s: float = 60.0, plant_params=None, until_altitude_m=None, gnc_params=None):
     """The scenario; returns (rows as dicts, wall seconds split by plant,
     controller, master). With `until_altitude_m` it stops after the burn as
     soon as the chaser is below that altitude (`coast_s` is then the most
@@ -117,7 +120,7 @@ def run(burn_s: float, coast_s: float, h: float, recovery: bool, start_s: float 
         gnc = Fmu(GNC, "gnc", work)
         reads, drives = couplings(plant, gnc)
         plant.set({"scene": "deorbit", **(plant_params or {})})
-        gnc.set({"burn.start": start_s, "burn.duration": burn_s, "recovery": recovery})
+        gnc.set({"burn.start": start_s, "burn.duration": burn_s, "recovery": recovery, **(gnc_params or {})})
         for s in (plant, gnc):
             s.slave.setupExperiment(startTime=0.0)
             s.slave.enterInitializationMode()

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{f501499c-7168-dbb4-bac6-a050d8eaef10}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{36fd0011-a0a7-d56a-208c-b3f6247466d8}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -383,6 +383,15 @@
     <ScalarVariable name="chaser.flight_path_angle" valueReference="282" description="chaser inertial flight path angle: ECI velocity above the local horizontal, negative descending (0 in free space)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
+    <ScalarVariable name="sun.direction_eci[1]" valueReference="283" description="unit vector from the chaser toward the Sun, ECI x (0 without orbit.epoch)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="sun.direction_eci[2]" valueReference="284" description="unit vector from the chaser toward the Sun, ECI y" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="sun.direction_eci[3]" valueReference="285" description="unit vector from the chaser toward the Sun, ECI z" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -469,6 +478,9 @@
       <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -554,6 +566,9 @@
       <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

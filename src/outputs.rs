@@ -82,6 +82,9 @@ pub struct Outputs {
     /// Chaser inertial flight path angle, velocity above the local
     /// horizontal (ECI) \[rad\] (0 in free space).
     pub chaser_flight_path_angle_rad: f64,
+    /// Unit vector from the chaser toward the Sun, ECI (0 without an
+    /// `orbit.epoch`).
+    pub sun_direction_eci: [f64; 3],
 }
 
 fn arr(v: Vec3) -> [f64; 3] {
@@ -154,6 +157,10 @@ pub fn compute(model: &Model, rigging: &Rigging, state: &State, ev: &Evaluated) 
             o.chaser_altitude_m = crate::orbit::geodetic::latitude_altitude(&r_abs).1;
             o.chaser_flight_path_angle_rad =
                 (r_abs.dot(&v_abs) / (r_abs.norm() * v_abs.norm())).asin();
+        }
+        if let Some(epoch) = &model.epoch {
+            let sun = crate::environment::sun::position_eci(epoch.days_since_j2000(state.t_s));
+            o.sun_direction_eci = arr((sun - r_abs).normalize());
         }
         o.chaser_q_eci_to_body = quat_of(y, lay.body_q(c));
         o.chaser_omega_body_rad_s = arr(vec3_at(y, lay.body_w(c)));

@@ -122,3 +122,15 @@ fn the_pressure_pushes_a_lit_cube_by_p_a_cr_over_m_from_the_sun() {
         - Vec3::from(dark_ref.outputs().chaser_v_eci_m_s);
     assert!(dv.norm() < 1e-6 * a * t, "{dv:?}");
 }
+
+#[test]
+fn the_sun_direction_output_points_at_the_equinox_sun_without_srp() {
+    // at the March equinox the Sun sits on the equinox of date: J2000 +x
+    // turned by 22 years of precession (0.31 deg) about the ecliptic pole,
+    // seen from 7000 km off the Earth's centre (5e-5 rad of parallax)
+    let mut sim = cube(600e3, 97.8, 90.0, "\"gravity\"");
+    let s = Vec3::from(sim.outputs().sun_direction_eci);
+    assert!((s.norm() - 1.0).abs() < 1e-12);
+    let off_deg = s.angle(&Vec3::x()).to_degrees();
+    assert!((off_deg - 0.31).abs() < 0.05, "{off_deg} deg off J2000 x");
+}

@@ -100,6 +100,18 @@
       <Variable simulator="gnc" name="tether.tension"/>
     </VariableConnection>
     <VariableConnection>
+      <Variable simulator="plant" name="sun.direction_eci[1]"/>
+      <Variable simulator="gnc" name="sun.direction_eci[1]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="sun.direction_eci[2]"/>
+      <Variable simulator="gnc" name="sun.direction_eci[2]"/>
+    </VariableConnection>
+    <VariableConnection>
+      <Variable simulator="plant" name="sun.direction_eci[3]"/>
+      <Variable simulator="gnc" name="sun.direction_eci[3]"/>
+    </VariableConnection>
+    <VariableConnection>
       <Variable simulator="plant" name="thrust"/>
       <Variable simulator="gnc" name="thrust"/>
     </VariableConnection>

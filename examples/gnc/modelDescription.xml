@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet_gnc" guid="{ffa576aa-cdc0-9417-0df0-dca917b529b4}" description="The paper&apos;s de-orbit GNC (Benvenuto, Lavagna &amp; Salvi 2016, section 4.1) as an FMI 2.0 Co-Simulation FMU for the tethernet plant: attitude PD in absolute and relative modes, PWM RCS position PD, event-driven burn and post-burn recovery" version="0.1.0" generationTool="tethernet-gnc 0.1.0 (examples/gnc)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet_gnc" guid="{743ec4f3-4186-3eeb-fb90-9ecab4844aaa}" description="The paper&apos;s de-orbit GNC (Benvenuto, Lavagna &amp; Salvi 2016, section 4.1) as an FMI 2.0 Co-Simulation FMU for the tethernet plant: attitude PD in absolute and relative modes, PWM RCS position PD, event-driven burn and post-burn recovery" version="0.1.0" generationTool="tethernet-gnc 0.1.0 (examples/gnc)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet_gnc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -99,6 +99,18 @@
     <ScalarVariable name="chaser.thrust_axis_body[3]" valueReference="18" description="main thrust direction, chaser body z" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="panel.steering" valueReference="19" description="solar-panel steering: roll about the thrust axis to bring the panel normal nearest the Sun (paper section 4.1)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="panel.normal_body[1]" valueReference="20" description="solar-panel normal, chaser body x (across the thrust axis; assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="panel.normal_body[2]" valueReference="21" description="solar-panel normal, chaser body y" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="panel.normal_body[3]" valueReference="22" description="solar-panel normal, chaser body z" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="chaser.q.x" valueReference="100" description="chaser attitude quaternion ECI to body, x" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
@@ -159,6 +171,15 @@
     <ScalarVariable name="tether.tension" valueReference="119" description="tether tension at the chaser" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="sun.direction_eci[1]" valueReference="120" description="unit vector from the chaser toward the Sun, ECI x (zero: no steering)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sun.direction_eci[2]" valueReference="121" description="unit vector from the chaser toward the Sun, ECI y" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sun.direction_eci[3]" valueReference="122" description="unit vector from the chaser toward the Sun, ECI z" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="thrust" valueReference="200" description="main thrust command along the chaser thrust axis" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
@@ -195,35 +216,40 @@
     <ScalarVariable name="gnc.rcs_duty" valueReference="211" description="share of axis-samples with an RCS pulse since t = 0" causality="output" variability="discrete" initial="calculated">
       <Real/>
     </ScalarVariable>
+    <ScalarVariable name="gnc.sun_incidence" valueReference="212" description="angle between the solar-panel normal and the Sun (0: facing it)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -599,6 +599,7 @@ fn output_real(o: &Outputs, slot: Output) -> f64 {
         Output::BodyContactForce => o.body_contact_force_n,
         Output::ChaserAltitude => o.chaser_altitude_m,
         Output::ChaserFlightPathAngle => o.chaser_flight_path_angle_rad,
+        Output::SunDirection(k) => o.sun_direction_eci[k],
         Output::ContactCount | Output::ContactImpact | Output::RhsEvals => {
             unreachable!("not a Real output")
         }

@@ -128,6 +128,8 @@ pub enum Output {
     ChaserAltitude,
     /// `chaser.flight_path_angle`.
     ChaserFlightPathAngle,
+    /// `sun.direction_eci[k]`.
+    SunDirection(usize),
 }
 
 /// Where a variable's value lives.
@@ -376,6 +378,9 @@ pub static VARIABLES: &[Var] = &[
     output("contact.body_force", 280, "N", "magnitude of the chaser-target contact force (0 without effect body_contact)", O::BodyContactForce),
     output("chaser.altitude", 281, "m", "chaser altitude above the WGS-84 ellipsoid (0 in free space)", O::ChaserAltitude),
     output("chaser.flight_path_angle", 282, "rad", "chaser inertial flight path angle: ECI velocity above the local horizontal, negative descending (0 in free space)", O::ChaserFlightPathAngle),
+    output("sun.direction_eci[1]", 283, "", "unit vector from the chaser toward the Sun, ECI x (0 without orbit.epoch)", O::SunDirection(0)),
+    output("sun.direction_eci[2]", 284, "", "unit vector from the chaser toward the Sun, ECI y", O::SunDirection(1)),
+    output("sun.direction_eci[3]", 285, "", "unit vector from the chaser toward the Sun, ECI z", O::SunDirection(2)),
 ];
 
 /// The row of value reference `vr`, if any.

@@ -86,6 +86,8 @@ pub struct Model {
     /// The outer boxes of the chaser and target, which drag and solar
     /// pressure act on (empty when both are off).
     pub surfaces: Vec<(usize, crate::contact::compound::Compound)>,
+    /// UTC at t = 0 (`orbit.epoch`); `None` when the scene gives none.
+    pub epoch: Option<crate::orbit::time::Epoch>,
     /// Integrator settings.
     pub integrator: IntegratorSettings,
     /// Where each quantity sits in the state vector.

@@ -95,3 +95,27 @@ def test_libcosim_runs_the_same_system_from_its_osp_structure_and_agrees(tmp_pat
     print(f"libcosim against the fmpy master over 40 s: largest difference {worst:.2e} of a variable's range")
     assert len(cosim) == 40 and max(r["thrust"] for r in cosim) == 800.0
     assert worst < 1e-9
+
+
+def test_panel_steering_rolls_the_panel_as_near_the_sun_as_the_thrust_axis_allows():
+    # the best a roll about the thrust axis can do: |90 deg - angle(Sun, thrust
+    # direction)|; steering reaches it within a minute (from ~90 deg) and
+    # leaves the thrust axis where it was
+    def incidence(steer):
+        rows, _ = deorbit_cosim.run(40.0, 0.0, 0.1, True, start_s=60.0, gnc_params={"panel.steering": steer})
+        late = [r for r in rows if r["time"] > 70.0]
+        inc = np.degrees([r["gnc.sun_incidence"] for r in late])
+        best = []
+        for r in late:
+            sun = np.array([r[f"sun.direction_eci[{k}]"] for k in (1, 2, 3)])
+            v = np.array([r[f"chaser.v_eci[{k}]"] for k in (1, 2, 3)])
+            best.append(abs(90.0 - np.degrees(np.arccos(np.dot(sun, -v) / np.linalg.norm(v)))))
+        pointing = np.degrees([r["gnc.pointing_error"] for r in late]).max()
+        return inc, np.array(best), pointing
+
+    steered, best, pointing_steered = incidence(True)
+    free, _, pointing_free = incidence(False)
+    print(f"panel off the Sun after 70 s: steered {steered.max():.3f} deg (best {best.min():.3f}), free {free.min():.1f} deg")
+    assert np.all(steered - best < 0.05), (steered - best).max()
+    assert np.all(free > best + 45.0)
+    assert pointing_steered < 0.2 and pointing_free < 0.2

@@ -31,6 +31,8 @@ pub struct Sensed {
     pub rel_v_lvlh: Vec3,
     /// `tether.tension` \[N\].
     pub tension_n: f64,
+    /// `sun.direction_eci`: unit vector toward the Sun (zero: unknown).
+    pub sun_eci: Vec3,
 }
 
 /// What it commands (the plant's inputs of the same names).
@@ -71,6 +73,10 @@ pub struct Settings {
     pub recovery: bool,
     /// The main thrust's direction in body axes.
     pub thrust_axis_body: Vec3,
+    /// Roll the panel toward the Sun about the thrust axis.
+    pub steering: bool,
+    /// The solar-panel normal in body axes (unit, across the thrust axis).
+    pub panel_normal_body: Vec3,
 }
 
 /// Phase of the manoeuvre (also the `gnc.mode` output).
@@ -108,6 +114,8 @@ pub struct Controller {
     pub rcs_pulses: u64,
     /// Axis-samples so far.
     pub rcs_slots: u64,
+    /// Panel normal off the Sun at the last sample \[rad\].
+    pub sun_incidence_rad: f64,
 }
 
 impl Controller {
@@ -155,13 +163,20 @@ impl Controller {
         } else {
             Vec3::zeros()
         };
-        let torque = laws::point_axis(
-            &q,
-            (&s.chaser_omega_body, &omega_orbit_eci),
-            &set.thrust_axis_body,
-            &target,
-            &set.attitude,
-        );
+        let rates = (&s.chaser_omega_body, &omega_orbit_eci);
+        let axis = (&set.thrust_axis_body, &target);
+        let torque = if set.steering && s.sun_eci != Vec3::zeros() {
+            laws::steer(
+                &q,
+                rates,
+                axis,
+                (&set.panel_normal_body, &s.sun_eci),
+                &set.attitude,
+            )
+        } else {
+            laws::point_axis(&q, rates, axis.0, axis.1, &set.attitude)
+        };
+        self.sun_incidence_rad = laws::sun_incidence(&q, &set.panel_normal_body, &s.sun_eci);
         let thrust = if self.phase == Phase::Burn {
             set.burn_thrust_n
         } else {

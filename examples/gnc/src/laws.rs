@@ -64,20 +64,83 @@ pub fn pointing_error(
 /// default gains).
 pub fn point_axis(
     q_eci_to_body: &UnitQuaternion<f64>,
-    (omega_body, omega_ref_eci): (&Vec3, &Vec3),
+    rates: (&Vec3, &Vec3),
     axis_body: &Vec3,
     target_eci: &Vec3,
     g: &AttitudeGains,
 ) -> Vec3 {
     let (_, rot) = pointing_error(q_eci_to_body, axis_body, target_eci);
+    pd_torque(q_eci_to_body, rates, &rot, g)
+}
+
+/// The PD torque \[N m, body\] of an attitude error `rot_body` (rotation
+/// vector, body axes) and the rates (body rates, reference rate ECI).
+fn pd_torque(
+    q_eci_to_body: &UnitQuaternion<f64>,
+    (omega_body, omega_ref_eci): (&Vec3, &Vec3),
+    rot_body: &Vec3,
+    g: &AttitudeGains,
+) -> Vec3 {
     let omega_ref_body = q_eci_to_body * omega_ref_eci;
-    let tau = rot * g.kp_n_m_rad - (omega_body - omega_ref_body) * g.kd_n_m_s_rad;
+    let tau = rot_body * g.kp_n_m_rad - (omega_body - omega_ref_body) * g.kd_n_m_s_rad;
     let n = tau.norm();
     if n > g.torque_max_n_m {
         tau * (g.torque_max_n_m / n)
     } else {
         tau
     }
+}
+
+/// Solar-panel steering: the attitude error (rotation vector, body axes)
+/// that turns `axis_body` onto `target_eci` and, about that axis, the panel
+/// normal `normal_body` as near the Sun direction `sun_eci` as it can go
+/// (onto the Sun's projection across the axis). `None` when the Sun lies
+/// within 0.06 deg of the axis line: the roll is then free.
+pub fn steering_error(
+    q_eci_to_body: &UnitQuaternion<f64>,
+    axis_body: &Vec3,
+    target_eci: &Vec3,
+    normal_body: &Vec3,
+    sun_eci: &Vec3,
+) -> Option<Vec3> {
+    let a = axis_body.normalize();
+    let n = (normal_body - a * a.dot(normal_body)).try_normalize(1e-9)?;
+    let t = (q_eci_to_body * target_eci).normalize();
+    let s = q_eci_to_body * sun_eci;
+    let s_across = (s - t * t.dot(&s)).try_normalize(1e-3)?;
+    // the rotation taking the body triad (a, n, a x n) onto (t, s_across, t x s_across)
+    let from = Matrix3::from_columns(&[a, n, a.cross(&n)]);
+    let to = Matrix3::from_columns(&[t, s_across, t.cross(&s_across)]);
+    let turn = nalgebra::Rotation3::from_matrix_unchecked(to * from.transpose());
+    Some(turn.scaled_axis())
+}
+
+/// [`point_axis`] with the panel steered ([`steering_error`]), or the axis
+/// alone where the roll is free.
+pub fn steer(
+    q_eci_to_body: &UnitQuaternion<f64>,
+    rates: (&Vec3, &Vec3),
+    (axis_body, target_eci): (&Vec3, &Vec3),
+    (normal_body, sun_eci): (&Vec3, &Vec3),
+    g: &AttitudeGains,
+) -> Vec3 {
+    match steering_error(q_eci_to_body, axis_body, target_eci, normal_body, sun_eci) {
+        Some(rot) => pd_torque(q_eci_to_body, rates, &rot, g),
+        None => point_axis(q_eci_to_body, rates, axis_body, target_eci, g),
+    }
+}
+
+/// Angle between the panel normal `normal_body` and the Sun direction
+/// `sun_eci` \[rad\] (0: the panel faces the Sun).
+pub fn sun_incidence(
+    q_eci_to_body: &UnitQuaternion<f64>,
+    normal_body: &Vec3,
+    sun_eci: &Vec3,
+) -> f64 {
+    let s = (q_eci_to_body * sun_eci)
+        .try_normalize(1e-12)
+        .unwrap_or(Vec3::zeros());
+    normal_body.normalize().dot(&s).clamp(-1.0, 1.0).acos()
 }
 
 /// Relative position PD gains.
@@ -199,6 +262,44 @@ mod tests {
         let q = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.3);
         let (angle, _) = pointing_error(&q, &Vec3::x(), &(q.inverse() * Vec3::x()));
         assert!(angle < 1e-7, "{angle}");
+    }
+
+    #[test]
+    fn steering_rolls_the_panel_onto_the_sun_about_the_thrust_axis() {
+        // thrust axis body -y on ECI +x, the Sun along ECI +z: the panel
+        // normal (body x) must face +z
+        let (axis, target, normal, sun) = (-Vec3::y(), Vec3::x(), Vec3::x(), Vec3::z());
+        // a body with -y on +x and x on +z: body -> ECI columns (z, -x, -y)
+        let body_to_eci = Matrix3::from_columns(&[Vec3::z(), -Vec3::x(), -Vec3::y()]);
+        let rot = nalgebra::Rotation3::from_matrix_unchecked(body_to_eci);
+        let q = UnitQuaternion::from_rotation_matrix(&rot).inverse();
+        let err = steering_error(&q, &axis, &target, &normal, &sun).unwrap();
+        assert!(err.norm() < 1e-12, "{err:?}");
+        assert!(sun_incidence(&q, &normal, &sun) < 1e-7);
+        // rolled 30 deg about the thrust axis: the error is that roll back
+        let roll = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), std::f64::consts::FRAC_PI_6);
+        let q_rolled = roll * q;
+        let err = steering_error(&q_rolled, &axis, &target, &normal, &sun).unwrap();
+        assert!(
+            (err - Vec3::y() * std::f64::consts::FRAC_PI_6).norm() < 1e-9,
+            "{err:?}"
+        );
+        assert!(
+            (sun_incidence(&q_rolled, &normal, &sun) - std::f64::consts::FRAC_PI_6).abs() < 1e-9
+        );
+        // the same error off the target axis too: primary part as pointing_error
+        let (_, rot) = pointing_error(&q, &axis, &Vec3::new(1.0, 0.1, 0.0).normalize());
+        let err = steering_error(
+            &q,
+            &axis,
+            &Vec3::new(1.0, 0.1, 0.0).normalize(),
+            &normal,
+            &sun,
+        )
+        .unwrap();
+        assert!((err - rot).norm() < 1e-9, "{err:?} vs {rot:?}");
+        // the Sun on the axis line: no roll to steer
+        assert!(steering_error(&q, &axis, &target, &normal, &Vec3::x()).is_none());
     }
 
     #[test]

@@ -30,7 +30,7 @@ pub static INFO: Info<Slot> = Info {
     enumerations: Vec::new,
     default_experiment: (0.0, 100.0, 0.1),
     state_magic: b"TNETGNC\0",
-    state_version: 1,
+    state_version: 2,
     html_sections: Vec::new,
 };
 
@@ -38,21 +38,28 @@ pub static INFO: Info<Slot> = Info {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Values {
     /// Real parameters by table order.
-    reals: [f64; 18],
+    reals: [f64; REALS],
     /// `recovery`.
     recovery: bool,
+    /// `panel.steering`.
+    steering: bool,
 }
+
+/// Real parameters (slots of [`index`]).
+const REALS: usize = 21;
 
 impl Values {
     fn start() -> Self {
         let mut v = Values {
-            reals: [0.0; 18],
+            reals: [0.0; REALS],
             recovery: true,
+            steering: false,
         };
         for row in VARIABLES {
             match (row.slot, row.start) {
                 (Slot::Param(p), Start::Real(x)) => v.reals[index(p)] = x,
                 (Slot::Param(Param::Recovery), Start::Boolean(b)) => v.recovery = b,
+                (Slot::Param(Param::Steering), Start::Boolean(b)) => v.steering = b,
                 _ => {}
             }
         }
@@ -94,6 +101,18 @@ impl Values {
                 "chaser.thrust_axis_body = [0, 0, 0]: expected a direction",
             ));
         };
+        let normal = Vec3::new(
+            get(Param::PanelNormal(0)),
+            get(Param::PanelNormal(1)),
+            get(Param::PanelNormal(2)),
+        );
+        let across = normal - axis * axis.dot(&normal);
+        let Some(panel_normal_body) = across.try_normalize(1e-6 * normal.norm().max(1e-300)) else {
+            return Err(error(format!(
+                "panel.normal_body = [{}, {}, {}]: expected a direction across chaser.thrust_axis_body",
+                normal.x, normal.y, normal.z
+            )));
+        };
         let s = Settings {
             period_s: positive(Param::Period)?,
             burn_start_s: non_negative(Param::BurnStart)?,
@@ -115,6 +134,8 @@ impl Values {
             slack_tension_n: non_negative(Param::SlackTension)?,
             recovery: self.recovery,
             thrust_axis_body: axis,
+            steering: self.steering,
+            panel_normal_body,
         };
         if s.rcs_force_n > 0.0 && s.rcs_force_n * s.period_s < s.rcs_min_impulse_n_s {
             return Err(error(format!(
@@ -146,6 +167,8 @@ fn index(p: Param) -> usize {
         Param::SlackTension => 13,
         Param::Recovery => 14,
         Param::ThrustAxis(k) => 15 + k,
+        Param::Steering => 14, // Boolean: its slot, like Recovery's, stays unused
+        Param::PanelNormal(k) => 18 + k,
     }
 }
 
@@ -176,6 +199,7 @@ fn sensed_mut(s: &mut Sensed, i: Input) -> &mut f64 {
         Input::RelR(k) => &mut s.rel_r_lvlh[k],
         Input::RelV(k) => &mut s.rel_v_lvlh[k],
         Input::Tension => &mut s.tension_n,
+        Input::Sun(k) => &mut s.sun_eci[k],
     }
 }
 
@@ -202,6 +226,7 @@ fn output_real(c: &Controller, o: Output) -> f64 {
         Output::PointingError => c.pointing_error_rad,
         Output::ThrustLoss => c.thrust_loss_n,
         Output::RcsDuty => c.rcs_pulses as f64 / (c.rcs_slots.max(1) as f64),
+        Output::SunIncidence => c.sun_incidence_rad,
         Output::Mode | Output::Slack => unreachable!("not a Real output"),
     }
 }
@@ -232,12 +257,13 @@ impl fmi2::Model for Gnc {
         self.settings = Some(s);
         self.controller = Controller::new();
         Ok(format!(
-            "GNC ready: sample period {} s, burn of {} N for {} s from t = {} s, recovery {}",
+            "GNC ready: sample period {} s, burn of {} N for {} s from t = {} s, recovery {}, panel steering {}",
             s.period_s,
             s.burn_thrust_n,
             s.burn_duration_s,
             s.burn_start_s,
-            if s.recovery { "on" } else { "off" }
+            if s.recovery { "on" } else { "off" },
+            if s.steering { "on" } else { "off" }
         ))
     }
 
@@ -259,6 +285,7 @@ impl fmi2::Model for Gnc {
     fn get_boolean(&mut self, v: &Var, _log: &Logger) -> Result<bool, FmiError> {
         match v.slot {
             Slot::Param(Param::Recovery) => Ok(self.values.recovery),
+            Slot::Param(Param::Steering) => Ok(self.values.steering),
             Slot::Output(Output::Slack) => Ok(self.controller.slack),
             s => unreachable!("boolean slot {s:?}"),
         }
@@ -284,6 +311,7 @@ impl fmi2::Model for Gnc {
     fn set_boolean(&mut self, v: &Var, x: bool, _log: &Logger) -> FmiResult {
         match v.slot {
             Slot::Param(Param::Recovery) => self.values.recovery = x,
+            Slot::Param(Param::Steering) => self.values.steering = x,
             s => unreachable!("boolean slot {s:?}"),
         }
         Ok(fmi2Status::OK)
@@ -349,13 +377,16 @@ impl fmi2::Model for Gnc {
 }
 
 /// Words of a serialized state.
-const STATE_WORDS: usize = 18 + 1 + 20 + 6 + 3 + 7 + 5;
+const STATE_WORDS: usize = REALS + 2 + 23 + 6 + 3 + 7 + 4;
 
 /// The state as words: parameters, readings, the controller's memory, and
 /// whether it was initialized.
 fn encode_values(st: &GncState) -> Vec<f64> {
     let mut x: Vec<f64> = st.values.reals.to_vec();
-    x.push(st.values.recovery as u8 as f64);
+    x.extend([
+        st.values.recovery as u8 as f64,
+        st.values.steering as u8 as f64,
+    ]);
     let s = &st.sensed;
     x.extend(s.chaser_q_xyzw);
     for v in [
@@ -364,6 +395,7 @@ fn encode_values(st: &GncState) -> Vec<f64> {
         s.chaser_v_eci,
         s.rel_r_lvlh,
         s.rel_v_lvlh,
+        s.sun_eci,
     ] {
         x.extend(v.iter());
     }
@@ -384,55 +416,74 @@ fn encode_values(st: &GncState) -> Vec<f64> {
     x.extend([
         c.rcs_pulses as f64,
         c.rcs_slots as f64,
+        c.sun_incidence_rad,
         st.settings.is_some() as u8 as f64,
     ]);
-    x.extend([0.0, 0.0]);
     debug_assert_eq!(x.len(), STATE_WORDS);
     x
 }
 
+/// Reads the words in [`encode_values`]' order.
+struct Words<'a>(std::slice::Iter<'a, f64>);
+
+impl Words<'_> {
+    fn next(&mut self) -> f64 {
+        *self.0.next().expect("STATE_WORDS checked")
+    }
+    fn v3(&mut self) -> Vec3 {
+        Vec3::new(self.next(), self.next(), self.next())
+    }
+    fn flag(&mut self) -> bool {
+        self.next() != 0.0
+    }
+}
+
 fn decode_values(x: &[f64]) -> Result<GncState, String> {
-    let v3 = |k: usize| Vec3::new(x[k], x[k + 1], x[k + 2]);
-    let mut reals = [0.0; 18];
-    reals.copy_from_slice(&x[..18]);
+    let mut w = Words(x.iter());
+    let mut reals = [0.0; REALS];
+    reals.iter_mut().for_each(|r| *r = w.next());
     let values = Values {
         reals,
-        recovery: x[18] != 0.0,
+        recovery: w.flag(),
+        steering: w.flag(),
     };
     let sensed = Sensed {
-        chaser_q_xyzw: [x[19], x[20], x[21], x[22]],
-        chaser_omega_body: v3(23),
-        chaser_r_eci: v3(26),
-        chaser_v_eci: v3(29),
-        rel_r_lvlh: v3(32),
-        rel_v_lvlh: v3(35),
-        tension_n: x[38],
+        chaser_q_xyzw: [w.next(), w.next(), w.next(), w.next()],
+        chaser_omega_body: w.v3(),
+        chaser_r_eci: w.v3(),
+        chaser_v_eci: w.v3(),
+        rel_r_lvlh: w.v3(),
+        rel_v_lvlh: w.v3(),
+        sun_eci: w.v3(),
+        tension_n: w.next(),
     };
-    let phase = match x[40] as i32 {
+    let next_sample_s = w.next();
+    let phase = match w.next() as i32 {
         1 => Phase::Stabilize,
         2 => Phase::Burn,
         3 => Phase::Recovery,
         p => return Err(format!("GNC state phase {p}, expected 1, 2 or 3")),
     };
     let controller = Controller {
-        next_sample_s: x[39],
+        next_sample_s,
         phase,
-        ignited_s: x[41],
-        pointing_error_rad: x[42],
-        thrust_loss_n: x[43],
-        slack: x[44] != 0.0,
+        ignited_s: w.next(),
+        pointing_error_rad: w.next(),
+        thrust_loss_n: w.next(),
+        slack: w.flag(),
         rcs: Rcs {
-            owed_n_s: [x[45], x[46], x[47]],
+            owed_n_s: [w.next(), w.next(), w.next()],
         },
         out: Commands {
-            thrust_n: x[48],
-            rcs_body_n: v3(49),
-            torque_body_n_m: v3(52),
+            thrust_n: w.next(),
+            rcs_body_n: w.v3(),
+            torque_body_n_m: w.v3(),
         },
-        rcs_pulses: x[55] as u64,
-        rcs_slots: x[56] as u64,
+        rcs_pulses: w.next() as u64,
+        rcs_slots: w.next() as u64,
+        sun_incidence_rad: w.next(),
     };
-    let settings = if x[57] != 0.0 {
+    let settings = if w.flag() {
         Some(values.settings().map_err(|e| e.message)?)
     } else {
         None

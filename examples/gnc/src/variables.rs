@@ -24,6 +24,8 @@ pub enum Param {
     SlackTension,
     Recovery,
     ThrustAxis(usize),
+    Steering,
+    PanelNormal(usize),
 }
 
 /// Inputs (plant outputs); indices 0-based.
@@ -37,6 +39,7 @@ pub enum Input {
     RelR(usize),
     RelV(usize),
     Tension,
+    Sun(usize),
 }
 
 /// Outputs (plant inputs and the controller's own signals).
@@ -51,6 +54,7 @@ pub enum Output {
     ThrustLoss,
     Slack,
     RcsDuty,
+    SunIncidence,
 }
 
 /// Where a variable's value lives.
@@ -157,6 +161,10 @@ pub static VARIABLES: &[Var] = &[
     real("chaser.thrust_axis_body[1]", 16, 0.0, "", "main thrust direction, chaser body x (deorbit preset: -y)", P::ThrustAxis(0)),
     real("chaser.thrust_axis_body[2]", 17, -1.0, "", "main thrust direction, chaser body y", P::ThrustAxis(1)),
     real("chaser.thrust_axis_body[3]", 18, 0.0, "", "main thrust direction, chaser body z", P::ThrustAxis(2)),
+    Var::param("panel.steering", 19, Boolean, Start::Boolean(false), "", "solar-panel steering: roll about the thrust axis to bring the panel normal nearest the Sun (paper section 4.1)", Slot::Param(P::Steering)),
+    real("panel.normal_body[1]", 20, 1.0, "", "solar-panel normal, chaser body x (across the thrust axis; assumption)", P::PanelNormal(0)),
+    real("panel.normal_body[2]", 21, 0.0, "", "solar-panel normal, chaser body y", P::PanelNormal(1)),
+    real("panel.normal_body[3]", 22, 0.0, "", "solar-panel normal, chaser body z", P::PanelNormal(2)),
     // inputs: the plant outputs of the same names
     input("chaser.q.x", 100, 0.0, "", "chaser attitude quaternion ECI to body, x", I::ChaserQ(0)),
     input("chaser.q.y", 101, 0.0, "", "chaser attitude quaternion ECI to body, y", I::ChaserQ(1)),
@@ -178,6 +186,9 @@ pub static VARIABLES: &[Var] = &[
     input("rel.v_lvlh[2]", 117, 0.0, "m/s", "target velocity relative to the chaser in the rotating LVLH, y", I::RelV(1)),
     input("rel.v_lvlh[3]", 118, 0.0, "m/s", "target velocity relative to the chaser in the rotating LVLH, z", I::RelV(2)),
     input("tether.tension", 119, 0.0, "N", "tether tension at the chaser", I::Tension),
+    input("sun.direction_eci[1]", 120, 0.0, "", "unit vector from the chaser toward the Sun, ECI x (zero: no steering)", I::Sun(0)),
+    input("sun.direction_eci[2]", 121, 0.0, "", "unit vector from the chaser toward the Sun, ECI y", I::Sun(1)),
+    input("sun.direction_eci[3]", 122, 0.0, "", "unit vector from the chaser toward the Sun, ECI z", I::Sun(2)),
     // outputs: the plant inputs of the same names, then the controller's signals
     output("thrust", 200, Real, "N", "main thrust command along the chaser thrust axis", O::Thrust),
     output("rcs.force[1]", 201, Real, "N", "RCS force command, chaser body x (0 or +-rcs.force_max)", O::Rcs(0)),
@@ -191,4 +202,5 @@ pub static VARIABLES: &[Var] = &[
     output("gnc.thrust_loss", 209, Real, "N", "thrust lost to the misalignment with the anti-velocity, T (1 - cos angle)", O::ThrustLoss),
     output("gnc.slack", 210, Boolean, "", "the tether tension is below slack.tension", O::Slack),
     output("gnc.rcs_duty", 211, Real, "", "share of axis-samples with an RCS pulse since t = 0", O::RcsDuty),
+    output("gnc.sun_incidence", 212, Real, "rad", "angle between the solar-panel normal and the Sun (0: facing it)", O::SunIncidence),
 ];

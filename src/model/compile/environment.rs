@@ -18,6 +18,8 @@ pub(super) struct Environment {
     pub(super) drag: Option<DragModel>,
     pub(super) srp: Option<SrpModel>,
     pub(super) surfaces: Vec<(usize, Compound)>,
+    /// `orbit.epoch`, when given.
+    pub(super) epoch: Option<Epoch>,
 }
 
 /// The drag and srp models of `scene` for segments of `kinds` and
@@ -62,6 +64,7 @@ pub(super) fn environment(
         drag,
         srp,
         surfaces,
+        epoch,
     })
 }
 

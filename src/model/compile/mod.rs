@@ -118,6 +118,7 @@ impl Model {
             srp: env.srp,
             propulsion,
             surfaces: env.surfaces,
+            epoch: env.epoch,
             integrator,
             layout,
             y0,
