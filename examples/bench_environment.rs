@@ -1,4 +1,4 @@
-//! What the orbital environment costs on the `deorbit` preset (10-segment
+//! What the orbital environment costs on the `deorbit` preset (5-segment
 //! tether, two bodies, verlet): the 800 N burn for `--span` seconds
 //! (default 20) with the preset's gravity, J2 and gradient alone, then with
 //! drag (exponential or NRLMSISE-00), with solar pressure, and with both

@@ -157,8 +157,9 @@ def run(burn_s: float, coast_s: float, h: float, recovery: bool, start_s: float 
         shutil.rmtree(work, ignore_errors=True)
 
 
-def osp_structure(burn_s: float, h: float, recovery: bool, start_s: float = 60.0, fmu_dir: str = "../../target/fmu") -> str:
-    """The same system for libcosim: an OSP system structure connecting equal names."""
+def osp_structure(burn_s: float, h: float, recovery: bool, start_s: float = 60.0, fmu_dir: str = "../../target/fmu", segments: int = 0) -> str:
+    """The same system for libcosim: an OSP system structure connecting
+    equal names (`segments` > 0 sets the plant's tether.segments)."""
     plant = read_model_description(str(PLANT))
     gnc = read_model_description(str(GNC))
     p_vars = {v.name: v for v in plant.modelVariables}
@@ -173,6 +174,7 @@ def osp_structure(burn_s: float, h: float, recovery: bool, start_s: float = 60.0
         f'    <Simulator name="plant" source="{fmu_dir}/tethernet.fmu">',
         "      <InitialValues>",
         '        <InitialValue variable="scene"><String value="deorbit"/></InitialValue>',
+        *([f'        <InitialValue variable="tether.segments"><Integer value="{segments}"/></InitialValue>'] if segments else []),
         "      </InitialValues>",
         "    </Simulator>",
         f'    <Simulator name="gnc" source="{fmu_dir}/tethernet_gnc.fmu">',

@@ -161,7 +161,7 @@ def plots(rows, quiet, out: pathlib.Path):
     fig.savefig(out / "deorbit_trajectory.png", dpi=110)
 
 
-def mission(h, interface_m, coast_s=3000.0):
+def mission(h, interface_m, coast_s=3000.0, segments=0):
     """Through libcosim: the burn with recovery to the interface, and the
     burn without recovery for 900 s after it; (rows, quiet rows, wall s of the first)."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -169,7 +169,7 @@ def mission(h, interface_m, coast_s=3000.0):
         for recovery in (True, False):
             osp[recovery] = pathlib.Path(tmp) / f"recovery_{recovery}" / "OspSystemStructure.xml"
             osp[recovery].parent.mkdir()
-            osp[recovery].write_text(dc.osp_structure(BURN_S, h, recovery, fmu_dir=str(dc.PLANT.parent)))
+            osp[recovery].write_text(dc.osp_structure(BURN_S, h, recovery, fmu_dir=str(dc.PLANT.parent), segments=segments))
         t0 = time.perf_counter()
         rows = dc.run_libcosim(osp[True], START_S + BURN_S + coast_s, h, every=10, until_altitude_m=interface_m)
         wall = time.perf_counter() - t0

@@ -443,9 +443,9 @@ fn deorbit_burn(safety: f64, slow_s: Option<f64>) -> (Vec3, Vec3) {
         .find(|(n, _)| *n == "deorbit")
         .unwrap()
         .1;
-    // 20 segments as measured below (the preset's 10 take 4x longer
-    // substeps: the kicks then move it by 1.7%, a seventh of the step's effect)
-    let mut text = preset.replace("segments = 10 ", "segments = 20 ").replace(
+    // 20 segments as measured below (fewer take longer substeps and the
+    // kicks' share grows: at 10 segments 1.7%, a seventh of the step's effect)
+    let mut text = preset.replace("segments = 5 ", "segments = 20 ").replace(
         "[integrator]",
         &format!(
             "[integrator]\nsafety = {safety}\nslow_step_s = {}",

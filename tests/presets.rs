@@ -198,10 +198,10 @@ fn iod_links_chaser_tether_and_net_centre() {
 }
 
 #[test]
-fn deorbit_has_a_100_m_tether_of_10_segments() {
+fn deorbit_has_a_100_m_tether_of_5_segments() {
     let (scene, m) = load("deorbit");
     let t = scene.tether.as_ref().unwrap();
-    assert_eq!(m.roles.tether.len(), 10);
+    assert_eq!(m.roles.tether.len(), 5);
     let total: f64 = m
         .roles
         .tether
