@@ -30,9 +30,11 @@ demo: fmu venv
 	$(VPY) examples/iod_capture.py $(DEMO_TOW_S)
 
 # the paper's section 4.1 through libcosim: 1300 s burn under the GNC FMU,
-# coast to 120 km, the same burn without recovery (figures and plots in out/)
+# coast to 120 km, the same burn without recovery; then fixed point against
+# the net link in a 300 s burn (about 75 s wall); figures and plots in out/
 demo-deorbit: fmu venv
 	$(VPY) examples/deorbit_figures.py
+	$(VPY) examples/deorbit_link.py
 
 rust-test:
 	cargo fmt --all --check

@@ -109,11 +109,12 @@ def couplings(plant: Fmu, gnc: Fmu):
     return reads, drives
 
 
-def run(burn_s: float, coast_s: float, h: float, recovery: bool, start_s: float = 60.0, plant_params=None, until_altitude_m=None, gnc_params=None):
+def run(burn_s: float, coast_s: float, h: float, recovery: bool, start_s: float = 60.0, plant_params=None, until_altitude_m=None, gnc_params=None, host=None, record=()):
     """The scenario; returns (rows as dicts, wall seconds split by plant,
     controller, master). With `until_altitude_m` it stops after the burn as
     soon as the chaser is below that altitude (`coast_s` is then the most
-    it coasts)."""
+    it coasts). `host(t, plant)`, when given, sets more plant inputs before
+    each step (a capture sequence); `record` names more plant outputs."""
     work = pathlib.Path(tempfile.mkdtemp(prefix="deorbit_"))
     try:
         plant = Fmu(PLANT, "plant", work)
@@ -136,12 +137,14 @@ def run(burn_s: float, coast_s: float, h: float, recovery: bool, start_s: float 
             sensed, commands = plant.slave.getReal(reads_vr), gnc.slave.getReal(drives_vr_g)
             gnc.slave.setReal(gnc_in, sensed)
             plant.slave.setReal(drives_vr_p, commands)
+            if host is not None:
+                host(t, plant)
             b = time.perf_counter()
             gnc.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
             c = time.perf_counter()
             plant.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
             d = time.perf_counter()
-            row = {"time": t + h, **plant.get(RECORD_PLANT), **gnc.get(RECORD_GNC)}
+            row = {"time": t + h, **plant.get(RECORD_PLANT + list(record)), **gnc.get(RECORD_GNC)}
             rows.append(row)
             wall["controller"] += c - b
             wall["plant"] += d - c
