@@ -214,6 +214,13 @@ impl Simulation {
                 state.y.len()
             ));
         }
+        if !state.t_s.is_finite() {
+            return Err(format!(
+                "state time {} s: expected a finite time",
+                state.t_s
+            ));
+        }
+        crate::diagnostics::check_finite(&self.model, &state.y)?;
         let reeled = &state.closing_reeled_m;
         let Some(ring) = &self.model.closing else {
             return match reeled.is_empty() {

@@ -617,8 +617,15 @@ fn debug_logging_follows_set_debug_logging() {
     );
     let n = f.messages().len();
     assert_eq!(f.step(0.1, 0.1), fmi2Status::OK);
+    assert_eq!(
+        f.messages().len(),
+        n,
+        "all categories off: no debug message"
+    );
+    // an Error status always comes with its message (issue 13)
     assert_eq!(f.step(0.2, -1.0), fmi2Status::Error);
-    assert_eq!(f.messages().len(), n, "all categories off");
+    assert_eq!(f.messages().len(), n + 1, "{:?}", f.messages());
+    assert!(f.last_message().contains("[Error]"), "{}", f.last_message());
     assert_eq!(
         unsafe { fmi2SetDebugLogging(f.c, 1, 0, null()) },
         fmi2Status::OK

@@ -278,6 +278,12 @@ impl Plant {
         Ok(sim)
     }
 
+    /// [`Plant::ensure_sim`] for a restored state: its inputs were set (and
+    /// any clamp reported) when it was taken, so no warning is repeated.
+    fn ensure_sim_quietly(&mut self) -> Result<&mut Simulation, FmiError> {
+        self.ensure_sim(&Logger::silent())
+    }
+
     /// Recompute the output cache (one force evaluation).
     fn refresh(&mut self) {
         if let Some(sim) = self.sim.as_mut() {
@@ -487,7 +493,7 @@ impl fmi2::Model for Plant {
     }
 
     /// A state of other parameter values is refused.
-    fn restore(&mut self, st: &PlantState, log: &Logger) -> FmiResult {
+    fn restore(&mut self, st: &PlantState, _log: &Logger) -> FmiResult {
         if st.config_hash != self.params.hash() {
             return Err(error(format!(
                 "FMU state was taken with other parameter values (configuration hash {:016x}, this instance {:016x})",
@@ -502,7 +508,7 @@ impl fmi2::Model for Plant {
                 self.inputs
                     .winch_reeled_m
                     .resize(variables::WINCH_INPUTS, 0.0);
-                let sim = self.ensure_sim(log)?;
+                let sim = self.ensure_sim_quietly()?;
                 sim.set_state(s.clone()).map_err(|e| error(e.message))?;
             }
             None => self.invalidate(),
@@ -510,6 +516,10 @@ impl fmi2::Model for Plant {
         self.winch_warned = st.winch_warned;
         self.refresh();
         Ok(fmi2Status::OK)
+    }
+
+    fn state_time_s(st: &PlantState) -> Option<f64> {
+        st.state.as_ref().map(|s| s.t_s)
     }
 
     /// `config hash u64 | winch warned u8 | has state u8 | State::encode`.

@@ -93,10 +93,10 @@ def make_callbacks(log: Log) -> fmi2CallbackFunctions:
 
 @pytest.fixture
 def new_slave(unzipped, model_description):
-    """Factory: `new_slave(name) -> (slave, log)`, instantiated with logging on; freed after the test."""
+    """Factory: `new_slave(name) -> (slave, log)`, instantiated with logging on (unless `logging_on=False`); freed after the test."""
     made = []
 
-    def make(name="tn", guid=None, log=None):
+    def make(name="tn", guid=None, log=None, logging_on=True):
         log = Log() if log is None else log
         cb = make_callbacks(log)
         s = FMU2Slave(
@@ -105,7 +105,7 @@ def new_slave(unzipped, model_description):
             modelIdentifier=model_description.coSimulation.modelIdentifier,
             instanceName=name,
         )
-        s.instantiate(callbacks=cb, loggingOn=True)
+        s.instantiate(callbacks=cb, loggingOn=logging_on)
         s._test_callbacks = cb  # keep the ctypes callback alive
         made.append(s)
         return s, log

@@ -602,6 +602,9 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
                 state::deserialize(bytes, M::info(), &crate::xml::guid(M::info()))
                     .map_err(error)?;
             let model = M::decode(payload).map_err(error)?;
+            if let Some(t_s) = M::state_time_s(&model) {
+                state::check_time(&frame, t_s).map_err(error)?;
+            }
             store::<M>(
                 FMUstate,
                 FmuState {

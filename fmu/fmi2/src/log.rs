@@ -63,8 +63,9 @@ pub struct Logger {
 }
 
 impl Logger {
-    /// Errors and warnings are on unless switched off; the debug categories
-    /// follow `logging_on`.
+    /// Errors and warnings are on unless switched off (their messages with a
+    /// non-OK status reach the host anyway); the debug categories follow
+    /// `logging_on`.
     pub fn new(callbacks: fmi2CallbackFunctions, instance_name: CString, logging_on: bool) -> Self {
         let mut l = Self {
             callbacks,
@@ -75,6 +76,22 @@ impl Logger {
         l.enabled[Category::StatusError as usize] = true;
         l.enabled[Category::StatusWarning as usize] = true;
         l
+    }
+
+    /// A logger that sends nothing (a call whose messages were already
+    /// given, e.g. warnings replayed by a restored state).
+    pub fn silent() -> Self {
+        Self {
+            callbacks: fmi2CallbackFunctions {
+                logger: None,
+                allocate_memory: None,
+                free_memory: None,
+                step_finished: None,
+                component_environment: std::ptr::null_mut(),
+            },
+            instance_name: CString::default(),
+            enabled: [false; 5],
+        }
     }
 
     /// Every category on or off.
@@ -101,9 +118,12 @@ impl Logger {
         self.instance_name.to_str().unwrap_or("?")
     }
 
-    /// Send `message` (as is: `%` is escaped here) when `category` is on.
+    /// Send `message` (as is: `%` is escaped here) when `category` is on,
+    /// and always with a status other than OK: a Warning, Discard, Error or
+    /// Fatal is the host's only account of what went wrong, which
+    /// `fmi2SetDebugLogging` (debug logging) may not take away.
     pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
-        if !self.is_on(category) {
+        if status == fmi2Status::OK && !self.is_on(category) {
             return;
         }
         send(

@@ -141,4 +141,10 @@ pub trait Model: Sized + 'static {
     fn encode(st: &Self::State) -> Vec<u8>;
     /// The state of [`Model::encode`]'s bytes.
     fn decode(bytes: &[u8]) -> Result<Self::State, String>;
+    /// The model's own time in `st` \[s\] after the start time, where it
+    /// keeps one: a deserialized state must agree with its frame's host
+    /// time. Default: none.
+    fn state_time_s(_st: &Self::State) -> Option<f64> {
+        None
+    }
 }

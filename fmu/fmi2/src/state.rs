@@ -139,6 +139,7 @@ pub fn deserialize<'a, T>(
             body.len() - r.pos
         ));
     }
+    check_mode_and_times(mode, t_host_s, t_start_s, t_stop)?;
     let st = FmuState {
         mode,
         t_host_s,
@@ -147,4 +148,51 @@ pub fn deserialize<'a, T>(
         model: (),
     };
     Ok((st, payload))
+}
+
+/// A state the instance may take: not Fatal (nothing continues from it),
+/// finite host and start times with the host's time at or after the start,
+/// and a stop time (NaN: none) not before the start.
+fn check_mode_and_times(
+    mode: Mode,
+    t_host_s: f64,
+    t_start_s: f64,
+    t_stop_s: f64,
+) -> Result<(), String> {
+    if mode == Mode::Fatal {
+        return Err(
+            "FMU state is in mode Fatal: expected a state an instance can continue from".into(),
+        );
+    }
+    if !(t_host_s.is_finite() && t_start_s.is_finite()) {
+        return Err(format!(
+            "FMU state times: time {t_host_s} s, start {t_start_s} s: expected finite values"
+        ));
+    }
+    if t_host_s < t_start_s {
+        return Err(format!(
+            "FMU state time {t_host_s} s is before its start time {t_start_s} s"
+        ));
+    }
+    let stop_ok = t_stop_s.is_nan() || (t_stop_s.is_finite() && t_stop_s >= t_start_s);
+    if !stop_ok {
+        return Err(format!(
+            "FMU state stop time {t_stop_s} s: expected none or a finite time at or after the start {t_start_s} s"
+        ));
+    }
+    Ok(())
+}
+
+/// The model's time `t_model_s` (after the start) agrees with the frame's
+/// host time, to the rounding of the host's sum of steps.
+pub fn check_time(frame: &FmuState<()>, t_model_s: f64) -> Result<(), String> {
+    let expected = frame.t_host_s - frame.t_start_s;
+    let tol = 1e-9 * frame.t_host_s.abs().max(frame.t_start_s.abs()).max(1.0);
+    if !t_model_s.is_finite() || (t_model_s - expected).abs() > tol {
+        return Err(format!(
+            "FMU state model time {t_model_s} s after the start does not match its time {} s (start {} s): expected {expected} s",
+            frame.t_host_s, frame.t_start_s
+        ));
+    }
+    Ok(())
 }

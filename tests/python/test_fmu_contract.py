@@ -1,0 +1,120 @@
+"""The edge of the FMI contract (issue 13): Error and Warning statuses come
+with their message whatever fmi2SetDebugLogging says; a forged FMU state
+(valid checksum, but mode Fatal, a NaN in the state, a time that does not
+match) is refused by name; restoring a state does not replay the warnings
+it was taken with."""
+
+import math
+import struct
+
+import pytest
+from conftest import Log
+from fmpy.fmi1 import FMICallException
+from test_slave import H, expect_error, start
+
+WARNING, ERROR = 1, 3
+FNV_OFFSET, FNV_PRIME = 0xCBF29CE484222325, 0x100000001B3
+
+
+def fnv1a64(data: bytes) -> int:
+    h = FNV_OFFSET
+    for b in data:
+        h = ((h ^ b) * FNV_PRIME) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def frame(blob: bytes):
+    """Offsets of the adapter's framing: mode, the three times, the payload."""
+    guid_len = struct.unpack_from("<I", blob, 12)[0]
+    mode = 16 + guid_len
+    return {"mode": mode, "t_host": mode + 4, "t_start": mode + 12, "t_stop": mode + 20, "payload": mode + 36}
+
+
+def forged(blob: bytes, offset: int, fmt: str, value) -> bytes:
+    """`blob` with one field rewritten and its checksum made valid again."""
+    b = bytearray(blob[:-8])
+    struct.pack_into(fmt, b, offset, value)
+    return bytes(b) + struct.pack("<Q", fnv1a64(bytes(b)))
+
+
+def test_errors_and_warnings_reach_the_host_with_debug_logging_off(new_slave, vr):
+    s, log = new_slave(logging_on=False)
+    s.setDebugLogging(False, [])
+    start(s, vr)
+    assert not any(r[1] == 0 for r in log.records), f"debug messages with logging off: {log.records}"
+    # tug has no closing winch: a command is a warning
+    s.setReal([vr["winch[1].reeled"]], [0.5])
+    assert any(r[1] == WARNING and "winch[1].reeled" in r[3] for r in log.records), log.records
+    log.clear()
+    with pytest.raises(FMICallException):
+        s.setReal([vr["thrust"]], [math.nan])
+    assert any(r[1] >= ERROR and "thrust" in r[3] for r in log.records), log.records
+    # and OK messages stay off
+    log.clear()
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
+    assert log.records == [], log.records
+
+
+@pytest.fixture
+def blob(new_slave, vr):
+    s, _ = new_slave("source")
+    start(s, vr, reals={"thrust": 800.0})
+    for k in range(3):
+        s.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+    state = s.getFMUstate()
+    data = bytes(s.serializeFMUstate(state))
+    s.freeFMUstate(state)
+    return data
+
+
+def restore(slave, data):
+    slave.setFMUstate(slave.deSerializeFMUstate(data))
+
+
+def test_a_state_with_a_valid_checksum_but_mode_fatal_is_refused(new_slave, vr, blob):
+    s, log = new_slave()
+    start(s, vr)
+    restore(s, blob)  # the genuine one is fine
+    f = frame(blob)
+    assert struct.unpack_from("<I", blob, f["mode"])[0] == 2  # StepComplete
+    expect_error(log, lambda: s.deSerializeFMUstate(forged(blob, f["mode"], "<I", 5)), "fmi2DeSerializeFMUstate", "Fatal")
+    s.doStep(currentCommunicationPoint=3 * H, communicationStepSize=H)
+
+
+@pytest.mark.parametrize("field,value,word", [("t_host", math.nan, "finite"), ("t_host", 1.0, "does not match"), ("t_start", 5.0, "before its start"), ("t_stop", -1.0, "stop time")])
+def test_a_state_whose_times_are_forged_is_refused(new_slave, vr, blob, field, value, word):
+    s, log = new_slave()
+    start(s, vr)
+    expect_error(log, lambda: s.deSerializeFMUstate(forged(blob, frame(blob)[field], "<d", value)), "fmi2DeSerializeFMUstate", word)
+
+
+def test_a_state_with_a_nan_in_its_vector_is_refused_by_element(new_slave, vr, blob):
+    # payload: config hash u64, winch warned u8, has state u8, then t_s f64, length u64, y
+    y0 = frame(blob)["payload"] + 8 + 1 + 1 + 8 + 8
+    bad = forged(blob, y0, "<d", math.nan)
+    s, log = new_slave()
+    start(s, vr)
+    expect_error(log, lambda: restore(s, bad), "fmi2SetFMUstate", "non-finite state", "position")
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
+
+
+def test_restoring_a_state_does_not_replay_its_warnings(new_slave, vr):
+    s, log = new_slave()
+    start(s, vr, scene="iod")
+    s.setReal([vr["winch[1].reeled"]], [99.0])  # beyond the span: clamped, with a warning
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
+    assert any(r[1] == WARNING and "winch" in r[3] for r in log.records), log.records
+    state = s.getFMUstate()
+    data = bytes(s.serializeFMUstate(state))
+    s.doStep(currentCommunicationPoint=H, communicationStepSize=H)
+    log.clear()
+    s.setFMUstate(state)
+    assert not any(r[1] >= WARNING for r in log.records), log.records
+    s.freeFMUstate(state)
+    # a fresh instance of the same scene restores it silently too
+    other, other_log = new_slave("other")
+    start(other, vr, scene="iod")
+    other_log.clear()
+    restore(other, data)
+    assert not any(r[1] >= WARNING for r in other_log.records), other_log.records
+    other.doStep(currentCommunicationPoint=H, communicationStepSize=H)
