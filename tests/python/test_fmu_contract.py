@@ -118,3 +118,27 @@ def test_restoring_a_state_does_not_replay_its_warnings(new_slave, vr):
     restore(other, data)
     assert not any(r[1] >= WARNING for r in other_log.records), other_log.records
     other.doStep(currentCommunicationPoint=H, communicationStepSize=H)
+
+
+def test_a_large_start_time_keeps_the_communication_point_check_tight(new_slave, vr):
+    # at t = 1e9 s a relative 1e-9 would let a 0.5 s mismatch pass; the
+    # tolerance is tied to the step (1e-3 of it) and to the spacing of t
+    ref, _ = new_slave("ref")
+    start(ref, vr, reals={"thrust": 800.0})
+    s, log = new_slave("late")
+    s.setString([vr["scene"]], ["tug"])
+    s.setReal([vr["thrust"]], [800.0])
+    t0 = 1e9
+    s.setupExperiment(startTime=t0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    t, h = t0, 0.1
+    for k in range(20):
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=h)  # the host's own sums
+        ref.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+        t += h
+    a, b = s.getReal([vr["tether.tension"]])[0], ref.getReal([vr["tether.tension"]])[0]
+    assert abs(a - b) <= 1e-6 * abs(b), (a, b)
+    expect_error(log, lambda: s.doStep(currentCommunicationPoint=t + 0.5, communicationStepSize=h), "fmi2DoStep", "currentCommunicationPoint")
+    expect_error(log, lambda: s.doStep(currentCommunicationPoint=t + 1e-3, communicationStepSize=h), "fmi2DoStep", "currentCommunicationPoint")
+    s.doStep(currentCommunicationPoint=t + 2e-6, communicationStepSize=h)  # rounding of the host's sum

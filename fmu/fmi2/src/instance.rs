@@ -16,9 +16,23 @@ use crate::variables::{Causality, Var, VarType};
 use std::ffi::CStr;
 use std::path::PathBuf;
 
-/// Host times within this relative margin (of max(|t|, 1 s)) are the same
-/// communication point: hosts add step sizes in floating point.
+/// Host times within this relative margin (of max(|t|, 1 s)) may be the
+/// same communication point: hosts add step sizes in floating point.
 const TIME_TOLERANCE_REL: f64 = 1e-9;
+/// ... but never more than this share of the step: a mismatch that large
+/// is another communication point, however large t is.
+const TIME_TOLERANCE_OF_STEP: f64 = 1e-3;
+/// ... and never less than this many units in the last place of t.
+const TIME_TOLERANCE_ULPS: f64 = 16.0;
+
+/// How far a host time may be from the FMU's `t_s` and still name it, for a
+/// step of `h_s` \[s\].
+pub fn time_tolerance(t_s: f64, h_s: f64) -> f64 {
+    let ulp = f64::EPSILON * t_s.abs().max(f64::MIN_POSITIVE);
+    (TIME_TOLERANCE_REL * t_s.abs().max(1.0))
+        .min(TIME_TOLERANCE_OF_STEP * h_s)
+        .max(TIME_TOLERANCE_ULPS * ulp)
+}
 
 /// One FMU instance of model `M`.
 pub struct Instance<M: Model> {
@@ -208,7 +222,7 @@ impl<M: Model> Instance<M> {
                 "communicationStepSize = {h_s} s: expected a finite value > 0"
             )));
         }
-        let tol = TIME_TOLERANCE_REL * self.t_host_s.abs().max(1.0);
+        let tol = time_tolerance(self.t_host_s, h_s);
         if !current_s.is_finite() || (current_s - self.t_host_s).abs() > tol {
             return Err(error(format!(
                 "currentCommunicationPoint = {current_s} s: expected the FMU time {} s (tolerance {tol:e} s)",
@@ -217,7 +231,7 @@ impl<M: Model> Instance<M> {
         }
         let t_end = current_s + h_s;
         if let Some(stop) = self.t_stop_s
-            && t_end > stop + TIME_TOLERANCE_REL * stop.abs().max(1.0)
+            && t_end > stop + time_tolerance(stop, h_s)
         {
             return Err(error(format!(
                 "currentCommunicationPoint + communicationStepSize = {t_end} s: expected <= the stop time {stop} s of fmi2SetupExperiment"
