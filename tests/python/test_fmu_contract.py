@@ -142,3 +142,19 @@ def test_a_large_start_time_keeps_the_communication_point_check_tight(new_slave,
     expect_error(log, lambda: s.doStep(currentCommunicationPoint=t + 0.5, communicationStepSize=h), "fmi2DoStep", "currentCommunicationPoint")
     expect_error(log, lambda: s.doStep(currentCommunicationPoint=t + 1e-3, communicationStepSize=h), "fmi2DoStep", "currentCommunicationPoint")
     s.doStep(currentCommunicationPoint=t + 2e-6, communicationStepSize=h)  # rounding of the host's sum
+
+
+@pytest.mark.parametrize("scene", ["tug", "iod"])
+def test_outputs_depend_on_the_state_not_on_inputs_set_since(new_slave, vr, model_description, scene):
+    # what ModelStructure declares (dependencies=""): no direct feedthrough
+    outs = [v.valueReference for v in model_description.modelVariables if v.causality == "output" and v.type == "Real"]
+    assert all(u.dependencies == [] for u in model_description.outputs)
+    s, _ = new_slave()
+    start(s, vr, scene=scene)
+    for k in range(3):
+        s.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+    before = s.getReal(outs)
+    s.setReal([vr[n] for n in ("thrust", "rcs.force[1]", "control.torque[3]", "winch[1].reeled")], [800.0, 25.0, 5.0, 0.3])
+    after = s.getReal(outs)
+    changed = [v.name for v, a, b in zip([v for v in model_description.modelVariables if v.valueReference in outs and v.causality == "output" and v.type == "Real"], before, after) if a != b]
+    assert changed == [], changed

@@ -258,7 +258,10 @@ fn type_definitions<S>(x: &mut X, info: &Info<S>) {
 }
 
 /// Outputs and initial unknowns: every output (all are calculated), by
-/// 1-based index.
+/// 1-based index. An output is a function of the state at the
+/// communication point, not of the inputs set since: `dependencies=""`,
+/// so a master sees no algebraic loop through it. Initial unknowns keep
+/// the default (they depend on the parameters).
 fn model_structure<S>(x: &mut X, variables: &[Var<S>]) {
     let outputs: Vec<String> = variables
         .iter()
@@ -267,13 +270,16 @@ fn model_structure<S>(x: &mut X, variables: &[Var<S>]) {
         .map(|(k, _)| (k + 1).to_string())
         .collect();
     x.start("ModelStructure", &[]);
-    for list in ["Outputs", "InitialUnknowns"] {
-        x.start(list, &[]);
-        for i in &outputs {
-            x.empty("Unknown", &[("index", i)]);
-        }
-        x.end(list);
+    x.start("Outputs", &[]);
+    for i in &outputs {
+        x.empty("Unknown", &[("index", i), ("dependencies", "")]);
     }
+    x.end("Outputs");
+    x.start("InitialUnknowns", &[]);
+    for i in &outputs {
+        x.empty("Unknown", &[("index", i)]);
+    }
+    x.end("InitialUnknowns");
     x.end("ModelStructure");
 }
 
