@@ -254,11 +254,11 @@ impl Plant {
                 .params
                 .overrides()
                 .and_then(|o| Simulation::from_source(scene, self.resource_dir.as_deref(), &o))
-                .map_err(|e| error(format!("cannot build scene \"{scene}\": {e}")))?;
+                .map_err(|e| error(format!("scene = \"{scene}\": cannot build it: {e}")))?;
             let winches = built.model().winches();
             if winches > variables::WINCH_INPUTS {
                 return Err(error(format!(
-                    "cannot build scene \"{scene}\": its closing ring has {winches} winches (one per bullet), \
+                    "scene = \"{scene}\": cannot build it: its closing ring has {winches} winches (one per bullet), \
                      this FMU has inputs for {} (winch[1..{}].reeled)",
                     variables::WINCH_INPUTS,
                     variables::WINCH_INPUTS

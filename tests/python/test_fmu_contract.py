@@ -158,3 +158,20 @@ def test_outputs_depend_on_the_state_not_on_inputs_set_since(new_slave, vr, mode
     after = s.getReal(outs)
     changed = [v.name for v, a, b in zip([v for v in model_description.modelVariables if v.valueReference in outs and v.causality == "output" and v.type == "Real"], before, after) if a != b]
     assert changed == [], changed
+
+
+def test_a_bad_scene_is_reported_by_the_first_call_that_builds_it_naming_the_parameter(new_slave, vr):
+    # libcosim reads outputs in initialization mode: that call reports it
+    s, log = new_slave()
+    s.setString([vr["scene"]], ["no_such_preset"])
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    expect_error(log, lambda: s.getReal([vr["tether.tension"]]), "fmi2GetReal", 'scene = "no_such_preset"', "deorbit")
+
+
+def test_the_scene_parameter_lists_every_preset(model_description):
+    from conftest import ROOT
+
+    text = next(v for v in model_description.modelVariables if v.name == "scene").description
+    presets = sorted(p.stem for p in (ROOT / "src" / "scene" / "presets").glob("*.toml"))
+    assert presets and all(p in text for p in presets), (presets, text)
