@@ -705,18 +705,59 @@ fn foreign_truncated_or_corrupted_state_blobs_are_refused() {
     assert_eq!(try_blob(&blob[..size - 9]).0, fmi2Status::Error);
     assert_eq!(try_blob(b"definitely not a state").0, fmi2Status::Error);
     assert_eq!(try_blob(&[]).0, fmi2Status::Error);
-    // a state of another configuration (other segment count) does not fit
+    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut s) }, fmi2Status::OK);
+}
+
+#[test]
+fn a_state_restores_the_whole_instance_parameters_included() {
+    // the state of a default tug, restored into an instance of another
+    // segment count and into one that never set `scene`: both take the
+    // state's parameters, rebuild, and continue as the original does
+    let f = Fmu::tug(800.0);
+    run_steps(&f, 0.0, 0.1, 2);
+    let (mut s, blob) = get_and_serialize_state(&f);
     let g = Fmu::new();
     assert_eq!(g.set_string("scene", "tug"), fmi2Status::OK);
     assert_eq!(g.set_int("tether.segments", 10), fmi2Status::OK);
     g.init();
-    assert_eq!(unsafe { fmi2SetFMUstate(g.c, s) }, fmi2Status::Error);
-    assert!(
-        g.last_message().contains("other parameter values"),
+    assert_eq!(
+        unsafe { fmi2SetFMUstate(g.c, s) },
+        fmi2Status::OK,
         "{}",
         g.last_message()
     );
-    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut s) }, fmi2Status::OK);
+    let fresh = Fmu::new();
+    let mut restored: fmi2FMUstate = null_mut();
+    let st = unsafe {
+        fmi2DeSerializeFMUstate(
+            fresh.c,
+            blob.as_ptr() as *const c_char,
+            blob.len(),
+            &mut restored,
+        )
+    };
+    assert_eq!(st, fmi2Status::OK, "{}", fresh.last_message());
+    assert_eq!(
+        unsafe { fmi2SetFMUstate(fresh.c, restored) },
+        fmi2Status::OK,
+        "{}",
+        fresh.last_message()
+    );
+    assert_eq!(
+        g.get_int("tether.segments"),
+        0,
+        "the state's value (the scene's)"
+    );
+    assert_eq!(g.real_outputs(), f.real_outputs());
+    for h in [&f, &g, &fresh] {
+        run_steps(h, 0.2, 0.1, 3);
+    }
+    assert_eq!(g.real_outputs(), f.real_outputs());
+    assert_eq!(fresh.real_outputs(), f.real_outputs());
+    unsafe {
+        assert_eq!(fmi2FreeFMUstate(f.c, &mut s), fmi2Status::OK);
+        assert_eq!(fmi2FreeFMUstate(fresh.c, &mut restored), fmi2Status::OK);
+    }
 }
 
 fn solo_run(thrust_n: f64, segments: i32) -> Vec<u64> {

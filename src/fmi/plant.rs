@@ -10,7 +10,6 @@ use crate::outputs::Outputs;
 use crate::scene::{Overrides, SceneError};
 use crate::sim::Simulation;
 use crate::state::State;
-use fmi2::hash::fnv1a64;
 use fmi2::log::{Category, Logger};
 use fmi2::types::fmi2Status;
 use fmi2::{FmiError, FmiResult, Info, Step, StepError, error};
@@ -35,7 +34,7 @@ pub static INFO: Info<Slot> = Info {
     default_experiment: (0.0, 10.0, 0.01),
     state_magic: b"TNETFMU\0",
     // 3: the adapter's framing and the plant's part split
-    state_version: 3,
+    state_version: 4,
     html_sections,
 };
 
@@ -191,11 +190,6 @@ impl Params {
             net_damping_ratio: xi(self.net_damping_ratio),
         })
     }
-
-    /// Fingerprint of the configuration (an FMU state only fits the same one).
-    pub fn hash(&self) -> u64 {
-        fnv1a64(format!("{self:?}").as_bytes())
-    }
 }
 
 /// Outputs cached at the last communication point.
@@ -222,8 +216,9 @@ fn start_inputs() -> Inputs {
 /// The plant's part of an FMU state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlantState {
-    /// FNV-1a of the parameter values: a state only fits the same configuration.
-    pub config_hash: u64,
+    /// The parameter values: the state is the whole instance, and an
+    /// instance of other values takes them (and rebuilds) on restore.
+    pub params: Params,
     /// Bit k: the absent-winch warning for winch k was given.
     pub winch_warned: u8,
     /// `None` before the simulation is built.
@@ -486,20 +481,18 @@ impl fmi2::Model for Plant {
 
     fn save(&self) -> PlantState {
         PlantState {
-            config_hash: self.params.hash(),
+            params: self.params.clone(),
             winch_warned: self.winch_warned,
             state: self.sim.as_ref().map(|s| s.state().clone()),
         }
     }
 
-    /// A state of other parameter values is refused.
+    /// The whole instance: a state of other parameter values brings them,
+    /// and the simulation is rebuilt from them.
     fn restore(&mut self, st: &PlantState, _log: &Logger) -> FmiResult {
-        if st.config_hash != self.params.hash() {
-            return Err(error(format!(
-                "FMU state was taken with other parameter values (configuration hash {:016x}, this instance {:016x})",
-                st.config_hash,
-                self.params.hash()
-            )));
+        if st.params != self.params {
+            self.params = st.params.clone();
+            self.invalidate();
         }
         match &st.state {
             Some(s) => {
@@ -522,10 +515,10 @@ impl fmi2::Model for Plant {
         st.state.as_ref().map(|s| s.t_s)
     }
 
-    /// `config hash u64 | winch warned u8 | has state u8 | State::encode`.
+    /// `params | winch warned u8 | has state u8 | State::encode`.
     fn encode(st: &PlantState) -> Vec<u8> {
         let mut w = Writer::default();
-        w.put_u64(st.config_hash);
+        put_params(&mut w, &st.params);
         w.put_u8(st.winch_warned);
         w.put_u8(st.state.is_some() as u8);
         if let Some(s) = &st.state {
@@ -536,7 +529,10 @@ impl fmi2::Model for Plant {
 
     fn decode(bytes: &[u8]) -> Result<PlantState, String> {
         let mut r = Reader::new(bytes, 0, "FMU state");
-        let config_hash = r.get_u64()?;
+        let params = get_params(&mut r)?;
+        params
+            .overrides()
+            .map_err(|e| format!("FMU state parameters: {e}"))?;
         let winch_warned = r.get_u8()?;
         let state = match r.get_u8()? {
             0 => {
@@ -547,11 +543,64 @@ impl fmi2::Model for Plant {
             v => return Err(format!("FMU state flag {v}, expected 0 or 1")),
         };
         Ok(PlantState {
-            config_hash,
+            params,
             winch_warned,
             state,
         })
     }
+}
+
+/// `scene length u64 | scene UTF-8 | method u32 | tether.segments u32 |
+/// the Real parameters f64`.
+fn put_params(w: &mut Writer, p: &Params) {
+    w.put_u64(p.scene.len() as u64);
+    w.put_bytes(p.scene.as_bytes());
+    w.put_u32(p.method as u32);
+    w.put_u32(p.tether_segments as u32);
+    for x in [
+        p.rtol,
+        p.atol_m,
+        p.step_s,
+        p.tether_youngs_pa,
+        p.tether_damping_ratio,
+        p.net_youngs_pa,
+        p.net_damping_ratio,
+    ] {
+        w.put_f64(x);
+    }
+}
+
+fn get_params(r: &mut Reader) -> Result<Params, String> {
+    let n = usize::try_from(r.get_u64()?)
+        .map_err(|_| "FMU state: scene length overflows".to_string())?;
+    let scene = String::from_utf8(r.take(n)?.to_vec())
+        .map_err(|_| "FMU state: scene is not UTF-8".to_string())?;
+    let (method, tether_segments) = (r.get_u32()? as i32, r.get_u32()? as i32);
+    let mut x = [0.0; 7];
+    for v in &mut x {
+        *v = r.get_f64()?;
+    }
+    let [
+        rtol,
+        atol_m,
+        step_s,
+        tether_youngs_pa,
+        tether_damping_ratio,
+        net_youngs_pa,
+        net_damping_ratio,
+    ] = x;
+    Ok(Params {
+        scene,
+        method,
+        rtol,
+        atol_m,
+        step_s,
+        tether_youngs_pa,
+        tether_damping_ratio,
+        tether_segments,
+        net_youngs_pa,
+        net_damping_ratio,
+    })
 }
 
 /// The state in a payload; its vector length is the payload's second word

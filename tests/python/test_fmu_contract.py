@@ -89,8 +89,11 @@ def test_a_state_whose_times_are_forged_is_refused(new_slave, vr, blob, field, v
 
 
 def test_a_state_with_a_nan_in_its_vector_is_refused_by_element(new_slave, vr, blob):
-    # payload: config hash u64, winch warned u8, has state u8, then t_s f64, length u64, y
-    y0 = frame(blob)["payload"] + 8 + 1 + 1 + 8 + 8
+    # payload: the parameters (scene length u64, scene, 2 u32, 7 f64), winch
+    # warned u8, has state u8, then t_s f64, length u64, y
+    p = frame(blob)["payload"]
+    scene_len = struct.unpack_from("<Q", blob, p)[0]
+    y0 = p + 8 + scene_len + 2 * 4 + 7 * 8 + 1 + 1 + 8 + 8
     bad = forged(blob, y0, "<d", math.nan)
     s, log = new_slave()
     start(s, vr)
