@@ -3,7 +3,7 @@
 
 `--model tethernet` (the plant, default): target/fmu/tethernet.fmu with
   modelDescription.xml            (modelDescription/modelDescription.xml)
-  binaries/linux64/tethernet.so   (target/release/libtethernet.so)
+  binaries/linux64/tethernet.so   (target/release/libtethernet.so, debug info stripped)
   resources/scenes/*.toml         (src/scene/presets/)
   documentation/index.html, variables.html (fmu/documentation/)
 `--model tethernet_gnc` (the GNC controller): target/fmu/tethernet_gnc.fmu with
@@ -16,8 +16,10 @@ Exits non-zero with a message when an input is missing or stale.
 """
 
 import argparse
+import shutil
 import subprocess
 import sys
+import tempfile
 import zipfile
 from pathlib import Path
 
@@ -49,6 +51,21 @@ MODELS = {
 }
 
 
+def shipped(so: Path, work: Path) -> Path:
+    """The library without its debug information (target/release keeps it
+    for profilers): `strip --strip-debug`, or the library as built when no
+    strip is on the PATH."""
+    strip = shutil.which("strip")
+    if strip is None:
+        print(f"package.py: no `strip` on the PATH: {so.name} ships with its debug information", file=sys.stderr)
+        return so
+    out = work / so.name
+    r = subprocess.run([strip, "--strip-debug", "-o", str(out), str(so)])
+    if r.returncode != 0:
+        fail(f"`strip --strip-debug {so}` failed")
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", choices=sorted(MODELS), default="tethernet", help="which FMU")
@@ -77,9 +94,9 @@ def main() -> None:
 
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_suffix(".fmu.tmp")
-    with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED) as z:
+    with tempfile.TemporaryDirectory() as work, zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED) as z:
         z.write(xml, "modelDescription.xml")
-        z.write(so, f"binaries/linux64/{args.model}.so")
+        z.write(shipped(so, Path(work)), f"binaries/linux64/{args.model}.so")
         for folder, files in m["resources"].items():
             for f in files:
                 z.write(f, f"resources/{folder}/{f.name}")

@@ -40,3 +40,34 @@ def test_model_description_offers_the_contract_variables(model_description):
     assert names["scene"].type == "String" and names["scene"].causality == "parameter"
     assert names["scene"].start == "iod"
     assert names["solver.method"].type == "Enumeration"
+
+
+def elf_section_names(data: bytes) -> list[str]:
+    """Section names of an ELF64 little-endian image (the section header table and its string table)."""
+    import struct
+
+    assert data[:4] == b"\x7fELF" and data[4] == 2 and data[5] == 1, "ELF64 LE"
+    shoff = struct.unpack_from("<Q", data, 0x28)[0]
+    shentsize, shnum, shstrndx = struct.unpack_from("<HHH", data, 0x3A)
+    def header(k):
+        name, _type, _flags, _addr, offset, size = struct.unpack_from("<IIQQQQ", data, shoff + k * shentsize)
+        return name, offset, size
+    _, str_off, str_size = header(shstrndx)
+    table = data[str_off : str_off + str_size]
+    names = []
+    for k in range(shnum):
+        n = header(k)[0]
+        names.append(table[n : table.index(b"\0", n)].decode())
+    return names
+
+
+def test_the_shipped_library_carries_no_debug_information(fmu_path):
+    import zipfile
+
+    with zipfile.ZipFile(fmu_path) as z:
+        lib = z.read("binaries/linux64/tethernet.so")
+    names = elf_section_names(lib)
+    assert ".text" in names and ".dynsym" in names, names
+    debug = [n for n in names if n.startswith(".debug")]
+    print(f"shipped library: {len(lib) / 1e6:.1f} MB, sections {len(names)}, debug {debug}")
+    assert debug == [], debug
