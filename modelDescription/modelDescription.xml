@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{36fd0011-a0a7-d56a-208c-b3f6247466d8}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{da5d6b4b-688c-750a-bc19-3c1311133b84}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -63,31 +63,31 @@
       <String start="iod"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="2" description="integrator (1 = the scene&apos;s own)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="SolverMethod" start="1"/>
+      <Enumeration declaredType="SolverMethod" min="1" max="5" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.rtol" valueReference="3" description="dopri5 relative tolerance (0 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+    <ScalarVariable name="solver.rtol" valueReference="3" description="dopri5 relative tolerance: 0 (the scene&apos;s) or in [1e-14, 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.atol" valueReference="4" description="dopri5 absolute tolerance (0 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="solver.atol" valueReference="4" description="dopri5 absolute tolerance: 0 (the scene&apos;s) or in [1e-15, 1e6]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="5" description="integrator step or step bound (0 = the scene&apos;s or automatic)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0"/>
+    <ScalarVariable name="solver.step" valueReference="5" description="integrator step or step bound: 0 (the scene&apos;s or automatic) or in [1e-9, 1000]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="tether.youngs_modulus" valueReference="6" description="tether Young&apos;s modulus (0 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" start="0"/>
+      <Real unit="Pa" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tether.damping_ratio" valueReference="7" description="damping ratio of the tether&apos;s first axial mode (-1 = the scene&apos;s damping)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-1"/>
+    <ScalarVariable name="tether.damping_ratio" valueReference="7" description="damping ratio of the tether&apos;s first axial mode: -1 (the scene&apos;s damping) or &gt;= 0" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="tether.segments" valueReference="8" description="tether segment count (0 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+      <Integer min="0" max="100000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="net.youngs_modulus" valueReference="9" description="net thread Young&apos;s modulus (0 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" start="0"/>
+      <Real unit="Pa" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="net.damping_ratio" valueReference="10" description="net thread damping ratio xi (-1 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-1"/>
+    <ScalarVariable name="net.damping_ratio" valueReference="10" description="net thread damping ratio xi: -1 (the scene&apos;s) or &gt;= 0" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="thrust" valueReference="100" description="main thrust along the chaser thrust axis" causality="input" variability="continuous">
       <Real unit="N" start="0"/>

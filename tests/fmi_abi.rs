@@ -286,7 +286,11 @@ fn every_value_reference_round_trips_through_set_and_get() {
         }
         match v.ty {
             VarType::Real => {
-                let x = 1.5 + k as f64;
+                // inside a declared range, distinct per row
+                let x = match v.range {
+                    (Some(lo), Some(hi)) => lo + (hi - lo) * (0.1 + 0.01 * k as f64),
+                    _ => 1.5 + k as f64,
+                };
                 let s = f.set_real(v.name, x);
                 assert!(s <= fmi2Status::Warning, "{} {s:?}", v.name);
                 assert_eq!(f.get_real(v.name), x, "{}", v.name);
@@ -521,12 +525,12 @@ fn bad_scene_fails_exit_initialization_with_its_message_and_the_instance_recover
         "{}",
         f.last_message()
     );
-    // a negative stiffness is a scene error naming the key
+    // a negative stiffness is refused where it is set, naming the parameter
     assert_eq!(f.set_string("scene", "tug"), fmi2Status::OK);
-    assert_eq!(f.set_real("tether.youngs_modulus", -5.0), fmi2Status::OK);
-    assert_eq!(f.exit(), fmi2Status::Error);
+    assert_eq!(f.set_real("tether.youngs_modulus", -5.0), fmi2Status::Error);
     assert!(
-        f.last_message().contains("youngs_modulus"),
+        f.last_message().contains("tether.youngs_modulus = -5")
+            && f.last_message().contains("declared min"),
         "{}",
         f.last_message()
     );

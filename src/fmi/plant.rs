@@ -426,6 +426,32 @@ impl fmi2::Model for Plant {
         }
     }
 
+    /// The gaps the declared ranges cannot express: a sentinel or a value
+    /// in the scene's range.
+    fn check_real(&self, v: &Var, x: f64) -> Result<(), FmiError> {
+        let Slot::Param(p) = v.slot else {
+            return Ok(());
+        };
+        let (sentinel, lo, hi_open) = match p {
+            Param::Rtol => (0.0, 1e-14, Some(1.0)),
+            Param::Atol => (0.0, 1e-15, None),
+            Param::Step => (0.0, 1e-9, None),
+            Param::TetherDamping | Param::NetDamping => (-1.0, 0.0, None),
+            _ => return Ok(()),
+        };
+        let inside = x >= lo && hi_open.is_none_or(|hi| x < hi);
+        if x == sentinel || inside {
+            return Ok(());
+        }
+        let upper = hi_open.map_or(String::new(), |hi| format!(" and < {}", num(hi)));
+        Err(error(format!(
+            "{} = {}: expected {sentinel} (the scene's) or >= {}{upper}",
+            v.name,
+            num(x),
+            num(lo)
+        )))
+    }
+
     fn set_integer(&mut self, v: &Var, x: i32, _log: &Logger) -> FmiResult {
         let Slot::Param(p) = v.slot else {
             unreachable!("only parameters are settable integers")
@@ -547,6 +573,15 @@ impl fmi2::Model for Plant {
             winch_warned,
             state,
         })
+    }
+}
+
+/// `x` for a message: plain where that is short, else in exponent form.
+fn num(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e15).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
     }
 }
 

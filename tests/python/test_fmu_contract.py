@@ -178,3 +178,31 @@ def test_the_scene_parameter_lists_every_preset(model_description):
     text = next(v for v in model_description.modelVariables if v.name == "scene").description
     presets = sorted(p.stem for p in (ROOT / "src" / "scene" / "presets").glob("*.toml"))
     assert presets and all(p in text for p in presets), (presets, text)
+
+
+def test_parameters_declare_their_ranges_and_fmi2_set_refuses_values_outside(new_slave, vr, model_description):
+    by_name = {v.name: v for v in model_description.modelVariables}
+    declared = {n: (by_name[n].min, by_name[n].max) for n in ("solver.method", "solver.rtol", "solver.step", "tether.segments", "tether.youngs_modulus", "tether.damping_ratio")}
+    assert declared["solver.rtol"] == ("0", "1") and declared["tether.segments"] == ("0", "100000"), declared
+    assert declared["tether.damping_ratio"][0] == "-1" and declared["solver.method"] == ("1", "5"), declared
+    s, log = new_slave()
+    s.setString([vr["scene"]], ["tug"])
+    expect_error(log, lambda: s.setReal([vr["solver.rtol"]], [2.0]), "fmi2SetReal", "solver.rtol = 2", "declared")
+    expect_error(log, lambda: s.setReal([vr["solver.rtol"]], [1e-20]), "fmi2SetReal", "solver.rtol", ">= 1e-14")
+    expect_error(log, lambda: s.setReal([vr["tether.damping_ratio"]], [-0.5]), "fmi2SetReal", "tether.damping_ratio", "-1")
+    expect_error(log, lambda: s.setInteger([vr["tether.segments"]], [-3]), "fmi2SetInteger", "tether.segments = -3")
+    expect_error(log, lambda: s.setInteger([vr["solver.method"]], [9]), "fmi2SetInteger", "solver.method = 9")
+    s.setReal([vr["solver.rtol"]], [1e-8])
+    s.setReal([vr["tether.damping_ratio"]], [-1.0])
+
+
+def test_a_vector_set_with_one_bad_element_changes_nothing(new_slave, vr):
+    s, log = new_slave()
+    s.setString([vr["scene"]], ["tug"])
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    refs = [vr["thrust"], vr["tether.youngs_modulus"], vr["solver.step"]]
+    expect_error(log, lambda: s.setReal(refs, [800.0, 40e9, -1.0]), "fmi2SetReal", "solver.step")
+    assert s.getReal(refs) == [0.0, 0.0, 0.0]
+    s.setReal(refs, [800.0, 40e9, 1e-3])
+    assert s.getReal(refs) == [800.0, 40e9, 1e-3]

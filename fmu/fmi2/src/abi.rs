@@ -441,6 +441,10 @@ pub unsafe fn fmi2SetReal<M: Model>(
     unsafe {
         with::<M>(c, Func::SetReal, |inst| {
             let (vrs, vals) = (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?);
+            // all or nothing: every element checked before any is set
+            for (r, v) in vrs.iter().zip(vals) {
+                inst.check_real(*r, *v)?;
+            }
             vrs.iter().zip(vals).try_fold(fmi2Status::OK, |s, (r, v)| {
                 Ok(worst(s, inst.set_real(*r, *v)?))
             })
@@ -458,6 +462,9 @@ pub unsafe fn fmi2SetInteger<M: Model>(
     unsafe {
         with::<M>(c, Func::SetInteger, |inst| {
             let (vrs, vals) = (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?);
+            for (r, v) in vrs.iter().zip(vals) {
+                inst.check_integer(*r, *v)?;
+            }
             vrs.iter().zip(vals).try_fold(fmi2Status::OK, |s, (r, v)| {
                 Ok(worst(s, inst.set_integer(*r, *v)?))
             })

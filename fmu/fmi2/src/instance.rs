@@ -186,19 +186,40 @@ impl<M: Model> Instance<M> {
 
     /// Set the Real variable `vr` to `x` (finite).
     pub fn set_real(&mut self, vr: u32, x: f64) -> FmiResult {
+        let v = self.check_real(vr, x)?;
+        self.model.set_real(v, x, &self.log)
+    }
+
+    /// Whether `fmi2SetReal` may set `vr` to `x` now: a settable Real, finite,
+    /// in its declared range and accepted by the model; the variable.
+    pub fn check_real(&self, vr: u32, x: f64) -> Result<&'static Var<M::Slot>, FmiError> {
         let v = Self::var(vr, &[VarType::Real], "a Real")?;
         self.check_settable(v)?;
         if !x.is_finite() {
             return Err(error(format!("{} = {x}: expected a finite value", v.name)));
         }
-        self.model.set_real(v, x, &self.log)
+        if let Some(why) = v.out_of_range(x) {
+            return Err(error(why));
+        }
+        self.model.check_real(v, x)?;
+        Ok(v)
     }
 
     /// Set the Integer or Enumeration variable `vr` to `x`.
     pub fn set_integer(&mut self, vr: u32, x: i32) -> FmiResult {
+        let v = self.check_integer(vr, x)?;
+        self.model.set_integer(v, x, &self.log)
+    }
+
+    /// [`Instance::check_real`] for an Integer or Enumeration.
+    pub fn check_integer(&self, vr: u32, x: i32) -> Result<&'static Var<M::Slot>, FmiError> {
         let v = Self::var(vr, &Self::INTEGERS, "an Integer or Enumeration")?;
         self.check_settable(v)?;
-        self.model.set_integer(v, x, &self.log)
+        if let Some(why) = v.out_of_range(x as f64) {
+            return Err(error(why));
+        }
+        self.model.check_integer(v, x)?;
+        Ok(v)
     }
 
     /// Set the Boolean variable `vr` to `x`.

@@ -141,6 +141,16 @@ pub trait Model: Sized + 'static {
     fn encode(st: &Self::State) -> Vec<u8>;
     /// The state of [`Model::encode`]'s bytes.
     fn decode(bytes: &[u8]) -> Result<Self::State, String>;
+    /// Whether `v` may take `x`, checked for every element of a vector
+    /// `fmi2SetReal` before any is set (all or nothing): the model's own
+    /// rules beyond the declared range. Default: any value.
+    fn check_real(&self, _v: &Var<Self::Slot>, _x: f64) -> Result<(), FmiError> {
+        Ok(())
+    }
+    /// [`Model::check_real`] for Integer and Enumeration variables.
+    fn check_integer(&self, _v: &Var<Self::Slot>, _x: i32) -> Result<(), FmiError> {
+        Ok(())
+    }
     /// The model's own time in `st` \[s\] after the start time, where it
     /// keeps one: a deserialized state must agree with its frame's host
     /// time. Default: none.

@@ -87,6 +87,9 @@ pub struct Var<S: 'static> {
     pub unit: &'static str,
     /// What the variable is, for the XML and the docs.
     pub description: &'static str,
+    /// Declared `min` and `max` (Real, Integer, Enumeration); a set value
+    /// outside is refused by `fmi2Set*`.
+    pub range: (Option<f64>, Option<f64>),
     /// Where its value lives in the model.
     pub slot: S,
 }
@@ -111,6 +114,7 @@ impl<S: Copy> Var<S> {
             start: Start::Real(0.0),
             unit,
             description,
+            range: (None, None),
             slot,
         }
     }
@@ -134,6 +138,7 @@ impl<S: Copy> Var<S> {
             start: Start::None,
             unit,
             description,
+            range: (None, None),
             slot,
         }
     }
@@ -174,8 +179,42 @@ impl<S: Copy> Var<S> {
             start,
             unit,
             description,
+            range: (None, None),
             slot,
         }
+    }
+
+    /// The same row with declared bounds (`None`: unbounded that side).
+    pub const fn range(self, min: Option<f64>, max: Option<f64>) -> Self {
+        Var {
+            range: (min, max),
+            ..self
+        }
+    }
+
+    /// Why `x` is outside the declared range, if it is.
+    pub fn out_of_range(&self, x: f64) -> Option<String> {
+        let (lo, hi) = self.range;
+        let fmt = |b: Option<f64>| b.map_or(String::new(), |b| b.to_string());
+        let outside = lo.is_some_and(|lo| x < lo) || hi.is_some_and(|hi| x > hi);
+        outside.then(|| match (lo, hi) {
+            (Some(_), Some(_)) => format!(
+                "{} = {x}: expected in [{}, {}] (its declared min and max)",
+                self.name,
+                fmt(lo),
+                fmt(hi)
+            ),
+            (Some(_), None) => format!(
+                "{} = {x}: expected >= {} (its declared min)",
+                self.name,
+                fmt(lo)
+            ),
+            _ => format!(
+                "{} = {x}: expected <= {} (its declared max)",
+                self.name,
+                fmt(hi)
+            ),
+        })
     }
 
     /// The same row as an Enumeration of type `declared_type`.

@@ -133,6 +133,20 @@ fn variable<S>(x: &mut X, v: &Var<S>) {
     if !v.unit.is_empty() {
         a.push(("unit", v.unit));
     }
+    let bound = |b: Option<f64>| match v.ty {
+        VarType::Real => b.map(|b| match b == b.trunc() && b.abs() < 1e15 {
+            true => format!("{b}"),
+            false => format!("{b:e}"),
+        }),
+        _ => b.map(|b| format!("{}", b as i64)),
+    };
+    let (min, max) = (bound(v.range.0), bound(v.range.1));
+    if let Some(m) = &min {
+        a.push(("min", m));
+    }
+    if let Some(m) = &max {
+        a.push(("max", m));
+    }
     if let Some(s) = &start {
         a.push(("start", s));
     }
