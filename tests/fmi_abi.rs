@@ -800,6 +800,40 @@ fn instances_are_independent_interleaved_and_across_threads() {
     assert_eq!(tb.join().unwrap(), b_ref);
 }
 
+/// `scene` under `method` (1 = the scene's, 5 = implicit) for `n` steps of
+/// 0.01 s: the bits of every Real output.
+fn scene_run(scene: &str, method: i32, n: usize) -> Vec<u64> {
+    let f = Fmu::new();
+    assert_eq!(f.set_string("scene", scene), fmi2Status::OK);
+    assert_eq!(f.set_int("solver.method", method), fmi2Status::OK);
+    assert_eq!(f.set_real("thrust", 20.0), fmi2Status::OK);
+    f.init();
+    run_steps(&f, 0.0, 0.01, n);
+    f.real_outputs()
+}
+
+#[test]
+fn eight_instances_of_mixed_scenes_and_solvers_on_eight_threads_run_as_alone() {
+    const RUNS: [(&str, i32); 8] = [
+        ("tug", 1),
+        ("tug", 4),
+        ("deploy", 1),
+        ("deploy", 5),
+        ("iod", 1),
+        ("iod_fixed_point", 3),
+        ("deorbit", 1),
+        ("deorbit", 5),
+    ];
+    let alone: Vec<Vec<u64>> = RUNS.iter().map(|(s, m)| scene_run(s, *m, 5)).collect();
+    let threads: Vec<_> = RUNS
+        .iter()
+        .map(|&(s, m)| std::thread::spawn(move || scene_run(s, m, 5)))
+        .collect();
+    for ((t, a), (s, m)) in threads.into_iter().zip(&alone).zip(RUNS) {
+        assert_eq!(&t.join().unwrap(), a, "{s} under method {m}");
+    }
+}
+
 #[test]
 fn shared_library_exports_exactly_the_34_fmi_functions() {
     let so =
