@@ -51,6 +51,30 @@ MODELS = {
 }
 
 
+def generation_date() -> str:
+    """When the FMU was generated, as xs:dateTime in UTC: $SOURCE_DATE_EPOCH
+    when set (reproducible builds), else the last commit's date, else now."""
+    import datetime
+    import os
+
+    epoch = os.environ.get("SOURCE_DATE_EPOCH")
+    if epoch is None:
+        r = subprocess.run(["git", "log", "-1", "--format=%ct"], cwd=ROOT, capture_output=True, text=True)
+        epoch = r.stdout.strip() if r.returncode == 0 and r.stdout.strip() else None
+    t = datetime.datetime.fromtimestamp(int(epoch), datetime.timezone.utc) if epoch else datetime.datetime.now(datetime.timezone.utc)
+    return t.strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
+def dated(xml: Path) -> bytes:
+    """The committed XML (date-free, so it can be checked against the table)
+    with generationDateAndTime after generationTool."""
+    text = xml.read_text(encoding="utf-8")
+    key = 'generationTool="'
+    at = text.index(key)
+    end = text.index('"', at + len(key)) + 1
+    return (text[:end] + f' generationDateAndTime="{generation_date()}"' + text[end:]).encode("utf-8")
+
+
 def shipped(so: Path, work: Path) -> Path:
     """The library without its debug information (target/release keeps it
     for profilers): `strip --strip-debug`, or the library as built when no
@@ -95,7 +119,7 @@ def main() -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_suffix(".fmu.tmp")
     with tempfile.TemporaryDirectory() as work, zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED) as z:
-        z.write(xml, "modelDescription.xml")
+        z.writestr("modelDescription.xml", dated(xml))
         z.write(shipped(so, Path(work)), f"binaries/linux64/{args.model}.so")
         for folder, files in m["resources"].items():
             for f in files:

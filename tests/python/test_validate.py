@@ -71,3 +71,14 @@ def test_the_shipped_library_carries_no_debug_information(fmu_path):
     debug = [n for n in names if n.startswith(".debug")]
     print(f"shipped library: {len(lib) / 1e6:.1f} MB, sections {len(names)}, debug {debug}")
     assert debug == [], debug
+
+
+def test_the_packaged_description_says_when_it_was_generated(fmu_path, model_description):
+    # the committed XML is date-free (checked against the table); the FMU's copy
+    # carries the last commit's date (or $SOURCE_DATE_EPOCH) in UTC
+    import datetime
+
+    stamp = model_description.generationDateAndTime
+    assert stamp and stamp.endswith("Z"), stamp
+    when = datetime.datetime.strptime(stamp, "%Y-%m-%dT%H:%M:%SZ")
+    assert datetime.datetime(2020, 1, 1) < when < datetime.datetime(2100, 1, 1), when
