@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{da5d6b4b-688c-750a-bc19-3c1311133b84}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{6c740ac0-6f85-7b5a-b70a-ac5a2ed742d4}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -110,28 +110,28 @@
     <ScalarVariable name="control.torque[3]" valueReference="106" description="attitude control torque, chaser body z" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[1].reeled" valueReference="107" description="length reeled in by closing winch 1, in bullet[1]: the ring span from bullet 1&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[1].reeled" valueReference="107" description="length reeled in by closing winch 1, in bullet[1]: the ring span from bullet 1&apos;s knot to the next bullet&apos;s, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[2].reeled" valueReference="108" description="length reeled in by closing winch 2, in bullet[2]: the ring span from bullet 2&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[2].reeled" valueReference="108" description="length reeled in by closing winch 2, in bullet[2]: the ring span from bullet 2&apos;s knot to the next bullet&apos;s, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[3].reeled" valueReference="109" description="length reeled in by closing winch 3, in bullet[3]: the ring span from bullet 3&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[3].reeled" valueReference="109" description="length reeled in by closing winch 3, in bullet[3]: the ring span from bullet 3&apos;s knot to the next bullet&apos;s, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[4].reeled" valueReference="110" description="length reeled in by closing winch 4, in bullet[4]: the ring span from bullet 4&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[4].reeled" valueReference="110" description="length reeled in by closing winch 4, in bullet[4]: the ring span from bullet 4&apos;s knot to the next bullet&apos;s, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[5].reeled" valueReference="111" description="length reeled in by closing winch 5, in bullet[5]: the ring span from bullet 5&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[5].reeled" valueReference="111" description="length reeled in by closing winch 5, in bullet[5]: the ring span from bullet 5&apos;s knot to the next bullet&apos;s, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[6].reeled" valueReference="112" description="length reeled in by closing winch 6, in bullet[6]: the ring span from bullet 6&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[6].reeled" valueReference="112" description="length reeled in by closing winch 6, in bullet[6]: the ring span from bullet 6&apos;s knot to the next bullet&apos;s, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[7].reeled" valueReference="113" description="length reeled in by closing winch 7, in bullet[7]: the ring span from bullet 7&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[7].reeled" valueReference="113" description="length reeled in by closing winch 7, in bullet[7]: the ring span from bullet 7&apos;s knot to the next bullet&apos;s, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="winch[8].reeled" valueReference="114" description="length reeled in by closing winch 8, in bullet[8]: the ring span from bullet 8&apos;s knot to the next bullet&apos;s, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length" causality="input" variability="continuous">
+    <ScalarVariable name="winch[8].reeled" valueReference="114" description="length reeled in by closing winch 8, in bullet[8]: the ring span from bullet 8&apos;s knot to the next bullet&apos;s, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="tether.tension" valueReference="200" description="tension of the tether segment at its first end (the chaser)" causality="output" variability="continuous" initial="calculated">
@@ -392,6 +392,54 @@
     <ScalarVariable name="sun.direction_eci[3]" valueReference="285" description="unit vector from the chaser toward the Sun, ECI z" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
+    <ScalarVariable name="winch[1].reeled_actual" valueReference="286" description="length closing winch 1 has reeled in (its setpoint winch[1].reeled as the winch followed it; 0 without a ring)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[2].reeled_actual" valueReference="287" description="length closing winch 2 has reeled in (its setpoint winch[2].reeled as the winch followed it; 0 without a ring)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[3].reeled_actual" valueReference="288" description="length closing winch 3 has reeled in (its setpoint winch[3].reeled as the winch followed it; 0 without a ring)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[4].reeled_actual" valueReference="289" description="length closing winch 4 has reeled in (its setpoint winch[4].reeled as the winch followed it; 0 without a ring)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[5].reeled_actual" valueReference="290" description="length closing winch 5 has reeled in (its setpoint winch[5].reeled as the winch followed it; 0 without a ring)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[6].reeled_actual" valueReference="291" description="length closing winch 6 has reeled in (its setpoint winch[6].reeled as the winch followed it; 0 without a ring)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[7].reeled_actual" valueReference="292" description="length closing winch 7 has reeled in (its setpoint winch[7].reeled as the winch followed it; 0 without a ring)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[8].reeled_actual" valueReference="293" description="length closing winch 8 has reeled in (its setpoint winch[8].reeled as the winch followed it; 0 without a ring)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[1].stalled" valueReference="294" description="closing winch 1 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[2].stalled" valueReference="295" description="closing winch 2 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[3].stalled" valueReference="296" description="closing winch 3 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[4].stalled" valueReference="297" description="closing winch 4 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[5].stalled" valueReference="298" description="closing winch 5 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[6].stalled" valueReference="299" description="closing winch 6 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[7].stalled" valueReference="300" description="closing winch 7 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="winch[8].stalled" valueReference="301" description="closing winch 8 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -481,6 +529,22 @@
       <Unknown index="109" dependencies=""/>
       <Unknown index="110" dependencies=""/>
       <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -569,6 +633,22 @@
       <Unknown index="109"/>
       <Unknown index="110"/>
       <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -85,6 +85,9 @@ pub struct Outputs {
     /// Unit vector from the chaser toward the Sun, ECI (0 without an
     /// `orbit.epoch`).
     pub sun_direction_eci: [f64; 3],
+    /// Length each closing winch has reeled in \[m\], by bullet (0-based;
+    /// empty without a ring): what the winch achieved, not its command.
+    pub winch_reeled_actual_m: Vec<f64>,
 }
 
 fn arr(v: Vec3) -> [f64; 3] {
@@ -173,6 +176,12 @@ pub fn compute(model: &Model, rigging: &Rigging, state: &State, ev: &Evaluated) 
     o.contact_torque_n_m = arr(contact.target_torque_body_n_m);
     o.contact_count = contact.target_count.min(i32::MAX as usize) as i32;
     o.contact_impact = state.contact_impact || contact.target_count > 0;
+    if let Some(ring) = &model.closing {
+        o.winch_reeled_actual_m = vec![0.0; model.roles.bullets.len()];
+        for (span, &s) in ring.spans.iter().zip(&state.closing_reeled_m) {
+            o.winch_reeled_actual_m[span.bullet] = s;
+        }
+    }
     o.bullet_r_lvlh_m = model
         .roles
         .bullets

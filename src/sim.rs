@@ -69,6 +69,8 @@ pub struct Simulation {
     integrator: Box<dyn Integrator + Send>,
     /// Warnings not yet collected by the host ([`Simulation::take_warnings`]).
     warnings: Vec<String>,
+    /// Per ring span: its physical winch stalled in the last step.
+    winch_stalled: Vec<bool>,
 }
 
 impl Simulation {
@@ -99,6 +101,7 @@ impl Simulation {
             initial,
             model,
             warnings: vec![],
+            winch_stalled: vec![],
         }
     }
 
@@ -193,6 +196,7 @@ impl Simulation {
     /// Back to the initial state (time 0, inputs zero).
     pub fn reset(&mut self) {
         self.live = Live::new(&self.model, self.initial.clone());
+        self.winch_stalled.clear();
     }
 
     /// Replace the state (e.g. an FMU state restored by the host).
@@ -202,6 +206,7 @@ impl Simulation {
             message,
         })?;
         self.live = Live::new(&self.model, state);
+        self.winch_stalled.clear();
         Ok(())
     }
 
@@ -290,7 +295,8 @@ impl Simulation {
     }
 
     /// Integrate to `t_end`, ramping the closing winches to their commands
-    /// in chunks ([`winch::ramp_chunks`]).
+    /// in chunks ([`winch::ramp_chunks`]), or following them as the
+    /// physical winches of `[net.closing.winch]` do ([`winch::follow`]).
     fn integrate_reeling(&mut self, t_end: f64) -> Result<(), SimError> {
         let Some(ring) = &self.model.closing else {
             return self.integrate(t_end);
@@ -298,6 +304,9 @@ impl Simulation {
         let from = self.live.state.closing_reeled_m.clone();
         let cmd = &self.live.state.inputs;
         let (to, _) = winch::targets(ring, cmd, cmd);
+        if let Some(act) = ring.winch {
+            return self.integrate_winches(&act, &from, &to, t_end);
+        }
         let t0 = self.time();
         let chunks = winch::ramp_chunks(ring, &from, &to, t_end - t0);
         if chunks == 0 {
@@ -319,6 +328,88 @@ impl Simulation {
             }
         }
         Ok(())
+    }
+
+    /// The physical winches from `from` toward the setpoints `to` over the
+    /// step: chunks as the ramp's for the most they can move, each chunk
+    /// reeling what [`winch::follow`] allows at the drum tension of the
+    /// last evaluation.
+    fn integrate_winches(
+        &mut self,
+        act: &crate::model::WinchActuator,
+        from: &[f64],
+        to: &[f64],
+        t_end: f64,
+    ) -> Result<(), SimError> {
+        let ring = self
+            .model
+            .closing
+            .as_ref()
+            .expect("winches belong to a ring");
+        let t0 = self.time();
+        let reach_m = act.max_speed_m_s * (t_end - t0);
+        let most: Vec<f64> = from
+            .iter()
+            .zip(to)
+            .map(|(a, b)| a + (b - a).clamp(-reach_m, reach_m))
+            .collect();
+        let chunks = winch::ramp_chunks(ring, from, &most, t_end - t0);
+        self.winch_stalled = vec![false; ring.spans.len()];
+        if chunks == 0 {
+            return self.integrate(t_end);
+        }
+        for c in 1..=chunks {
+            let t_c = if c == chunks {
+                t_end
+            } else {
+                t0 + (t_end - t0) * c as f64 / chunks as f64
+            };
+            let ring = self
+                .model
+                .closing
+                .as_ref()
+                .expect("winches belong to a ring");
+            let drum_n: Vec<f64> = ring
+                .spans
+                .iter()
+                .map(|sp| {
+                    self.ws
+                        .tension
+                        .get(sp.segments.start)
+                        .copied()
+                        .unwrap_or(0.0)
+                })
+                .collect();
+            let (reeled, stalled) = winch::follow(
+                act,
+                ring,
+                &self.live.state.closing_reeled_m,
+                to,
+                &drum_n,
+                t_c - self.time(),
+            );
+            for (w, s) in self.winch_stalled.iter_mut().zip(stalled) {
+                *w |= s;
+            }
+            let Live { state, rigging } = &mut self.live;
+            let rigging = rigging.as_mut().expect("a ring has its rigging");
+            winch::reel_to(&self.model, rigging, state, &reeled);
+            self.integrate(t_c)?;
+        }
+        Ok(())
+    }
+
+    /// Whether winch `bullet` (0-based) stalled in the last step (physical
+    /// winches only; a restored state clears it).
+    pub fn winch_stalled(&self, bullet: usize) -> bool {
+        let Some(ring) = &self.model.closing else {
+            return false;
+        };
+        ring.spans
+            .iter()
+            .position(|s| s.bullet == bullet)
+            .and_then(|k| self.winch_stalled.get(k).copied())
+            .unwrap_or(false)
     }
 
     fn integrate(&mut self, t_end: f64) -> Result<(), SimError> {

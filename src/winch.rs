@@ -20,7 +20,7 @@
 use crate::diagnostics;
 use crate::forces::external::Inputs;
 use crate::math::{Vec3, vec3_at};
-use crate::model::{ClosingRing, Model, Rigging};
+use crate::model::{ClosingRing, Model, Rigging, WinchActuator};
 use crate::state::State;
 
 /// Largest change of a span's ring strain per ramp chunk: the ring's
@@ -67,6 +67,42 @@ pub fn targets(
         reeled.push(s);
     }
     (reeled, warnings)
+}
+
+/// The physical winches over `dt_s` \[s\] (`[net.closing.winch]`): each
+/// span's reeled length moves toward its setpoint `to` through the lag,
+/// at most `max_speed_m_s dt_s`, and not inward while the thread at its
+/// drum (`tension_n`, per span) pulls at the stall tension or more.
+/// Returns the new lengths (clamped) and which winches stalled.
+pub fn follow(
+    act: &WinchActuator,
+    ring: &ClosingRing,
+    reeled: &[f64],
+    to: &[f64],
+    tension_n: &[f64],
+    dt_s: f64,
+) -> (Vec<f64>, Vec<bool>) {
+    let reach = act.max_speed_m_s * dt_s;
+    let lag = if act.time_constant_s > 0.0 {
+        1.0 - (-dt_s / act.time_constant_s).exp()
+    } else {
+        1.0
+    };
+    let mut stalled = vec![false; reeled.len()];
+    let next = reeled
+        .iter()
+        .zip(to)
+        .enumerate()
+        .map(|(k, (&s, &target))| {
+            let mut ds = ((target - s) * lag).clamp(-reach, reach);
+            if ds > 0.0 && tension_n[k] >= act.max_tension_n {
+                stalled[k] = true;
+                ds = 0.0;
+            }
+            ring.clamp(k, s + ds).0
+        })
+        .collect();
+    (next, stalled)
 }
 
 /// Chunks over which a communication step of `span_s` \[s\] ramps the ring

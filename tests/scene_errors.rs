@@ -1371,3 +1371,38 @@ fn body_contact_is_validated() {
         "effects = \"body_contact\": needs both a [chaser] and a [target]"
     );
 }
+
+#[test]
+fn closing_winch_limits_are_validated() {
+    let ring = "\n[net.closing]\ndiameter_m = 0.001\n[net.closing.winch]\n";
+    assert!(
+        build(&format!(
+            "{BASE}{ring}max_speed_m_s = 0.4\nmax_tension_n = 2.0\ntime_constant_s = 0.1\n"
+        ))
+        .is_ok()
+    );
+    assert_has(
+        &err(&format!("{BASE}{ring}max_speed_m_s = 0.0\n")),
+        &["net.closing.winch.max_speed_m_s", "0", "> 0"],
+    );
+    assert_has(
+        &err(&format!(
+            "{BASE}{ring}max_speed_m_s = 0.4\nmax_tension_n = -1.0\n"
+        )),
+        &["net.closing.winch.max_tension_n", "-1"],
+    );
+    assert_has(
+        &err(&format!(
+            "{BASE}{ring}max_speed_m_s = 0.4\ntime_constant_s = nan\n"
+        )),
+        &["net.closing.winch.time_constant_s", "NaN"],
+    );
+    assert_has(
+        &err(&format!("{BASE}{ring}max_tension_n = 2.0\n")),
+        &["max_speed_m_s"],
+    );
+    assert_has(
+        &err(&format!("{BASE}{ring}max_speed_m_s = 0.4\nstall = 1\n")),
+        &["stall", "unknown"],
+    );
+}

@@ -395,6 +395,10 @@ impl fmi2::Model for Plant {
     fn get_boolean(&mut self, v: &Var, log: &Logger) -> Result<bool, FmiError> {
         match v.slot {
             Slot::Output(Output::ContactImpact) => Ok(self.snapshot(log)?.outputs.contact_impact),
+            Slot::Output(Output::WinchStalled(k)) => {
+                self.snapshot(log)?;
+                Ok(self.sim.as_ref().is_some_and(|s| s.winch_stalled(k)))
+            }
             s => unreachable!("boolean slot {s:?}"),
         }
     }
@@ -694,7 +698,11 @@ fn output_real(o: &Outputs, slot: Output) -> f64 {
         Output::ChaserAltitude => o.chaser_altitude_m,
         Output::ChaserFlightPathAngle => o.chaser_flight_path_angle_rad,
         Output::SunDirection(k) => o.sun_direction_eci[k],
-        Output::ContactCount | Output::ContactImpact | Output::RhsEvals => {
+        Output::WinchActual(k) => o.winch_reeled_actual_m.get(k).copied().unwrap_or(0.0),
+        Output::ContactCount
+        | Output::ContactImpact
+        | Output::RhsEvals
+        | Output::WinchStalled(_) => {
             unreachable!("not a Real output")
         }
     }

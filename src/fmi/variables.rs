@@ -130,6 +130,10 @@ pub enum Output {
     ChaserFlightPathAngle,
     /// `sun.direction_eci[k]`.
     SunDirection(usize),
+    /// `winch[k + 1].reeled_actual`.
+    WinchActual(usize),
+    /// `winch[k + 1].stalled`.
+    WinchStalled(usize),
 }
 
 /// Where a variable's value lives.
@@ -286,14 +290,14 @@ pub static VARIABLES: &[Var] = &[
     input("control.torque[1]", 104, "N.m", "attitude control torque, chaser body x", I::Torque(0)),
     input("control.torque[2]", 105, "N.m", "attitude control torque, chaser body y", I::Torque(1)),
     input("control.torque[3]", 106, "N.m", "attitude control torque, chaser body z", I::Torque(2)),
-    input("winch[1].reeled", 107, "m", "length reeled in by closing winch 1, in bullet[1]: the ring span from bullet 1's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(0)),
-    input("winch[2].reeled", 108, "m", "length reeled in by closing winch 2, in bullet[2]: the ring span from bullet 2's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(1)),
-    input("winch[3].reeled", 109, "m", "length reeled in by closing winch 3, in bullet[3]: the ring span from bullet 3's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(2)),
-    input("winch[4].reeled", 110, "m", "length reeled in by closing winch 4, in bullet[4]: the ring span from bullet 4's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(3)),
-    input("winch[5].reeled", 111, "m", "length reeled in by closing winch 5, in bullet[5]: the ring span from bullet 5's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(4)),
-    input("winch[6].reeled", 112, "m", "length reeled in by closing winch 6, in bullet[6]: the ring span from bullet 6's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(5)),
-    input("winch[7].reeled", 113, "m", "length reeled in by closing winch 7, in bullet[7]: the ring span from bullet 7's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(6)),
-    input("winch[8].reeled", 114, "m", "length reeled in by closing winch 8, in bullet[8]: the ring span from bullet 8's knot to the next bullet's, reached at the end of the communication step at constant winch speed; clamped with a warning beyond its stored length", I::Winch(7)),
+    input("winch[1].reeled", 107, "m", "length reeled in by closing winch 1, in bullet[1]: the ring span from bullet 1's knot to the next bullet's, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length", I::Winch(0)),
+    input("winch[2].reeled", 108, "m", "length reeled in by closing winch 2, in bullet[2]: the ring span from bullet 2's knot to the next bullet's, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length", I::Winch(1)),
+    input("winch[3].reeled", 109, "m", "length reeled in by closing winch 3, in bullet[3]: the ring span from bullet 3's knot to the next bullet's, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length", I::Winch(2)),
+    input("winch[4].reeled", 110, "m", "length reeled in by closing winch 4, in bullet[4]: the ring span from bullet 4's knot to the next bullet's, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length", I::Winch(3)),
+    input("winch[5].reeled", 111, "m", "length reeled in by closing winch 5, in bullet[5]: the ring span from bullet 5's knot to the next bullet's, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length", I::Winch(4)),
+    input("winch[6].reeled", 112, "m", "length reeled in by closing winch 6, in bullet[6]: the ring span from bullet 6's knot to the next bullet's, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length", I::Winch(5)),
+    input("winch[7].reeled", 113, "m", "length reeled in by closing winch 7, in bullet[7]: the ring span from bullet 7's knot to the next bullet's, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length", I::Winch(6)),
+    input("winch[8].reeled", 114, "m", "length reeled in by closing winch 8, in bullet[8]: the ring span from bullet 8's knot to the next bullet's, its setpoint: reached at the end of the communication step at constant speed, or followed at the limits of [net.closing.winch]; clamped with a warning beyond its stored length", I::Winch(7)),
     // outputs
     output("tether.tension", 200, "N", "tension of the tether segment at its first end (the chaser)", O::TetherTension),
     output("tether.tension_max", 201, "N", "largest tether segment tension", O::TetherTensionMax),
@@ -381,6 +385,22 @@ pub static VARIABLES: &[Var] = &[
     output("sun.direction_eci[1]", 283, "", "unit vector from the chaser toward the Sun, ECI x (0 without orbit.epoch)", O::SunDirection(0)),
     output("sun.direction_eci[2]", 284, "", "unit vector from the chaser toward the Sun, ECI y", O::SunDirection(1)),
     output("sun.direction_eci[3]", 285, "", "unit vector from the chaser toward the Sun, ECI z", O::SunDirection(2)),
+    output("winch[1].reeled_actual", 286, "m", "length closing winch 1 has reeled in (its setpoint winch[1].reeled as the winch followed it; 0 without a ring)", O::WinchActual(0)),
+    output("winch[2].reeled_actual", 287, "m", "length closing winch 2 has reeled in (its setpoint winch[2].reeled as the winch followed it; 0 without a ring)", O::WinchActual(1)),
+    output("winch[3].reeled_actual", 288, "m", "length closing winch 3 has reeled in (its setpoint winch[3].reeled as the winch followed it; 0 without a ring)", O::WinchActual(2)),
+    output("winch[4].reeled_actual", 289, "m", "length closing winch 4 has reeled in (its setpoint winch[4].reeled as the winch followed it; 0 without a ring)", O::WinchActual(3)),
+    output("winch[5].reeled_actual", 290, "m", "length closing winch 5 has reeled in (its setpoint winch[5].reeled as the winch followed it; 0 without a ring)", O::WinchActual(4)),
+    output("winch[6].reeled_actual", 291, "m", "length closing winch 6 has reeled in (its setpoint winch[6].reeled as the winch followed it; 0 without a ring)", O::WinchActual(5)),
+    output("winch[7].reeled_actual", 292, "m", "length closing winch 7 has reeled in (its setpoint winch[7].reeled as the winch followed it; 0 without a ring)", O::WinchActual(6)),
+    output("winch[8].reeled_actual", 293, "m", "length closing winch 8 has reeled in (its setpoint winch[8].reeled as the winch followed it; 0 without a ring)", O::WinchActual(7)),
+    output_discrete("winch[1].stalled", 294, Boolean, "closing winch 1 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n", O::WinchStalled(0)),
+    output_discrete("winch[2].stalled", 295, Boolean, "closing winch 2 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n", O::WinchStalled(1)),
+    output_discrete("winch[3].stalled", 296, Boolean, "closing winch 3 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n", O::WinchStalled(2)),
+    output_discrete("winch[4].stalled", 297, Boolean, "closing winch 4 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n", O::WinchStalled(3)),
+    output_discrete("winch[5].stalled", 298, Boolean, "closing winch 5 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n", O::WinchStalled(4)),
+    output_discrete("winch[6].stalled", 299, Boolean, "closing winch 6 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n", O::WinchStalled(5)),
+    output_discrete("winch[7].stalled", 300, Boolean, "closing winch 7 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n", O::WinchStalled(6)),
+    output_discrete("winch[8].stalled", 301, Boolean, "closing winch 8 stopped reeling in during the last step: the thread at its drum pulled at its max_tension_n", O::WinchStalled(7)),
 ];
 
 /// The row of value reference `vr`, if any.

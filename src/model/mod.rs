@@ -18,7 +18,7 @@ mod settings;
 
 pub use layout::Layout;
 pub use parts::{Attachment, Body, BodyRole, Masses, NodeLabel, Rigging, SegmentKind, Segments};
-pub use ring::{ClosingRing, Span};
+pub use ring::{ClosingRing, Span, WinchActuator};
 pub use settings::{
     Atmosphere, BodyContactModel, BodyPair, ContactModel, DragModel, Effects, IntegratorSettings,
     OrbitModel, Propulsion, SrpModel, Stage,

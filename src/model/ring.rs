@@ -58,6 +58,20 @@ pub struct ClosingRing {
     pub particles: Vec<usize>,
     /// Their mass without any ring thread \[kg\], aligned with `particles`.
     pub base_mass_kg: Vec<f64>,
+    /// The winches' actuator; `None`: each reaches its command at the end
+    /// of the communication step.
+    pub winch: Option<WinchActuator>,
+}
+
+/// A closing winch's hardware limits (`[net.closing.winch]`, validated).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WinchActuator {
+    /// Top speed \[m/s\].
+    pub max_speed_m_s: f64,
+    /// Stall tension \[N\] (infinite: none).
+    pub max_tension_n: f64,
+    /// Lag time constant \[s\] (0: none).
+    pub time_constant_s: f64,
 }
 
 impl ClosingRing {

@@ -652,6 +652,28 @@ pub struct ClosingSpec {
     /// (keeping their shares); default half the mesh.
     #[serde(default)]
     pub min_segment_m: Option<f64>,
+    /// The winches' actuator; default none: each reaches its command at the
+    /// end of the communication step at whatever speed that takes.
+    #[serde(default)]
+    pub winch: Option<WinchSpec>,
+}
+
+/// A closing winch as the hardware is (`[net.closing.winch]`): the input
+/// `winch[k].reeled` is its setpoint, which it follows at most at
+/// `max_speed_m_s`, through a first-order lag of `time_constant_s`, and
+/// stops reeling in while the thread pulls harder than `max_tension_n`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WinchSpec {
+    /// Top reeling speed \[m/s\], > 0.
+    pub max_speed_m_s: f64,
+    /// Stall tension \[N\], > 0: above it the winch cannot reel in; default none.
+    #[serde(default)]
+    pub max_tension_n: Option<f64>,
+    /// First-order lag of the speed toward (setpoint - reeled) / tau \[s\],
+    /// >= 0; default 0 (no lag).
+    #[serde(default)]
+    pub time_constant_s: f64,
 }
 
 impl ClosingSpec {

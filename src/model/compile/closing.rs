@@ -1,9 +1,9 @@
 //! The closing ring along the planar net's mouth, through the bullets' knots.
 
-use super::checks::{R, material, positive};
+use super::checks::{R, material, non_negative, positive};
 use super::points::{Builder, damping};
-use crate::model::{ClosingRing, Model, SegmentKind, Span};
-use crate::scene::{ClosingSpec, Material, SceneError};
+use crate::model::{ClosingRing, Model, SegmentKind, Span, WinchActuator};
+use crate::scene::{ClosingSpec, Material, SceneError, WinchSpec};
 use std::ops::Range;
 
 /// The closing ring before points are numbered.
@@ -16,6 +16,7 @@ pub(super) struct RingPre {
     pub(super) rho_a_kg_m: f64,
     pub(super) c_n_s_m: f64,
     pub(super) min_segment_m: f64,
+    pub(super) winch: Option<WinchActuator>,
 }
 
 /// The planar net's mouth and who holds its knots.
@@ -73,6 +74,26 @@ pub(super) fn closing_ring(
         rho_a_kg_m,
         c_n_s_m,
         min_segment_m,
+        winch: spec.winch.as_ref().map(winch).transpose()?,
+    })
+}
+
+/// `[net.closing.winch]`, validated.
+fn winch(spec: &WinchSpec) -> R<WinchActuator> {
+    let max_speed_m_s = positive("net.closing.winch.max_speed_m_s", spec.max_speed_m_s, "m/s")?;
+    let max_tension_n = match spec.max_tension_n {
+        Some(t) => positive("net.closing.winch.max_tension_n", t, "N")?,
+        None => f64::INFINITY,
+    };
+    let time_constant_s = non_negative(
+        "net.closing.winch.time_constant_s",
+        spec.time_constant_s,
+        "s",
+    )?;
+    Ok(WinchActuator {
+        max_speed_m_s,
+        max_tension_n,
+        time_constant_s,
     })
 }
 
@@ -190,6 +211,7 @@ pub(super) fn attach_ring(model: &mut Model, pre: RingPre, index: &[u32], first_
         min_segment_m: pre.min_segment_m,
         particles,
         base_mass_kg,
+        winch: pre.winch,
     };
     ring.configure(&vec![0.0; ring.spans.len()], &mut model.rigging);
     model.closing = Some(ring);
