@@ -10,7 +10,7 @@ FMU := target/fmu/tethernet.fmu
 # towing time of the demo [s]: the paper's 400 s (about 70 s wall on one core)
 DEMO_TOW_S ?= 400
 
-.PHONY: venv fmu demo demo-deorbit test rust-test python-test examples clean-out bench
+.PHONY: venv fmu demo demo-deorbit fuzz test rust-test python-test examples clean-out bench
 
 venv: $(STAMP)
 
@@ -53,6 +53,11 @@ test:
 	@set -e; for t in rust-test python-test examples; do \
 	  s=$$(date +%s); $(MAKE) --no-print-directory $$t; \
 	  echo "make test: stage $$t took $$(( $$(date +%s) - s )) s"; done
+
+# the property tests at length: 20,000 scene mutations, 2,000 FMI call sequences
+fuzz:
+	TETHERNET_FUZZ_ROUNDS=20000 cargo test --release --test scene_errors random_preset_mutations
+	TETHERNET_FUZZ_SEEDS=2000 cargo test --release --test fmi_abi random_call_sequences
 
 clean-out:
 	rm -rf out

@@ -909,3 +909,256 @@ fn a_ring_with_more_winches_than_inputs_is_refused_by_the_fmu_not_the_core() {
     assert_eq!(f.exit(), fmi2Status::OK);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// xorshift64*: a fixed, reproducible stream for the call-sequence fuzz.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
+        xs[(self.next() % xs.len() as u64) as usize]
+    }
+}
+
+/// What the standard says of the instance, kept by the fuzz beside it.
+#[derive(Default)]
+struct Expect {
+    initialized: bool,
+    fatal: bool,
+    failed_step: bool,
+}
+
+/// One random call of the FMI functions with random (often wrong)
+/// arguments; valid buffers or NULL, never a buffer shorter than its count.
+fn fuzz_call(f: &Fmu, rng: &mut Rng, e: &mut Expect, t: &mut f64) -> fmi2Status {
+    let reals = [
+        0.0,
+        1.0,
+        800.0,
+        -1.0,
+        f64::NAN,
+        f64::INFINITY,
+        -1e300,
+        1e-300,
+    ];
+    let vrs: Vec<u32> = VARIABLES
+        .iter()
+        .map(|v| v.vr)
+        .chain([0, 99_999, u32::MAX])
+        .collect();
+    let vr = rng.pick(&vrs);
+    let st = unsafe {
+        // weighted toward the calls that reach stepping
+        let call = rng.pick(&[
+            0, 1, 1, 2, 2, 3, 4, 5, 5, 5, 6, 6, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15,
+        ]);
+        match call {
+            0 => {
+                let start = rng.pick(&[0.0, 0.0, 1e9, f64::NAN, -5.0]);
+                let (tol, stop) = (
+                    rng.pick(&reals),
+                    rng.pick(&[start + 100.0, start - 1.0, f64::NAN]),
+                );
+                let s = fmi2SetupExperiment(
+                    f.c,
+                    rng.pick(&[0, 1]),
+                    tol,
+                    start,
+                    rng.pick(&[0, 1]),
+                    stop,
+                );
+                if s <= fmi2Status::Warning {
+                    *t = start;
+                }
+                s
+            }
+            1 => fmi2EnterInitializationMode(f.c),
+            2 => {
+                let s = fmi2ExitInitializationMode(f.c);
+                if s <= fmi2Status::Warning {
+                    e.initialized = true;
+                    e.failed_step = false;
+                }
+                s
+            }
+            3 => {
+                let s = fmi2Terminate(f.c);
+                if s <= fmi2Status::Warning {
+                    e.initialized = false;
+                }
+                s
+            }
+            4 => {
+                let s = fmi2Reset(f.c);
+                if s <= fmi2Status::Warning {
+                    *e = Expect {
+                        fatal: e.fatal,
+                        ..Default::default()
+                    };
+                    *t = 0.0;
+                }
+                s
+            }
+            5 | 6 => {
+                let current = rng.pick(&[*t, *t, *t, *t + 0.5, f64::NAN]);
+                let h = rng.pick(&[0.01, 0.01, 0.05, 0.0, -1.0, f64::NAN, f64::INFINITY, 1e12]);
+                let s = fmi2DoStep(f.c, current, h, 0);
+                if s <= fmi2Status::Warning {
+                    assert!(
+                        e.initialized && !e.failed_step && !e.fatal,
+                        "a step succeeded outside StepComplete"
+                    );
+                    *t = current + h;
+                }
+                s
+            }
+            7 => {
+                let x = rng.pick(&reals);
+                match rng.next() % 3 {
+                    0 => fmi2SetReal(f.c, &vr, 1, &x),
+                    1 => fmi2SetReal(f.c, null(), 1, null()),
+                    _ => fmi2SetReal(f.c, null(), 0, null()),
+                }
+            }
+            8 => {
+                let mut x = 0.0;
+                match rng.next() % 2 {
+                    0 => fmi2GetReal(f.c, &vr, 1, &mut x),
+                    _ => fmi2GetReal(f.c, &vr, 1, null_mut()),
+                }
+            }
+            9 => {
+                let (x, mut y) = (rng.pick(&[0, 1, -1, 9, i32::MAX, i32::MIN]), 0);
+                match rng.next() % 2 {
+                    0 => fmi2SetInteger(f.c, &vr, 1, &x),
+                    _ => fmi2GetInteger(f.c, &vr, 1, &mut y),
+                }
+            }
+            10 => {
+                let (x, mut y) = (rng.pick(&[0, 1, 7]), 0);
+                match rng.next() % 2 {
+                    0 => fmi2SetBoolean(f.c, &vr, 1, &x),
+                    _ => fmi2GetBoolean(f.c, &vr, 1, &mut y),
+                }
+            }
+            11 => {
+                let text = rng.pick(&[c"tug", c"nosuch", c"", c"deploy", c"../../etc/passwd"]);
+                match rng.next() % 3 {
+                    0 => fmi2SetString(f.c, &vr, 1, &text.as_ptr()),
+                    1 => fmi2SetString(f.c, &vr, 1, &null()),
+                    _ => {
+                        let mut out: fmi2String = null();
+                        fmi2GetString(f.c, &vr, 1, &mut out)
+                    }
+                }
+            }
+            12 => {
+                let mut s: fmi2FMUstate = null_mut();
+                let got = fmi2GetFMUstate(f.c, &mut s);
+                if got <= fmi2Status::Warning && !s.is_null() {
+                    let mut size = 0usize;
+                    fmi2SerializedFMUstateSize(f.c, s, &mut size);
+                    let mut blob = vec![0 as c_char; size];
+                    fmi2SerializeFMUstate(f.c, s, blob.as_mut_ptr(), size);
+                    let k = (rng.next() as usize) % size.max(1);
+                    if rng.next().is_multiple_of(2) && size > 0 {
+                        blob[k] ^= 0x5a;
+                    }
+                    let mut back: fmi2FMUstate = null_mut();
+                    fmi2DeSerializeFMUstate(f.c, blob.as_ptr(), size, &mut back);
+                    if !back.is_null() {
+                        fmi2FreeFMUstate(f.c, &mut back);
+                    }
+                    fmi2FreeFMUstate(f.c, &mut s);
+                }
+                got
+            }
+            13 => {
+                let cats = [c"logSolver".as_ptr(), c"nosuch".as_ptr()];
+                match rng.next() % 3 {
+                    0 => fmi2SetDebugLogging(f.c, 1, 2, cats.as_ptr()),
+                    1 => fmi2SetDebugLogging(f.c, 1, 1, null()),
+                    _ => fmi2SetDebugLogging(f.c, 0, 0, null()),
+                }
+            }
+            14 => fmi2CancelStep(f.c),
+            _ => {
+                let (mut s, mut r) = (fmi2Status::OK, 0.0);
+                match rng.next() % 3 {
+                    0 => fmi2GetStatus(f.c, rng.pick(&[0, 1, 2, 99]), &mut s),
+                    1 => fmi2GetRealStatus(f.c, rng.pick(&[0, 1, 2, 99]), &mut r),
+                    _ => fmi2GetRealStatus(f.c, 2, null_mut()),
+                }
+            }
+        }
+    };
+    if st == fmi2Status::Fatal {
+        e.fatal = true;
+    }
+    st
+}
+
+#[test]
+fn random_call_sequences_never_crash_and_keep_the_mode_rules() {
+    // 16 fixed seeds of 300 random calls each: no panic crosses the C ABI
+    // (it would abort this process), a step succeeds only after
+    // initialization and before a failure or Terminate, and Reset brings
+    // the instance back to a working one unless it went Fatal
+    let mut tally = [0usize; 6];
+    let mut steps_ok = 0;
+    // `make fuzz` runs many more ($TETHERNET_FUZZ_SEEDS)
+    let seeds = std::env::var("TETHERNET_FUZZ_SEEDS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(16u64);
+    for seed in 1..=seeds {
+        let f = Fmu::new();
+        let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+        let (mut e, mut t) = (Expect::default(), 0.0);
+        for _ in 0..300 {
+            let t_before = t;
+            let st = fuzz_call(&f, &mut rng, &mut e, &mut t);
+            tally[st as usize] += 1;
+            steps_ok += (t != t_before && st <= fmi2Status::Warning) as usize;
+            if st == fmi2Status::Error
+                && f.last_message().contains("fmi2DoStep")
+                && f.last_message().contains("failed at")
+            {
+                e.failed_step = true;
+            }
+        }
+        if e.fatal {
+            continue;
+        }
+        assert_eq!(
+            unsafe { fmi2Reset(f.c) },
+            fmi2Status::OK,
+            "seed {seed}: {}",
+            f.last_message()
+        );
+        assert_eq!(
+            f.set_string("scene", "tug"),
+            fmi2Status::OK,
+            "seed {seed}: {}",
+            f.last_message()
+        );
+        f.init();
+        assert_eq!(
+            f.step(0.0, 0.01),
+            fmi2Status::OK,
+            "seed {seed}: {}",
+            f.last_message()
+        );
+    }
+    // statuses OK, Warning, Discard, Error, Fatal, Pending over all calls
+    eprintln!("statuses {tally:?}, successful steps {steps_ok}");
+    assert!(
+        steps_ok > 0 && tally[3] > 0,
+        "the sequences reached neither a step nor an error"
+    );
+}

@@ -1294,7 +1294,12 @@ fn random_preset_mutations_never_panic() {
         .chain([BASE])
         .collect();
     let (mut built, mut refused) = (0, 0);
-    for round in 0..600 {
+    // `make fuzz` runs many more ($TETHERNET_FUZZ_ROUNDS)
+    let rounds = std::env::var("TETHERNET_FUZZ_ROUNDS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(600);
+    for round in 0..rounds {
         let src = sources[round % sources.len()];
         let mut text = src.to_string();
         for _ in 0..1 + rng.below(2) {
@@ -1333,6 +1338,7 @@ fn random_preset_mutations_never_panic() {
             Err(_) => panic!("building panicked on mutation {round}:\n{text}"),
         }
     }
+    eprintln!("{rounds} mutations: built {built}, refused {refused}");
     // the mutations must exercise both outcomes, or the test proves nothing
     assert!(
         refused > 100 && built > 20,
