@@ -20,10 +20,21 @@ $(STAMP): $(REQS)
 	$(VPY) -m pip install --disable-pip-version-check -q -r $(REQS)
 	touch $@
 
-fmu:
+# the FMUs' libraries are linked by zig (pinned ziglang in the venv, pinned
+# cargo-zigbuild in .tools) against glibc 2.17, so they load on older Linux
+TOOLS := .tools
+ZIGBUILD := $(TOOLS)/bin/cargo-zigbuild
+ZIG_TARGET := x86_64-unknown-linux-gnu.2.17
+ZIG_LIBS := target/x86_64-unknown-linux-gnu/release
+
+$(ZIGBUILD):
+	cargo install cargo-zigbuild --locked --version 0.25.0 --root $(TOOLS)
+
+fmu: venv $(ZIGBUILD)
 	cargo build --release --workspace
-	$(PYTHON) fmu/package.py
-	$(PYTHON) fmu/package.py --model tethernet_gnc
+	PATH="$(abspath $(TOOLS)/bin):$(abspath $(VENV)/bin):$$PATH" cargo zigbuild --release --target $(ZIG_TARGET) -p tethernet -p tethernet-gnc --lib
+	$(PYTHON) fmu/package.py --lib-dir $(ZIG_LIBS)
+	$(PYTHON) fmu/package.py --model tethernet_gnc --lib-dir $(ZIG_LIBS)
 
 # the paper's IOD capture + 400 s tow and the fixed-point comparison (plots in out/)
 demo: fmu venv

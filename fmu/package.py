@@ -95,10 +95,13 @@ def main() -> None:
     ap.add_argument("--model", choices=sorted(MODELS), default="tethernet", help="which FMU")
     ap.add_argument("--no-check", action="store_true", help="skip the staleness check of the generated files")
     ap.add_argument("--out", type=Path, help="output path (default target/fmu/MODEL.fmu)")
+    ap.add_argument("--lib-dir", type=Path, help="where the built library is (default target/release; make fmu passes the GLIBC 2.17 build)")
     args = ap.parse_args()
     m = MODELS[args.model]
     out = args.out or ROOT / "target" / "fmu" / f"{args.model}.fmu"
     so, xml = m["so"], m["xml"]
+    if args.lib_dir is not None:
+        so = args.lib_dir / so.name
     docs = [m["docs"] / "index.html", m["docs"] / "variables.html"]
     gen = " ".join(m["gen"])
 

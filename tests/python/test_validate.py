@@ -82,3 +82,20 @@ def test_the_packaged_description_says_when_it_was_generated(fmu_path, model_des
     assert stamp and stamp.endswith("Z"), stamp
     when = datetime.datetime.strptime(stamp, "%Y-%m-%dT%H:%M:%SZ")
     assert datetime.datetime(2020, 1, 1) < when < datetime.datetime(2100, 1, 1), when
+
+
+def test_the_shipped_libraries_run_on_glibc_2_17(fmu_path):
+    # the highest GLIBC symbol version the libraries need (their .dynstr
+    # names each): built with cargo zigbuild against 2.17, not the build
+    # machine's glibc
+    import re
+    import zipfile
+
+    from conftest import ROOT
+
+    for fmu, lib in ((fmu_path, "binaries/linux64/tethernet.so"), (str(ROOT / "target" / "fmu" / "tethernet_gnc.fmu"), "binaries/linux64/tethernet_gnc.so")):
+        with zipfile.ZipFile(fmu) as z:
+            data = z.read(lib)
+        versions = {tuple(int(x) for x in m.groups()) for m in re.finditer(rb"GLIBC_(\d+)\.(\d+)", data)}
+        print(f"{lib}: needs GLIBC up to {max(versions)}")
+        assert versions and max(versions) <= (2, 17), sorted(versions)
