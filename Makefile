@@ -65,9 +65,9 @@ test:
 	  s=$$(date +%s); $(MAKE) --no-print-directory $$t; \
 	  echo "make test: stage $$t took $$(( $$(date +%s) - s )) s"; done
 
-# the property tests at length: 20,000 scene mutations, 2,000 FMI call sequences
+# the property tests at length: 20,000 scene mutations and random scene documents, 2,000 FMI call sequences
 fuzz:
-	TETHERNET_FUZZ_ROUNDS=20000 cargo test --release --test scene_errors random_preset_mutations
+	TETHERNET_FUZZ_ROUNDS=20000 cargo test --release --test scene_errors random_
 	TETHERNET_FUZZ_SEEDS=2000 cargo test --release --test fmi_abi random_call_sequences
 
 clean-out:

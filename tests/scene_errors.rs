@@ -1412,3 +1412,138 @@ fn closing_winch_limits_are_validated() {
         &["stall", "unknown"],
     );
 }
+
+/// A random TOML document over the scene's vocabulary (and some that is
+/// not): tables, keys and values of every TOML type, valid or not.
+fn random_toml(rng: &mut Lcg) -> String {
+    const TABLES: [&str; 16] = [
+        "chaser",
+        "target",
+        "tether",
+        "net",
+        "net.threads",
+        "net.closing",
+        "net.closing.winch",
+        "net.initial",
+        "orbit",
+        "orbit.elements",
+        "contact",
+        "drag",
+        "srp",
+        "integrator",
+        "body_contact",
+        "nonsense",
+    ];
+    const KEYS: [&str; 24] = [
+        "mass_kg",
+        "inertia_kg_m2",
+        "size_m",
+        "length_m",
+        "segments",
+        "diameter_m",
+        "youngs_modulus_pa",
+        "density_kg_m3",
+        "damping_ratio",
+        "from",
+        "to",
+        "topology",
+        "mesh_m",
+        "a_m",
+        "e",
+        "method",
+        "rtol",
+        "stiffness_n_m1_5",
+        "max_speed_m_s",
+        "r_m",
+        "effects",
+        "name",
+        "node",
+        "bogus",
+    ];
+    const VALUES: [&str; 18] = [
+        "1.0",
+        "-1",
+        "0",
+        "nan",
+        "inf",
+        "1e300",
+        "\"chaser\"",
+        "\"net\"",
+        "\"planar\"",
+        "\"verlet\"",
+        "true",
+        "[]",
+        "[1.0, 2.0]",
+        "[1.0, 2.0, 3.0]",
+        "[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]",
+        "{ x = 1 }",
+        "\"\"",
+        "9223372036854775807",
+    ];
+    let mut text = String::new();
+    if rng.below(3) > 0 {
+        text.push_str("name = \"random\"\n");
+    }
+    if rng.below(2) == 0 {
+        text.push_str("effects = [\"gravity\", \"contact\", \"drag\"]\n");
+    }
+    let mut seen = std::collections::HashSet::new();
+    for _ in 0..rng.below(8) {
+        let table = TABLES[rng.below(TABLES.len())];
+        if rng.below(5) == 0 {
+            text.push_str("[[bullet]]\n");
+        } else if seen.insert(table) {
+            text.push_str(&format!("[{table}]\n"));
+        } else {
+            continue;
+        }
+        let mut keys = std::collections::HashSet::new();
+        for _ in 0..rng.below(6) {
+            let key = KEYS[rng.below(KEYS.len())];
+            if keys.insert(key) {
+                text.push_str(&format!("{key} = {}\n", VALUES[rng.below(VALUES.len())]));
+            }
+        }
+    }
+    text
+}
+
+#[test]
+fn random_toml_documents_never_panic_and_every_error_names_a_key() {
+    let mut rng = Lcg(0x2016_0b5e);
+    let rounds = std::env::var("TETHERNET_FUZZ_ROUNDS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(500);
+    let (mut parsed, mut refused) = (0, 0);
+    let mut paths = std::collections::HashSet::new();
+    for round in 0..rounds {
+        let text = random_toml(&mut rng);
+        let result = std::panic::catch_unwind(|| {
+            let scene = scene::parse(&text, "random")?;
+            Simulation::new(&scene).map(|_| ())
+        });
+        match result {
+            Ok(Ok(())) => parsed += 1,
+            Ok(Err(e)) => {
+                assert!(
+                    !e.path.is_empty() && !e.expected.is_empty(),
+                    "empty error for:\n{text}"
+                );
+                paths.insert(e.path.clone());
+                refused += 1;
+            }
+            Err(_) => panic!("building panicked on document {round}:\n{text}"),
+        }
+    }
+    eprintln!(
+        "{rounds} random documents: {parsed} built, {refused} refused at {} key paths",
+        paths.len()
+    );
+    // the documents must reach many keys, not stop at the first line
+    assert!(
+        paths.len() > 20,
+        "errors at {} key paths only: {paths:?}",
+        paths.len()
+    );
+}
