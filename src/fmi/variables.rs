@@ -199,6 +199,7 @@ const fn param(
 /// The enumeration type of `solver.method`.
 pub const SOLVER_METHOD: &str = "SolverMethod";
 
+use crate::preset_names;
 use crate::scene::{DEFAULT_PRESET, Method, or_list};
 use EnergyTerm as E;
 use Input as I;
@@ -272,7 +273,7 @@ pub const UNITS: &[(&str, [i32; 4])] = &[
 #[rustfmt::skip]
 pub static VARIABLES: &[Var] = &[
     // parameters: set before or during initialization; 0 (or -1) keeps the scene's value
-    param("scene", 1, Str, Start::String(DEFAULT_PRESET), "", "scene: a preset (deploy, tug, iod, iod_fixed_point, deorbit) or a .toml path, relative paths resolved in the FMU resources", P::Scene),
+    param("scene", 1, Str, Start::String(DEFAULT_PRESET), "", concat!("scene: a preset (", crate::with_presets!(preset_names), ") or a .toml path, relative paths resolved in the FMU resources"), P::Scene),
     param("solver.method", 2, Enum, Start::Integer(1), "", "integrator (1 = the scene's own)", P::Method).range(Some(1.0), Some(5.0)),
     param("solver.rtol", 3, Real, Start::Real(0.0), "", "dopri5 relative tolerance: 0 (the scene's) or in [1e-14, 1)", P::Rtol).range(Some(0.0), Some(1.0)),
     param("solver.atol", 4, Real, Start::Real(0.0), "m", "dopri5 absolute tolerance: 0 (the scene's) or in [1e-15, 1e6]", P::Atol).range(Some(0.0), Some(1e6)),

@@ -14,16 +14,33 @@ pub use types::*;
 use std::path::{Path, PathBuf};
 
 /// Presets shipped with the library: `(name, TOML text)`.
-pub const PRESETS: &[(&str, &str)] = &[
-    ("deploy", include_str!("presets/deploy.toml")),
-    ("tug", include_str!("presets/tug.toml")),
-    ("iod", include_str!("presets/iod.toml")),
-    (
-        "iod_fixed_point",
-        include_str!("presets/iod_fixed_point.toml"),
-    ),
-    ("deorbit", include_str!("presets/deorbit.toml")),
-];
+pub const PRESETS: &[(&str, &str)] = crate::with_presets!(preset_table);
+
+/// The presets' names, once: `with_presets!(m)` is `m!("deploy", "tug", ...)`,
+/// so the table above and every list of them (the FMU's `scene`
+/// description) come from here.
+#[macro_export]
+macro_rules! with_presets {
+    ($m:ident) => {
+        $m!("deploy", "tug", "iod", "iod_fixed_point", "deorbit")
+    };
+}
+
+/// The names as one literal, comma separated: `with_presets!(preset_names)`.
+#[macro_export]
+macro_rules! preset_names {
+    ($first:literal $(, $name:literal)*) => {
+        concat!($first $(, ", ", $name)*)
+    };
+}
+
+/// The table of (name, TOML text) of `with_presets!`.
+macro_rules! preset_table {
+    ($($name:literal),*) => {
+        &[$(($name, include_str!(concat!("presets/", $name, ".toml")))),*]
+    };
+}
+use preset_table;
 
 /// The preset used when a host gives no scene.
 pub const DEFAULT_PRESET: &str = "iod";
