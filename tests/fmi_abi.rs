@@ -925,12 +925,41 @@ impl Rng {
     }
 }
 
-/// What the standard says of the instance, kept by the fuzz beside it.
+/// The FMI 2.0 co-simulation state machine as the standard draws it,
+/// kept by the fuzz beside the instance (an oracle independent of the
+/// adapter's own mode table).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+enum Oracle {
+    #[default]
+    Instantiated,
+    Initialization,
+    StepComplete,
+    Terminated,
+    /// After a failed step: getters, Terminate, Reset.
+    Error,
+    Fatal,
+}
+
+/// The oracle and whether the last call entered Fatal.
 #[derive(Default)]
 struct Expect {
-    initialized: bool,
+    mode: Oracle,
     fatal: bool,
-    failed_step: bool,
+}
+
+impl Expect {
+    /// A call returned OK or Warning: it must be allowed in the oracle's
+    /// mode, and its transition happens.
+    fn ok(&mut self, call: &str, allowed: &[Oracle], to: Option<Oracle>) {
+        assert!(
+            allowed.contains(&self.mode),
+            "{call} succeeded in {:?}, the standard allows it in {allowed:?}",
+            self.mode
+        );
+        if let Some(m) = to {
+            self.mode = m;
+        }
+    }
 }
 
 /// One random call of the FMI functions with random (often wrong)
@@ -973,33 +1002,59 @@ fn fuzz_call(f: &Fmu, rng: &mut Rng, e: &mut Expect, t: &mut f64) -> fmi2Status 
                     stop,
                 );
                 if s <= fmi2Status::Warning {
+                    e.ok("fmi2SetupExperiment", &[Oracle::Instantiated], None);
                     *t = start;
                 }
                 s
             }
-            1 => fmi2EnterInitializationMode(f.c),
+            1 => {
+                let s = fmi2EnterInitializationMode(f.c);
+                if s <= fmi2Status::Warning {
+                    e.ok(
+                        "fmi2EnterInitializationMode",
+                        &[Oracle::Instantiated],
+                        Some(Oracle::Initialization),
+                    );
+                }
+                s
+            }
             2 => {
                 let s = fmi2ExitInitializationMode(f.c);
                 if s <= fmi2Status::Warning {
-                    e.initialized = true;
-                    e.failed_step = false;
+                    e.ok(
+                        "fmi2ExitInitializationMode",
+                        &[Oracle::Initialization],
+                        Some(Oracle::StepComplete),
+                    );
                 }
                 s
             }
             3 => {
                 let s = fmi2Terminate(f.c);
                 if s <= fmi2Status::Warning {
-                    e.initialized = false;
+                    e.ok(
+                        "fmi2Terminate",
+                        &[Oracle::StepComplete, Oracle::Error],
+                        Some(Oracle::Terminated),
+                    );
                 }
                 s
             }
             4 => {
                 let s = fmi2Reset(f.c);
                 if s <= fmi2Status::Warning {
-                    *e = Expect {
-                        fatal: e.fatal,
-                        ..Default::default()
-                    };
+                    use Oracle::*;
+                    e.ok(
+                        "fmi2Reset",
+                        &[
+                            Instantiated,
+                            Initialization,
+                            StepComplete,
+                            Terminated,
+                            Error,
+                        ],
+                        Some(Instantiated),
+                    );
                     *t = 0.0;
                 }
                 s
@@ -1009,11 +1064,10 @@ fn fuzz_call(f: &Fmu, rng: &mut Rng, e: &mut Expect, t: &mut f64) -> fmi2Status 
                 let h = rng.pick(&[0.01, 0.01, 0.05, 0.0, -1.0, f64::NAN, f64::INFINITY, 1e12]);
                 let s = fmi2DoStep(f.c, current, h, 0);
                 if s <= fmi2Status::Warning {
-                    assert!(
-                        e.initialized && !e.failed_step && !e.fatal,
-                        "a step succeeded outside StepComplete"
-                    );
+                    e.ok("fmi2DoStep", &[Oracle::StepComplete], None);
                     *t = current + h;
+                } else if s == fmi2Status::Error && f.last_message().contains("failed at") {
+                    e.mode = Oracle::Error; // the step itself failed
                 }
                 s
             }
@@ -1099,6 +1153,7 @@ fn fuzz_call(f: &Fmu, rng: &mut Rng, e: &mut Expect, t: &mut f64) -> fmi2Status 
     };
     if st == fmi2Status::Fatal {
         e.fatal = true;
+        e.mode = Oracle::Fatal;
     }
     st
 }
@@ -1106,9 +1161,9 @@ fn fuzz_call(f: &Fmu, rng: &mut Rng, e: &mut Expect, t: &mut f64) -> fmi2Status 
 #[test]
 fn random_call_sequences_never_crash_and_keep_the_mode_rules() {
     // 16 fixed seeds of 300 random calls each: no panic crosses the C ABI
-    // (it would abort this process), a step succeeds only after
-    // initialization and before a failure or Terminate, and Reset brings
-    // the instance back to a working one unless it went Fatal
+    // (it would abort this process), every mode change and step succeeds
+    // only where the standard's state machine allows it (the oracle), and
+    // Reset brings the instance back to a working one unless it went Fatal
     let mut tally = [0usize; 6];
     let mut steps_ok = 0;
     // `make fuzz` runs many more ($TETHERNET_FUZZ_SEEDS)
@@ -1125,12 +1180,6 @@ fn random_call_sequences_never_crash_and_keep_the_mode_rules() {
             let st = fuzz_call(&f, &mut rng, &mut e, &mut t);
             tally[st as usize] += 1;
             steps_ok += (t != t_before && st <= fmi2Status::Warning) as usize;
-            if st == fmi2Status::Error
-                && f.last_message().contains("fmi2DoStep")
-                && f.last_message().contains("failed at")
-            {
-                e.failed_step = true;
-            }
         }
         if e.fatal {
             continue;
