@@ -1115,6 +1115,12 @@ fn fuzz_call(f: &Fmu, rng: &mut Rng, e: &mut Expect, t: &mut f64) -> fmi2Status 
                 let mut s: fmi2FMUstate = null_mut();
                 let got = fmi2GetFMUstate(f.c, &mut s);
                 if got <= fmi2Status::Warning && !s.is_null() {
+                    // the state just taken, set back: the mode it had
+                    let set = fmi2SetFMUstate(f.c, s);
+                    assert!(
+                        set <= fmi2Status::Warning,
+                        "restoring the state just taken: {set:?}"
+                    );
                     let mut size = 0usize;
                     fmi2SerializedFMUstateSize(f.c, s, &mut size);
                     let mut blob = vec![0 as c_char; size];
@@ -1140,12 +1146,32 @@ fn fuzz_call(f: &Fmu, rng: &mut Rng, e: &mut Expect, t: &mut f64) -> fmi2Status 
                     _ => fmi2SetDebugLogging(f.c, 0, 0, null()),
                 }
             }
-            14 => fmi2CancelStep(f.c),
+            14 => {
+                let (order, x, mut y) = (rng.pick(&[0, 1, 2]), rng.pick(&reals), 0.0);
+                match rng.next() % 6 {
+                    0 => fmi2CancelStep(f.c),
+                    1 => fmi2SetRealInputDerivatives(f.c, &vr, 1, &order, &x),
+                    2 => fmi2GetRealOutputDerivatives(f.c, &vr, 1, &order, &mut y),
+                    3 => fmi2GetDirectionalDerivative(f.c, &vr, 1, &vr, 1, &x, &mut y),
+                    4 => {
+                        // no instance needed: never NULL
+                        assert!(!fmi2GetTypesPlatform().is_null() && !fmi2GetVersion().is_null());
+                        fmi2Status::OK
+                    }
+                    _ => {
+                        fmi2GetDirectionalDerivative(f.c, null(), 1, null(), 1, null(), null_mut())
+                    }
+                }
+            }
             _ => {
-                let (mut s, mut r) = (fmi2Status::OK, 0.0);
-                match rng.next() % 3 {
-                    0 => fmi2GetStatus(f.c, rng.pick(&[0, 1, 2, 99]), &mut s),
-                    1 => fmi2GetRealStatus(f.c, rng.pick(&[0, 1, 2, 99]), &mut r),
+                let (mut s, mut r, mut i, mut b, mut text) = (fmi2Status::OK, 0.0, 0, 0, null());
+                let kind = rng.pick(&[0, 1, 2, 99]);
+                match rng.next() % 6 {
+                    0 => fmi2GetStatus(f.c, kind, &mut s),
+                    1 => fmi2GetRealStatus(f.c, kind, &mut r),
+                    2 => fmi2GetIntegerStatus(f.c, kind, &mut i),
+                    3 => fmi2GetBooleanStatus(f.c, kind, &mut b),
+                    4 => fmi2GetStringStatus(f.c, kind, &mut text),
                     _ => fmi2GetRealStatus(f.c, 2, null_mut()),
                 }
             }
