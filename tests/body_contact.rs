@@ -72,22 +72,6 @@ fn cube_r(s: &Simulation) -> Vec3 {
     tethernet::math::vec3_at(&s.state().y, lay.body_r(c))
 }
 
-/// Rebound ratio of the exact first integral, by bisection.
-fn e_exact(alpha: f64, v: f64) -> f64 {
-    let a = 1.5 * alpha;
-    let g = |u: f64| u / a - (1.0 + a * u).ln() / (a * a);
-    let (mut lo, mut hi) = (0.0, 1.0);
-    for _ in 0..200 {
-        let e = 0.5 * (lo + hi);
-        if g(-e * v) > g(v) {
-            hi = e;
-        } else {
-            lo = e;
-        }
-    }
-    0.5 * (lo + hi)
-}
-
 fn bounce(alpha: f64, v: f64) -> f64 {
     let mut s = common::sim(&scene(alpha, 0.0, TOP + 1e-4, -v, FLAT));
     s.advance_to(1e-4 / v + 0.2).unwrap();
@@ -103,7 +87,7 @@ fn a_box_dropped_flat_on_a_box_rebounds_as_hunt_crossley_predicts() {
     let (mut sxy, mut sxx) = (0.0, 0.0);
     for &v in &speeds {
         let e = bounce(alpha, v);
-        let ex = e_exact(alpha, v);
+        let ex = common::hunt_crossley_restitution(alpha, v);
         assert!(
             (e - ex).abs() < 2e-4,
             "v = {v} m/s: e = {e}, first integral gives {ex}"

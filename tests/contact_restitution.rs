@@ -5,6 +5,8 @@
 //! the rebound speed e v solves G(v) = G(-e v), G(u) = u/a - ln(1 + a u)/a^2,
 //! independent of k and m; to first order e = 1 - alpha v (paper eq. 8).
 
+mod common;
+
 use tethernet::contact::hunt_crossley::{elastic_energy, normal_force};
 use tethernet::scene;
 use tethernet::sim::Simulation;
@@ -68,23 +70,6 @@ fn vz(s: &Simulation) -> f64 {
     s.state().y[s.model().layout.node_v(0) + 2]
 }
 
-/// Rebound ratio of the exact first integral, by bisection.
-fn e_exact(alpha: f64, v: f64) -> f64 {
-    let a = 1.5 * alpha;
-    let g = |u: f64| u / a - (1.0 + a * u).ln() / (a * a);
-    let (mut lo, mut hi) = (0.0, 1.0);
-    for _ in 0..200 {
-        let e = 0.5 * (lo + hi);
-        // G(-e v) grows with e; G(v) is the target
-        if g(-e * v) > g(v) {
-            hi = e;
-        } else {
-            lo = e;
-        }
-    }
-    0.5 * (lo + hi)
-}
-
 fn bounce(alpha: f64, v: f64) -> f64 {
     let mut s = sim(&bead_scene(alpha));
     let top = 0.5 + R_NODE;
@@ -104,7 +89,7 @@ fn restitution_follows_one_minus_alpha_v() {
     let (mut sxy, mut sxx) = (0.0, 0.0);
     for &v in &speeds {
         let e = bounce(alpha, v);
-        let ex = e_exact(alpha, v);
+        let ex = common::hunt_crossley_restitution(alpha, v);
         assert!(
             (e - ex).abs() < 2e-4,
             "v = {v} m/s: e = {e}, first integral gives {ex}"

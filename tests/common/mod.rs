@@ -57,3 +57,23 @@ damping_n_s_m = 0.0
 "#
     )
 }
+
+/// Hunt-Crossley rebound ratio of the exact first integral, by bisection:
+/// u du / (1 + a u) = -(k/m) x^1.5 dx integrates to zero over a bounce, so
+/// the rebound speed e v solves G(v) = G(-e v), G(u) = u/a - ln(1 + a u)/a^2
+/// with a = 1.5 alpha, independent of k and m.
+pub fn hunt_crossley_restitution(alpha: f64, v: f64) -> f64 {
+    let a = 1.5 * alpha;
+    let g = |u: f64| u / a - (1.0 + a * u).ln() / (a * a);
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..200 {
+        let e = 0.5 * (lo + hi);
+        // G(-e v) grows with e; G(v) is the target
+        if g(-e * v) > g(v) {
+            hi = e;
+        } else {
+            lo = e;
+        }
+    }
+    0.5 * (lo + hi)
+}
