@@ -108,6 +108,8 @@ def figures(rows, quiet, interface_m):
         "pointing_error_max_deg": math.degrees(max(r["gnc.pointing_error"] for r in settled)),
         "tension_min_burn_n": min(r["tether.tension"] for r in settled),
         "tension_mean_burn_n": sum(r["tether.tension"] for r in settled) / len(settled),
+        # two masses on a line: the tether carries T m_target / (m_chaser + m_target)
+        "tension_two_mass_n": sum(r["thrust"] * M_TARGET / (r["chaser.mass"] + M_TARGET) for r in settled) / len(settled),
         "tension_max_n": max(r["tether.tension"] for r in burn),
         "body_distance_min_recovery_m": min(r["contact.body_distance"] for r in post(rows)),
         "body_distance_min_no_recovery_m": min(r["contact.body_distance"] for r in post(quiet)),
@@ -202,7 +204,7 @@ def main() -> int:
     print(f"flight path angle at {args.interface_km:.0f} km: {fpa:.2f} deg at t = {fig['interface_time_s']:.0f} s (paper -1.6; an impulse of this delta-v gives {fig['fpa_impulsive_deg']:.2f}, of 160 m/s {impulsive_fpa(160.0):.2f})")
     print(f"  the finite burn reaches the interface as an impulse of {fig['delta_v_equivalent_impulse_m_s']:.1f} m/s would: thrusting along a {BURN_S / (2 * math.pi * math.sqrt((R_EQ + 600e3) ** 3 / MU)) * 360:.0f} deg arc lowers the perigee less than the same delta-v at one point")
     print(f"thrust losses: max {fig['thrust_loss_max_with_transient_n']:.3f} N in the burn, {fig['thrust_loss_max_n']:.4f} N after its first 100 s, {fig['thrust_loss_equilibrium_n']:.4f} N in its last 300 s (paper: < 7 N, < 1 N at equilibrium); pointing error after 100 s: max {fig['pointing_error_max_deg']:.3f} deg")
-    print(f"tension through the burn after 100 s: min {fig['tension_min_burn_n']:.0f} N, mean {fig['tension_mean_burn_n']:.0f} N, peak {fig['tension_max_n']:.0f} N")
+    print(f"tension through the burn after 100 s: min {fig['tension_min_burn_n']:.0f} N, mean {fig['tension_mean_burn_n']:.0f} N (two-mass prediction {fig['tension_two_mass_n']:.0f}), peak {fig['tension_max_n']:.0f} N")
     print(f"closest body distance in the 900 s after the burn: {fig['body_distance_min_recovery_m']:.1f} m with recovery, {fig['body_distance_min_no_recovery_m']:.2f} m without (peak contact force {fig['body_force_max_no_recovery_n']:.0f} N)")
     if not args.no_plots:
         plots(rows, quiet, args.out)

@@ -82,24 +82,7 @@ fn bounce(alpha: f64, v: f64) -> f64 {
 
 #[test]
 fn a_box_dropped_flat_on_a_box_rebounds_as_hunt_crossley_predicts() {
-    let alpha = 0.2;
-    let speeds = [0.05, 0.1, 0.2, 0.4];
-    let (mut sxy, mut sxx) = (0.0, 0.0);
-    for &v in &speeds {
-        let e = bounce(alpha, v);
-        let ex = common::hunt_crossley_restitution(alpha, v);
-        assert!(
-            (e - ex).abs() < 2e-4,
-            "v = {v} m/s: e = {e}, first integral gives {ex}"
-        );
-        sxy += v * (1.0 - e);
-        sxx += v * v;
-    }
-    let slope = sxy / sxx;
-    assert!(
-        (slope - alpha).abs() < 0.1 * alpha,
-        "fitted slope of 1 - e vs v is {slope} s/m, alpha = {alpha} s/m"
-    );
+    common::assert_restitution_law(bounce, 0.2, &[0.05, 0.1, 0.2, 0.4], 0.1);
     let e = bounce(0.0, 0.2);
     assert!((e - 1.0).abs() < 1e-6, "alpha = 0: e = {e}");
 }

@@ -7,7 +7,7 @@ use super::variables::{self, EnergyTerm, Input, Output, Param, Slot, Start, VARI
 use crate::codec::{Reader, Writer};
 use crate::forces::external::Inputs;
 use crate::outputs::Outputs;
-use crate::scene::{Overrides, SceneError};
+use crate::scene::{ATOL_RANGE_M, Overrides, RTOL_RANGE, STEP_RANGE_S, SceneError};
 use crate::sim::Simulation;
 use crate::state::State;
 use fmi2::log::{Category, Logger};
@@ -437,9 +437,10 @@ impl fmi2::Model for Plant {
             return Ok(());
         };
         let (sentinel, lo, hi_open) = match p {
-            Param::Rtol => (0.0, 1e-14, Some(1.0)),
-            Param::Atol => (0.0, 1e-15, None),
-            Param::Step => (0.0, 1e-9, None),
+            // the scene's ranges; the declared max covers the upper ends
+            Param::Rtol => (0.0, RTOL_RANGE.0, Some(RTOL_RANGE.1)),
+            Param::Atol => (0.0, ATOL_RANGE_M.0, None),
+            Param::Step => (0.0, STEP_RANGE_S.0, None),
             Param::TetherDamping | Param::NetDamping => (-1.0, 0.0, None),
             _ => return Ok(()),
         };

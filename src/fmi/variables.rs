@@ -200,7 +200,7 @@ const fn param(
 pub const SOLVER_METHOD: &str = "SolverMethod";
 
 use crate::preset_names;
-use crate::scene::{DEFAULT_PRESET, Method, or_list};
+use crate::scene::{ATOL_RANGE_M, DEFAULT_PRESET, Method, RTOL_RANGE, STEP_RANGE_S, or_list};
 use EnergyTerm as E;
 use Input as I;
 use Output as O;
@@ -275,9 +275,9 @@ pub static VARIABLES: &[Var] = &[
     // parameters: set before or during initialization; 0 (or -1) keeps the scene's value
     param("scene", 1, Str, Start::String(DEFAULT_PRESET), "", concat!("scene: a preset (", crate::with_presets!(preset_names), ") or a .toml path, relative paths resolved in the FMU resources"), P::Scene),
     param("solver.method", 2, Enum, Start::Integer(1), "", "integrator (1 = the scene's own)", P::Method).range(Some(1.0), Some(5.0)),
-    param("solver.rtol", 3, Real, Start::Real(0.0), "", "dopri5 relative tolerance: 0 (the scene's) or in [1e-14, 1)", P::Rtol).range(Some(0.0), Some(1.0)),
-    param("solver.atol", 4, Real, Start::Real(0.0), "m", "dopri5 absolute tolerance: 0 (the scene's) or in [1e-15, 1e6]", P::Atol).range(Some(0.0), Some(1e6)),
-    param("solver.step", 5, Real, Start::Real(0.0), "s", "integrator step or step bound: 0 (the scene's or automatic) or in [1e-9, 1000]", P::Step).range(Some(0.0), Some(1000.0)),
+    param("solver.rtol", 3, Real, Start::Real(0.0), "", "dopri5 relative tolerance: 0 (the scene's) or in [1e-14, 1)", P::Rtol).range(Some(0.0), Some(RTOL_RANGE.1)),
+    param("solver.atol", 4, Real, Start::Real(0.0), "m", "dopri5 absolute tolerance: 0 (the scene's) or in [1e-15, 1e6]", P::Atol).range(Some(0.0), Some(ATOL_RANGE_M.1)),
+    param("solver.step", 5, Real, Start::Real(0.0), "s", "integrator step or step bound: 0 (the scene's or automatic) or in [1e-9, 1000]", P::Step).range(Some(0.0), Some(STEP_RANGE_S.1)),
     param("tether.youngs_modulus", 6, Real, Start::Real(0.0), "Pa", "tether Young's modulus (0 = the scene's)", P::TetherYoungs).range(Some(0.0), None),
     param("tether.damping_ratio", 7, Real, Start::Real(-1.0), "", "damping ratio of the tether's first axial mode: -1 (the scene's damping) or >= 0", P::TetherDamping).range(Some(-1.0), None),
     param("tether.segments", 8, Integer, Start::Integer(0), "", "tether segment count (0 = the scene's)", P::TetherSegments).range(Some(0.0), Some(100000.0)),

@@ -764,6 +764,14 @@ impl Method {
     }
 }
 
+/// `integrator.step_s` range \[s\], both ends included: below, a step count
+/// means nothing in f64.
+pub const STEP_RANGE_S: (f64, f64) = (1e-9, 1e3);
+/// `integrator.rtol` range, [low, high).
+pub const RTOL_RANGE: (f64, f64) = (1e-14, 1.0);
+/// `integrator.atol_m` range \[m\], both ends included.
+pub const ATOL_RANGE_M: (f64, f64) = (1e-15, 1e6);
+
 /// Integrator settings.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]

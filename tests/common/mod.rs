@@ -77,3 +77,30 @@ pub fn hunt_crossley_restitution(alpha: f64, v: f64) -> f64 {
     }
     0.5 * (lo + hi)
 }
+
+/// The rebound ratios of `bounce(alpha, v)` at `speeds` against
+/// [`hunt_crossley_restitution`] (to 2e-4), and the slope of 1 - e against
+/// v within `slope_tol` (relative) of alpha (paper eq. 8).
+pub fn assert_restitution_law(
+    bounce: impl Fn(f64, f64) -> f64,
+    alpha: f64,
+    speeds: &[f64],
+    slope_tol: f64,
+) {
+    let (mut sxy, mut sxx) = (0.0, 0.0);
+    for &v in speeds {
+        let e = bounce(alpha, v);
+        let ex = hunt_crossley_restitution(alpha, v);
+        assert!(
+            (e - ex).abs() < 2e-4,
+            "v = {v} m/s: e = {e}, first integral gives {ex}"
+        );
+        sxy += v * (1.0 - e);
+        sxx += v * v;
+    }
+    let slope = sxy / sxx;
+    assert!(
+        (slope - alpha).abs() < slope_tol * alpha,
+        "fitted slope of 1 - e vs v is {slope} s/m, alpha = {alpha} s/m"
+    );
+}

@@ -49,7 +49,8 @@ def test_losses_and_tension_through_the_burn(fig):
     assert fig["thrust_loss_max_with_transient_n"] < 7.0 and fig["thrust_loss_max_n"] < 1.0
     assert fig["thrust_loss_equilibrium_n"] < 1.0
     assert fig["tension_min_burn_n"] > 0.0
-    assert abs(fig["tension_mean_burn_n"] / 650.0 - 1.0) < 0.1
+    # the two-mass line of the run's own masses, not a recorded figure
+    assert abs(fig["tension_mean_burn_n"] / fig["tension_two_mass_n"] - 1.0) < 0.1
 
 
 def test_recovery_keeps_the_bodies_apart_and_without_it_they_close_in(fig):

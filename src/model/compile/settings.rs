@@ -2,14 +2,16 @@
 
 use super::checks::{R, finite};
 use crate::model::{Effects, IntegratorSettings};
-use crate::scene::{Effect, IntegratorSpec, Scene, SceneError};
+use crate::scene::{
+    ATOL_RANGE_M, Effect, IntegratorSpec, RTOL_RANGE, STEP_RANGE_S, Scene, SceneError,
+};
 
 pub(super) fn integrator(spec: &IntegratorSpec) -> R<IntegratorSettings> {
     // lower bounds keep a run finite: below them a step count or an error
     // norm means nothing in f64
     if let Some(h) = spec.step_s {
         let h = finite("integrator.step_s", h)?;
-        if !(1e-9..=1e3).contains(&h) {
+        if !(STEP_RANGE_S.0..=STEP_RANGE_S.1).contains(&h) {
             return Err(SceneError::value(
                 "integrator.step_s",
                 h,
@@ -26,7 +28,7 @@ pub(super) fn integrator(spec: &IntegratorSpec) -> R<IntegratorSettings> {
         ));
     }
     let rtol = finite("integrator.rtol", spec.rtol)?;
-    if !(1e-14..1.0).contains(&rtol) {
+    if !(RTOL_RANGE.0..RTOL_RANGE.1).contains(&rtol) {
         return Err(SceneError::value(
             "integrator.rtol",
             rtol,
@@ -34,7 +36,7 @@ pub(super) fn integrator(spec: &IntegratorSpec) -> R<IntegratorSettings> {
         ));
     }
     let atol = finite("integrator.atol_m", spec.atol_m)?;
-    if !(1e-15..=1e6).contains(&atol) {
+    if !(ATOL_RANGE_M.0..=ATOL_RANGE_M.1).contains(&atol) {
         return Err(SceneError::value(
             "integrator.atol_m",
             atol,
