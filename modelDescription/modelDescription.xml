@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{6c740ac0-6f85-7b5a-b70a-ac5a2ed742d4}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{d9a8918c-8ce6-6c85-9f53-7c798a26d5c4}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -61,6 +61,15 @@
   <ModelVariables>
     <ScalarVariable name="scene" valueReference="1" description="scene: a preset (deploy, tug, iod, iod_fixed_point, deorbit) or a .toml path, relative paths resolved in the FMU resources" causality="parameter" variability="fixed" initial="exact">
       <String start="iod"/>
+    </ScalarVariable>
+    <ScalarVariable name="scene.set" valueReference="11" description="assignments to any scene key, applied before the scene is checked: `key.path=VALUE` items separated by ; or new lines, VALUE in TOML (net.mesh_m=0.25; bullet[0].speed_m_s=2.5; target.initial.omega_body_deg_s=[0,5,0]), array entries 0-based; empty = none" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="output.vtk_dir" valueReference="12" description="directory of a ParaView time series (tethernet.pvd, and net_, bodies_ and contacts_ .vtu files per frame; positions relative to the chaser, LVLH axes), written at the communication points; created if absent, an earlier series there replaced; empty = none. A write failure is a warning and stops the series" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="output.vtk_interval" valueReference="13" description="time between ParaView frames: a frame at the first communication point at or after each multiple; 0 = every communication point" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="2" description="integrator (1 = the scene&apos;s own)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SolverMethod" min="1" max="5" start="1"/>
@@ -443,9 +452,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
       <Unknown index="31" dependencies=""/>
@@ -545,11 +551,11 @@
       <Unknown index="125" dependencies=""/>
       <Unknown index="126" dependencies=""/>
       <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
       <Unknown index="29"/>
       <Unknown index="30"/>
       <Unknown index="31"/>
@@ -649,6 +655,9 @@
       <Unknown index="125"/>
       <Unknown index="126"/>
       <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

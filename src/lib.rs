@@ -40,6 +40,7 @@ pub mod orbit;
 pub mod outputs;
 pub mod profile;
 pub mod scene;
+pub mod series;
 pub mod sim;
 pub mod state;
 pub mod step;

@@ -92,3 +92,13 @@ pub fn put3(y: &mut [f64], o: usize, v: Vec3) {
     y[o + 1] = v.y;
     y[o + 2] = v.z;
 }
+
+/// `x` as text: plain where that is short, else in exponent form
+/// (`0.25`, `1e-9`, `3.2e17`); both forms read back to the same f64.
+pub fn number_text(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e15).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}

@@ -94,8 +94,9 @@ fn arr(v: Vec3) -> [f64; 3] {
     [v.x, v.y, v.z]
 }
 
-/// The chaser's LVLH at a state: where it is and how it turns.
-struct Lvlh {
+/// The chaser's LVLH at a state: where it is and how it turns (free
+/// space or no chaser: the scene's axes).
+pub(crate) struct Lvlh {
     /// Chaser offset from the reference \[m\] and its velocity \[m/s\].
     d_c: Vec3,
     v_c: Vec3,
@@ -107,9 +108,31 @@ struct Lvlh {
 impl Lvlh {
     /// Position \[m\] and velocity \[m/s\] of offset (`d`, `v`) relative to
     /// the chaser, LVLH axes, as seen in the rotating frame.
-    fn rel(&self, d: Vec3, v: Vec3) -> (Vec3, Vec3) {
+    pub(crate) fn rel(&self, d: Vec3, v: Vec3) -> (Vec3, Vec3) {
         let r_l = self.c * (d - self.d_c);
         (r_l, self.c * (v - self.v_c) - self.w.cross(&r_l))
+    }
+
+    /// A direction (a force) from ECI to LVLH axes.
+    pub(crate) fn axes(&self, x_eci: Vec3) -> Vec3 {
+        self.c * x_eci
+    }
+
+    /// The chaser's LVLH of `state`.
+    pub(crate) fn of(model: &Model, state: &State) -> Self {
+        let (r_ref, v_ref) = state.reference.state_at(state.t_s);
+        let (y, lay) = (&state.y, &model.layout);
+        let (d_c, v_c) = match model.roles.chaser {
+            Some(c) => (vec3_at(y, lay.body_r(c)), vec3_at(y, lay.body_v(c))),
+            None => (Vec3::zeros(), Vec3::zeros()),
+        };
+        let (r_abs, v_abs) = (r_ref + d_c, v_ref + v_c);
+        let (c, w) = if model.orbit.is_some() {
+            (lvlh_axes(&r_abs, &v_abs), lvlh_omega_lvlh(&r_abs, &v_abs))
+        } else {
+            (Mat3::identity(), Vec3::zeros())
+        };
+        Self { d_c, v_c, c, w }
     }
 }
 
@@ -138,17 +161,8 @@ pub fn compute(model: &Model, rigging: &Rigging, state: &State, ev: &Evaluated) 
     let (r_ref, v_ref) = state.reference.state_at(state.t_s);
     let y = &state.y;
     let lay = &model.layout;
-    let (d_c, v_c) = match model.roles.chaser {
-        Some(c) => (vec3_at(y, lay.body_r(c)), vec3_at(y, lay.body_v(c))),
-        None => (Vec3::zeros(), Vec3::zeros()),
-    };
-    let (r_abs, v_abs) = (r_ref + d_c, v_ref + v_c);
-    let (c, w) = if model.orbit.is_some() {
-        (lvlh_axes(&r_abs, &v_abs), lvlh_omega_lvlh(&r_abs, &v_abs))
-    } else {
-        (Mat3::identity(), Vec3::zeros())
-    };
-    let lvlh = Lvlh { d_c, v_c, c, w };
+    let lvlh = Lvlh::of(model, state);
+    let (r_abs, v_abs) = (r_ref + lvlh.d_c, v_ref + lvlh.v_c);
     if let Some(c) = model.roles.chaser {
         o.chaser_mass_kg = model.body_mass(&rigging.masses, y, c).0;
         if let (Some(p), Some(k)) = (&model.propulsion, lay.propellant_used()) {

@@ -86,7 +86,7 @@ impl Simulation {
         resource_dir: Option<&Path>,
         overrides: &Overrides,
     ) -> Result<Self, SceneError> {
-        let mut scene = scene::load(source, resource_dir)?;
+        let mut scene = scene::load_with(source, resource_dir, &overrides.sets)?;
         overrides.apply(&mut scene)?;
         Self::new(&scene)
     }
@@ -488,6 +488,12 @@ impl Simulation {
     /// The energy ledger at the current state.
     pub fn energy(&self) -> Energy {
         diagnostics::energy(&self.model, self.rigging(), self.state())
+    }
+
+    /// The scene at the current state, for pictures (one force evaluation).
+    pub fn frame(&mut self) -> crate::series::Frame {
+        self.evaluate();
+        crate::series::Frame::capture(&self.model, self.rigging(), self.state(), &self.ws)
     }
 
     /// Segment tensions at the current state \[N\].

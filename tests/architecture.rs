@@ -449,8 +449,17 @@ fn every_function_reads_in_a_screen() {
         .iter()
         .flat_map(|src| Crate::load(src).files.into_values())
         .collect();
-    for e in std::fs::read_dir(bin).expect("src/bin readable") {
-        files.push(e.expect("entry").path());
+    // the binaries: single files or directories of modules
+    let mut dirs = vec![bin];
+    while let Some(d) = dirs.pop() {
+        for e in std::fs::read_dir(d).expect("src/bin readable") {
+            let p = e.expect("entry").path();
+            if p.is_dir() {
+                dirs.push(p);
+            } else if p.extension().is_some_and(|x| x == "rs") {
+                files.push(p);
+            }
+        }
     }
     let mut long = vec![];
     for p in &files {

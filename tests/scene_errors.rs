@@ -1547,3 +1547,57 @@ fn random_toml_documents_never_panic_and_every_error_names_a_key() {
         paths.len()
     );
 }
+
+// --- assignments (`--set`, `scene.set`) -----------------------------------
+
+fn with_sets(text: &str) -> Result<scene::Scene, SceneError> {
+    let sets = scene::parse_assignments(text)?;
+    scene::load_with("iod", None, &sets)
+}
+
+#[test]
+fn assignments_change_the_scene_they_name() {
+    let s = with_sets("net.mesh_m = 0.4; bullet[3].speed_m_s = 2.5; integrator.method = dopri5")
+        .unwrap();
+    let net = s.net.as_ref().unwrap();
+    assert_eq!(net.mesh_m, 0.4);
+    assert_eq!(s.bullet[3].speed_m_s, 2.5);
+    assert_eq!(s.bullet[2].speed_m_s, 2.0);
+    assert_eq!(s.integrator.method, tethernet::scene::Method::Dopri5);
+    let e = Model::build(&s).unwrap_err().to_string();
+    assert!(
+        e.starts_with("net.mesh_m = 0.4: net.size_m / net.mesh_m = 5"),
+        "{e}"
+    );
+    let s = with_sets(
+        "net.mesh_m = 0.25; bullet[1].node = 8; bullet[2].node = 72; bullet[3].node = 80",
+    );
+    let (m, _) = Model::build(&s.unwrap()).unwrap();
+    assert_eq!(
+        m.roles.net_side, 9,
+        "a 2 m net of 0.25 m mesh has 9 knots a side"
+    );
+}
+
+#[test]
+fn assigned_values_get_the_scene_files_checks_and_messages() {
+    let e = with_sets("contact.friction_mu = -1.0").unwrap();
+    assert_eq!(
+        Model::build(&e).unwrap_err().to_string(),
+        "contact.friction_mu = -1: must be >= 0"
+    );
+    let e = with_sets("net.mesh = 0.4").unwrap_err().to_string();
+    assert!(e.starts_with("net.mesh: unknown field `mesh`"), "{e}");
+    let e = with_sets("bullet[7].speed_m_s = 1.0")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("bullet[7]") && e.contains("has 4 of them"),
+        "{e}"
+    );
+    let e = with_sets("net.size_m = \"big\"").unwrap_err().to_string();
+    assert!(
+        e.starts_with("net.size_m: invalid type: string \"big\""),
+        "{e}"
+    );
+}

@@ -6,8 +6,10 @@
 use super::variables::{self, EnergyTerm, Input, Output, Param, Slot, Start, VARIABLES, Var};
 use crate::codec::{Reader, Writer};
 use crate::forces::external::Inputs;
+use crate::math::number_text;
 use crate::outputs::Outputs;
 use crate::scene::{ATOL_RANGE_M, Overrides, RTOL_RANGE, STEP_RANGE_S, SceneError};
+use crate::series::vtk::Series;
 use crate::sim::Simulation;
 use crate::state::State;
 use fmi2::log::{Category, Logger};
@@ -34,7 +36,7 @@ pub static INFO: Info<Slot> = Info {
     default_experiment: (0.0, 10.0, 0.01),
     state_magic: b"TNETFMU\0",
     // 3: the adapter's framing and the plant's part split
-    state_version: 4,
+    state_version: 5,
     html_sections,
 };
 
@@ -67,6 +69,12 @@ fn html_sections() -> Vec<(String, Vec<String>)> {
 pub struct Params {
     /// `scene`: a preset name or a .toml path.
     pub scene: String,
+    /// `scene.set`: assignments to scene keys (empty: none).
+    pub scene_set: String,
+    /// `output.vtk_dir`: where the ParaView series goes (empty: none).
+    pub vtk_dir: String,
+    /// `output.vtk_interval` \[s\] (0: every communication point).
+    pub vtk_interval_s: f64,
     /// `SolverMethod` enumeration value, 1..=5.
     pub method: i32,
     /// `solver.rtol` (0: the scene's).
@@ -92,6 +100,9 @@ impl Params {
     pub fn start() -> Params {
         let mut p = Params {
             scene: String::new(),
+            scene_set: String::new(),
+            vtk_dir: String::new(),
+            vtk_interval_s: 0.0,
             method: 0,
             rtol: 0.0,
             atol_m: 0.0,
@@ -107,7 +118,7 @@ impl Params {
                 match v.start {
                     Start::Real(x) => *p.real_mut(slot).expect("real parameter") = x,
                     Start::Integer(i) => *p.int_mut(slot).expect("integer parameter") = i,
-                    Start::String(s) => p.scene = s.to_string(),
+                    Start::String(s) => *p.string_mut(slot).expect("string parameter") = s.into(),
                     Start::None | Start::Boolean(_) => {
                         unreachable!("parameter {} without a start of its type", v.name)
                     }
@@ -126,7 +137,8 @@ impl Params {
             Param::TetherDamping => &mut self.tether_damping_ratio,
             Param::NetYoungs => &mut self.net_youngs_pa,
             Param::NetDamping => &mut self.net_damping_ratio,
-            Param::Scene | Param::Method | Param::TetherSegments => return None,
+            Param::VtkInterval => &mut self.vtk_interval_s,
+            _ => return None,
         })
     }
 
@@ -139,8 +151,38 @@ impl Params {
             Param::TetherDamping => self.tether_damping_ratio,
             Param::NetYoungs => self.net_youngs_pa,
             Param::NetDamping => self.net_damping_ratio,
-            Param::Scene | Param::Method | Param::TetherSegments => return None,
+            Param::VtkInterval => self.vtk_interval_s,
+            _ => return None,
         })
+    }
+
+    fn string(&self, p: Param) -> Option<&str> {
+        match p {
+            Param::Scene => Some(&self.scene),
+            Param::SceneSet => Some(&self.scene_set),
+            Param::VtkDir => Some(&self.vtk_dir),
+            _ => None,
+        }
+    }
+
+    fn string_mut(&mut self, p: Param) -> Option<&mut String> {
+        match p {
+            Param::Scene => Some(&mut self.scene),
+            Param::SceneSet => Some(&mut self.scene_set),
+            Param::VtkDir => Some(&mut self.vtk_dir),
+            _ => None,
+        }
+    }
+
+    /// The String parameters as C strings, for `fmi2GetString`.
+    fn c_strings(&self) -> Vec<(Param, CString)> {
+        [Param::Scene, Param::SceneSet, Param::VtkDir]
+            .into_iter()
+            .map(|p| {
+                let s = self.string(p).expect("string parameter");
+                (p, CString::new(s).unwrap_or_default())
+            })
+            .collect()
     }
 
     fn int(&self, p: Param) -> Option<i32> {
@@ -177,7 +219,9 @@ impl Params {
                 ));
             }
         };
+        let sets = crate::scene::parse_assignments(&self.scene_set)?;
         Ok(Overrides {
+            sets,
             method,
             rtol: pos(self.rtol),
             atol_m: pos(self.atol_m),
@@ -229,8 +273,8 @@ pub struct PlantState {
 pub struct Plant {
     resource_dir: Option<PathBuf>,
     params: Params,
-    /// `params.scene` as returned by `fmi2GetString`.
-    scene_c: CString,
+    /// The String parameters as returned by `fmi2GetString`.
+    strings_c: Vec<(Param, CString)>,
     inputs: Inputs,
     sim: Option<Simulation>,
     cache: Option<Snapshot>,
@@ -239,6 +283,20 @@ pub struct Plant {
     warned: bool,
     /// Bit k: the absent-winch warning for winch k was given.
     winch_warned: u8,
+    /// The ParaView series of `output.vtk_dir`, opened by the first step.
+    series: SeriesOut,
+}
+
+/// Where the ParaView series stands.
+#[derive(Debug, Default)]
+enum SeriesOut {
+    /// Not opened yet (or no `output.vtk_dir`).
+    #[default]
+    Closed,
+    /// Writing; the next frame is due at the first communication point at or after `next_s`.
+    Open { series: Series, next_s: f64 },
+    /// A write failed (warned once); no more frames.
+    Stopped,
 }
 
 impl Plant {
@@ -300,6 +358,56 @@ impl Plant {
 
     /// Warn once per winch that a nonzero command on a winch the scene does
     /// not have has no effect; `true` when it warned.
+    /// A ParaView frame at host time `t_s` when `output.vtk_dir` asks for
+    /// one now; a failure warns once and stops the series.
+    fn record_frame(&mut self, t_s: f64, log: &Logger) {
+        if self.params.vtk_dir.is_empty() || matches!(self.series, SeriesOut::Stopped) {
+            return;
+        }
+        let interval = self.params.vtk_interval_s;
+        let due = match &self.series {
+            SeriesOut::Open { next_s, .. } => t_s >= *next_s - 1e-9 * next_s.abs().max(1.0),
+            _ => true,
+        };
+        let Some(sim) = self.sim.as_mut().filter(|_| due) else {
+            return;
+        };
+        let mut frame = sim.frame();
+        frame.t_s = t_s;
+        let written = match &mut self.series {
+            SeriesOut::Open { series, .. } => series.write(&frame),
+            _ => {
+                Series::create(std::path::Path::new(&self.params.vtk_dir)).and_then(|mut series| {
+                    series.write(&frame)?;
+                    self.series = SeriesOut::Open {
+                        series,
+                        next_s: 0.0,
+                    };
+                    Ok(())
+                })
+            }
+        };
+        match (written, &mut self.series) {
+            (Err(e), _) => {
+                let msg = format!(
+                    "output.vtk_dir = \"{}\": {e}; the ParaView series stops here, the simulation goes on",
+                    self.params.vtk_dir
+                );
+                log.log(fmi2Status::Warning, Category::StatusWarning, &msg);
+                self.warned = true;
+                self.series = SeriesOut::Stopped;
+            }
+            (Ok(()), SeriesOut::Open { next_s, .. }) => {
+                *next_s = if interval > 0.0 {
+                    ((t_s / interval + 1e-9).floor() + 1.0) * interval
+                } else {
+                    t_s
+                };
+            }
+            (Ok(()), _) => unreachable!("a written series is open"),
+        }
+    }
+
     fn warn_absent_winch(&mut self, k: usize, x: f64, log: &Logger) -> bool {
         let present = winches_present(self.sim.as_ref());
         if x == 0.0 || k < present || self.winch_warned & (1 << k) != 0 {
@@ -321,6 +429,7 @@ impl Plant {
     fn invalidate(&mut self) {
         self.sim = None;
         self.cache = None;
+        self.series = SeriesOut::Closed;
     }
 }
 
@@ -336,19 +445,20 @@ impl fmi2::Model for Plant {
         let params = Params::start();
         Self {
             resource_dir,
-            scene_c: CString::new(params.scene.clone()).unwrap_or_default(),
+            strings_c: params.c_strings(),
             params,
             inputs: start_inputs(),
             sim: None,
             cache: None,
             warned: false,
             winch_warned: 0,
+            series: SeriesOut::Closed,
         }
     }
 
     fn reset(&mut self) {
         let params = Params::start();
-        self.scene_c = CString::new(params.scene.clone()).unwrap_or_default();
+        self.strings_c = params.c_strings();
         self.params = params;
         self.inputs = start_inputs();
         self.invalidate();
@@ -403,8 +513,12 @@ impl fmi2::Model for Plant {
         }
     }
 
-    fn get_string(&mut self, _v: &Var) -> Result<&CStr, FmiError> {
-        Ok(&self.scene_c)
+    fn get_string(&mut self, v: &Var) -> Result<&CStr, FmiError> {
+        let found = self
+            .strings_c
+            .iter()
+            .find(|(p, _)| Slot::Param(*p) == v.slot);
+        Ok(&found.expect("string parameter").1)
     }
 
     fn set_real(&mut self, v: &Var, x: f64, log: &Logger) -> FmiResult {
@@ -448,12 +562,12 @@ impl fmi2::Model for Plant {
         if x == sentinel || inside {
             return Ok(());
         }
-        let upper = hi_open.map_or(String::new(), |hi| format!(" and < {}", num(hi)));
+        let upper = hi_open.map_or(String::new(), |hi| format!(" and < {}", number_text(hi)));
         Err(error(format!(
             "{} = {}: expected {sentinel} (the scene's) or >= {}{upper}",
             v.name,
-            num(x),
-            num(lo)
+            number_text(x),
+            number_text(lo)
         )))
     }
 
@@ -478,9 +592,14 @@ impl fmi2::Model for Plant {
     }
 
     fn set_string(&mut self, v: &Var, s: &str, _log: &Logger) -> FmiResult {
-        self.params.scene = s.to_string();
-        self.scene_c =
-            CString::new(s).map_err(|_| error(format!("{} contains a NUL byte", v.name)))?;
+        if s.contains('\0') {
+            return Err(error(format!("{} contains a NUL byte", v.name)));
+        }
+        let Slot::Param(p) = v.slot else {
+            unreachable!("no settable String variable but parameters ({})", v.name)
+        };
+        *self.params.string_mut(p).expect("string parameter") = s.to_string();
+        self.strings_c = self.params.c_strings();
         self.invalidate();
         Ok(fmi2Status::OK)
     }
@@ -488,7 +607,11 @@ impl fmi2::Model for Plant {
     fn do_step(&mut self, step: &Step, log: &Logger) -> Result<fmi2Status, StepError> {
         let t_end = step.current_s + step.h_s;
         self.warned = false;
-        let sim = self.ensure_sim(log).map_err(StepError::Refused)?;
+        self.ensure_sim(log).map_err(StepError::Refused)?;
+        if matches!(self.series, SeriesOut::Closed) {
+            self.record_frame(step.current_s, log);
+        }
+        let sim = self.sim.as_mut().expect("built above");
         let evals0 = sim.state().work.rhs_evals;
         if let Err(e) = sim.advance_to(t_end - step.t_start_s) {
             return Err(StepError::Failed(error(format!(
@@ -497,6 +620,7 @@ impl fmi2::Model for Plant {
             ))));
         }
         let (evals, steps) = (sim.state().work.rhs_evals - evals0, sim.state().work.steps);
+        self.record_frame(t_end, log);
         self.refresh();
         log.log(
             fmi2Status::OK,
@@ -523,6 +647,7 @@ impl fmi2::Model for Plant {
     fn restore(&mut self, st: &PlantState, _log: &Logger) -> FmiResult {
         if st.params != self.params {
             self.params = st.params.clone();
+            self.strings_c = self.params.c_strings();
             self.invalidate();
         }
         match &st.state {
@@ -581,20 +706,13 @@ impl fmi2::Model for Plant {
     }
 }
 
-/// `x` for a message: plain where that is short, else in exponent form.
-fn num(x: f64) -> String {
-    if x == 0.0 || (1e-4..1e15).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
-
-/// `scene length u64 | scene UTF-8 | method u32 | tether.segments u32 |
-/// the Real parameters f64`.
+/// `scene | scene.set | output.vtk_dir | method u32 | tether.segments u32 |
+/// the Real parameters f64`, each string as `length u64 | UTF-8`.
 fn put_params(w: &mut Writer, p: &Params) {
-    w.put_u64(p.scene.len() as u64);
-    w.put_bytes(p.scene.as_bytes());
+    for s in [&p.scene, &p.scene_set, &p.vtk_dir] {
+        w.put_u64(s.len() as u64);
+        w.put_bytes(s.as_bytes());
+    }
     w.put_u32(p.method as u32);
     w.put_u32(p.tether_segments as u32);
     for x in [
@@ -605,18 +723,24 @@ fn put_params(w: &mut Writer, p: &Params) {
         p.tether_damping_ratio,
         p.net_youngs_pa,
         p.net_damping_ratio,
+        p.vtk_interval_s,
     ] {
         w.put_f64(x);
     }
 }
 
+fn get_string(r: &mut Reader, name: &str) -> Result<String, String> {
+    let n =
+        usize::try_from(r.get_u64()?).map_err(|_| format!("FMU state: {name} length overflows"))?;
+    String::from_utf8(r.take(n)?.to_vec()).map_err(|_| format!("FMU state: {name} is not UTF-8"))
+}
+
 fn get_params(r: &mut Reader) -> Result<Params, String> {
-    let n = usize::try_from(r.get_u64()?)
-        .map_err(|_| "FMU state: scene length overflows".to_string())?;
-    let scene = String::from_utf8(r.take(n)?.to_vec())
-        .map_err(|_| "FMU state: scene is not UTF-8".to_string())?;
+    let scene = get_string(r, "scene")?;
+    let scene_set = get_string(r, "scene.set")?;
+    let vtk_dir = get_string(r, "output.vtk_dir")?;
     let (method, tether_segments) = (r.get_u32()? as i32, r.get_u32()? as i32);
-    let mut x = [0.0; 7];
+    let mut x = [0.0; 8];
     for v in &mut x {
         *v = r.get_f64()?;
     }
@@ -628,9 +752,13 @@ fn get_params(r: &mut Reader) -> Result<Params, String> {
         tether_damping_ratio,
         net_youngs_pa,
         net_damping_ratio,
+        vtk_interval_s,
     ] = x;
     Ok(Params {
         scene,
+        scene_set,
+        vtk_dir,
+        vtk_interval_s,
         method,
         rtol,
         atol_m,

@@ -13,6 +13,12 @@ pub use fmi2::variables::{Causality, Enumeration, Initial, Start, VarType, Varia
 pub enum Param {
     /// `scene`.
     Scene,
+    /// `scene.set`.
+    SceneSet,
+    /// `output.vtk_dir`.
+    VtkDir,
+    /// `output.vtk_interval`.
+    VtkInterval,
     /// `solver.method`.
     Method,
     /// `solver.rtol`.
@@ -274,6 +280,9 @@ pub const UNITS: &[(&str, [i32; 4])] = &[
 pub static VARIABLES: &[Var] = &[
     // parameters: set before or during initialization; 0 (or -1) keeps the scene's value
     param("scene", 1, Str, Start::String(DEFAULT_PRESET), "", concat!("scene: a preset (", crate::with_presets!(preset_names), ") or a .toml path, relative paths resolved in the FMU resources"), P::Scene),
+    param("scene.set", 11, Str, Start::String(""), "", "assignments to any scene key, applied before the scene is checked: `key.path=VALUE` items separated by ; or new lines, VALUE in TOML (net.mesh_m=0.25; bullet[0].speed_m_s=2.5; target.initial.omega_body_deg_s=[0,5,0]), array entries 0-based; empty = none", P::SceneSet),
+    param("output.vtk_dir", 12, Str, Start::String(""), "", "directory of a ParaView time series (tethernet.pvd, and net_, bodies_ and contacts_ .vtu files per frame; positions relative to the chaser, LVLH axes), written at the communication points; created if absent, an earlier series there replaced; empty = none. A write failure is a warning and stops the series", P::VtkDir),
+    param("output.vtk_interval", 13, Real, Start::Real(0.0), "s", "time between ParaView frames: a frame at the first communication point at or after each multiple; 0 = every communication point", P::VtkInterval).range(Some(0.0), None),
     param("solver.method", 2, Enum, Start::Integer(1), "", "integrator (1 = the scene's own)", P::Method).range(Some(1.0), Some(5.0)),
     param("solver.rtol", 3, Real, Start::Real(0.0), "", "dopri5 relative tolerance: 0 (the scene's) or in [1e-14, 1)", P::Rtol).range(Some(0.0), Some(RTOL_RANGE.1)),
     param("solver.atol", 4, Real, Start::Real(0.0), "m", "dopri5 absolute tolerance: 0 (the scene's) or in [1e-15, 1e6]", P::Atol).range(Some(0.0), Some(ATOL_RANGE_M.1)),

@@ -140,6 +140,9 @@ pub struct Body {
     pub inv_inertia_body: Mat3,
     /// Box edge lengths \[m\] (bullets: zero).
     pub size_m: Vec3,
+    /// Its boxes as the scene gives them (`[[target.box]]`, default one box
+    /// of `size_m`; bullets: none), for pictures; the effects keep their own.
+    pub shape: crate::contact::compound::Compound,
     /// Unit main-thrust direction, body axes (chaser).
     pub thrust_axis_body: Vec3,
 }

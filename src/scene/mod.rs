@@ -3,10 +3,12 @@
 //! A scene is parsed here and validated when it is compiled into a
 //! [`crate::model::Model`]; every problem is a [`SceneError`] naming the key.
 
+mod assign;
 mod error;
 mod overrides;
 mod types;
 
+pub use assign::{Assignment, parse_assignment, parse_assignments};
 pub use error::{SceneError, or_list};
 pub use overrides::Overrides;
 pub use types::*;
@@ -72,22 +74,38 @@ pub fn parse(text: &str, origin: &str) -> Result<Scene, SceneError> {
         )
     })?;
     serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        let inner = e.inner();
-        let path = if path == "." || path.is_empty() {
-            origin.to_string()
-        } else {
-            path
-        };
-        SceneError::new(
-            path,
-            format!(
-                "{}{}",
-                one_line(inner.message()),
-                at_line(text, inner.span())
-            ),
-        )
+        let span = e.inner().span();
+        path_error(e, origin, at_line(text, span))
     })
+}
+
+/// Parse `text`, then apply `sets` and check the result again: an error in
+/// the file keeps its line, one an assignment caused names its key.
+pub fn parse_with(text: &str, origin: &str, sets: &[Assignment]) -> Result<Scene, SceneError> {
+    let scene = parse(text, origin)?;
+    if sets.is_empty() {
+        return Ok(scene);
+    }
+    let mut doc: toml::Table =
+        toml::from_str(text).map_err(|e| SceneError::new(origin, one_line(e.message())))?;
+    for a in sets {
+        assign::apply(&mut doc, a)?;
+    }
+    serde_path_to_error::deserialize(doc).map_err(|e| path_error(e, origin, String::new()))
+}
+
+fn path_error(
+    e: serde_path_to_error::Error<toml::de::Error>,
+    origin: &str,
+    at: String,
+) -> SceneError {
+    let path = e.path().to_string();
+    let path = if path == "." || path.is_empty() {
+        origin.to_string()
+    } else {
+        path
+    };
+    SceneError::new(path, format!("{}{at}", one_line(e.inner().message())))
 }
 
 /// ` at `key`` when the span is a short piece of one line (a duplicate key).
@@ -116,8 +134,17 @@ fn at_line(text: &str, span: Option<std::ops::Range<usize>>) -> String {
 /// Load a scene from a preset name or a file path. A relative path is looked
 /// up in `resource_dir` first (the FMU's resources), then the working directory.
 pub fn load(source: &str, resource_dir: Option<&Path>) -> Result<Scene, SceneError> {
+    load_with(source, resource_dir, &[])
+}
+
+/// [`load`], then the assignments `sets` (see [`parse_with`]).
+pub fn load_with(
+    source: &str,
+    resource_dir: Option<&Path>,
+    sets: &[Assignment],
+) -> Result<Scene, SceneError> {
     if let Some((_, text)) = PRESETS.iter().find(|(n, _)| *n == source) {
-        return parse(text, &format!("preset {source}"));
+        return parse_with(text, &format!("preset {source}"), sets);
     }
     let looks_like_path = source.ends_with(".toml") || source.contains('/');
     if !looks_like_path {
@@ -138,7 +165,7 @@ pub fn load(source: &str, resource_dir: Option<&Path>) -> Result<Scene, SceneErr
             format!("cannot read the scene file: {e}"),
         )
     })?;
-    parse(&text, &path.display().to_string())
+    parse_with(&text, &path.display().to_string(), sets)
 }
 
 fn resolve(source: &str, resource_dir: Option<&Path>) -> PathBuf {

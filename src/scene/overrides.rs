@@ -1,6 +1,6 @@
 //! Values a host sweeps, applied on top of a scene before it is compiled.
 
-use super::{Method, Scene, SceneError};
+use super::{Assignment, Method, Scene, SceneError};
 
 /// Optional replacements of scene values (all `None` by default). Validation
 /// happens when the scene is compiled, so an override gets the same messages.
@@ -26,6 +26,9 @@ pub struct Overrides {
     pub net_youngs_modulus_pa: Option<f64>,
     /// Net damping ratio [-].
     pub net_damping_ratio: Option<f64>,
+    /// Assignments to any scene key, applied to the TOML before the scene
+    /// is read (`--set`, `scene.set`); the fields above apply after them.
+    pub sets: Vec<Assignment>,
 }
 
 impl Overrides {

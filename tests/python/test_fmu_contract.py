@@ -89,11 +89,13 @@ def test_a_state_whose_times_are_forged_is_refused(new_slave, vr, blob, field, v
 
 
 def test_a_state_with_a_nan_in_its_vector_is_refused_by_element(new_slave, vr, blob):
-    # payload: the parameters (scene length u64, scene, 2 u32, 7 f64), winch
-    # warned u8, has state u8, then t_s f64, length u64, y
+    # payload: the parameters (scene, scene.set and output.vtk_dir, each
+    # length u64 + UTF-8; 2 u32, 8 f64), winch warned u8, has state u8, then
+    # t_s f64, length u64, y
     p = frame(blob)["payload"]
-    scene_len = struct.unpack_from("<Q", blob, p)[0]
-    y0 = p + 8 + scene_len + 2 * 4 + 7 * 8 + 1 + 1 + 8 + 8
+    for _ in range(3):
+        p += 8 + struct.unpack_from("<Q", blob, p)[0]
+    y0 = p + 2 * 4 + 8 * 8 + 1 + 1 + 8 + 8
     bad = forged(blob, y0, "<d", math.nan)
     s, log = new_slave()
     start(s, vr)
@@ -170,6 +172,30 @@ def test_a_bad_scene_is_reported_by_the_first_call_that_builds_it_naming_the_par
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     expect_error(log, lambda: s.getReal([vr["tether.tension"]]), "fmi2GetReal", 'scene = "no_such_preset"', "deorbit")
+
+
+def test_scene_set_assigns_scene_keys_and_a_bad_one_is_named(new_slave, vr):
+    def tension_after_one_step(assignments):
+        s, log = new_slave()
+        start(s, vr, reals={"thrust": 100.0}, strings={"scene.set": assignments})
+        assert s.getString([vr["scene.set"]]) == [assignments.encode()]
+        s.doStep(currentCommunicationPoint=0.0, communicationStepSize=H)
+        return s.getReal([vr["tether.tension"]])[0]
+
+    plain = tension_after_one_step("")
+    assert tension_after_one_step("tether.length_m = 100.0") == plain  # the tug preset's own value
+    assert tension_after_one_step("tether.length_m = 100.1") != plain
+    s, log = new_slave()
+    s.setString([vr["scene"]], ["tug"])
+    s.setString([vr["scene.set"]], ["tether.youngs_modulus_pa = -5.0"])
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    expect_error(log, s.exitInitializationMode, "fmi2ExitInitializationMode", "tether.youngs_modulus_pa = -5", "must be")
+    s, log = new_slave()
+    s.setString([vr["scene.set"]], ["net.mesh = 0.4"])
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    expect_error(log, s.exitInitializationMode, "fmi2ExitInitializationMode", "net.mesh", "unknown field")
 
 
 def test_the_scene_parameter_lists_every_preset(model_description):

@@ -47,6 +47,7 @@ pub(super) fn body(
         inertia_body,
         size_m: v3(spec.size_m),
         thrust_axis_body,
+        shape: super::contact::shape(path, spec)?,
     };
     Ok((b, mass, BodyInit { r, v, q, w }))
 }

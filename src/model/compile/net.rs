@@ -323,6 +323,7 @@ fn add_bullet(
         inertia_body: ib,
         size_m: Vec3::zeros(),
         thrust_axis_body: Vec3::z(),
+        shape: crate::contact::compound::Compound::new(vec![]),
     };
     let init = BodyInit {
         r,
