@@ -10,7 +10,7 @@ FMU := target/fmu/tethernet.fmu
 # towing time of the demo [s]: the paper's 400 s (about 70 s wall on one core)
 DEMO_TOW_S ?= 400
 
-.PHONY: venv fmu demo demo-deorbit fuzz test rust-test python-test examples clean-out bench
+.PHONY: venv fmu demo demo-deorbit campaign fuzz test rust-test python-test examples clean-out bench
 
 venv: $(STAMP)
 
@@ -46,6 +46,11 @@ demo: fmu venv
 demo-deorbit: fmu venv
 	$(VPY) examples/deorbit_figures.py
 	$(VPY) examples/deorbit_link.py
+
+# the IOD capture envelope on a Dask LocalCluster of 2 workers (36 runs,
+# about 3.5 min): Parquet results and heat maps in out/
+campaign: fmu venv
+	$(VPY) examples/campaign.py examples/campaigns/iod_envelope.toml
 
 rust-test:
 	cargo fmt --all --check

@@ -2,12 +2,14 @@
 """The paper's IOD capture (section 3.1, Table 1) through the FMU, step by
 step with fmpy's FMU2Slave, then the simplified comparison `iod_fixed_point`.
 
-Host sequence (the scene has no timeline), one communication step of H_S:
-the net is shot at t = 0; when `contact.impact` latches, wait CLOSE_DELAY_S,
-then reel `winch[1..4].reeled` at WINCH_M_S while `net.closing_tension_max`
-is below STALL_N (event-driven closing, paper 4.2; the winches ramp through
-each step), and once every winch has reeled REEL_M set `thrust` = 15 N for
-TOW_S (Table 1: 400 s). The same law as tests/iod_capture.rs.
+Host sequence (the scene has no timeline), one communication step of h_s =
+0.05 s (campaign_lib/law.py, the paper's settings in CaptureLaw): the net is
+shot at t = 0; when `contact.impact` latches, wait close_delay_s = 0.8 s,
+then reel `winch[1..4].reeled` at winch_m_s = 0.4 m/s while
+`net.closing_tension_max` is below stall_n = 2 N (event-driven closing,
+paper 4.2; the winches ramp through each step), and once every winch has
+reeled reel_m = 1.6 m set `thrust` = 15 N for TOW_S (Table 1: 400 s). The
+same law as tests/iod_capture.rs; examples/campaign.py runs it too.
 
 Plots like the paper's Figs. 8-10 go to out/: max tensions, contact force and
 torque, target angular momentum (total, along and across the tow line) and
@@ -25,6 +27,7 @@ import shutil
 import sys
 import tempfile
 import time
+from dataclasses import replace
 
 import matplotlib
 
@@ -34,16 +37,14 @@ import numpy as np  # noqa: E402
 from fmpy import extract, read_model_description  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
+from campaign_lib.law import CaptureHost, CaptureLaw  # noqa: E402
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FMU = os.environ.get("TETHERNET_FMU", str(ROOT / "target" / "fmu" / "tethernet.fmu"))
 OUT = ROOT / "out"
-H_S = 0.05
-CLOSE_DELAY_S = 0.8  # after impact (paper 4.2: a delay set by the net-target geometry)
-WINCH_M_S = 0.4  # winch reeling speed
-REEL_M = 1.6  # per span of 2 m: ring 1.6 m, shorter than the cube's 2 m girth
-STALL_N = 2.0  # the winches stop while the ring tension is above this
-CLOSE_MAX_S = 15.0  # tow anyway if the ring has not closed by then
-THRUST_N = 15.0  # Table 1
+LAW = CaptureLaw()  # the paper's settings (campaign_lib/law.py, shared with examples/campaign.py)
+H_S = LAW.h_s
+REEL_M = LAW.reel_m
 SERIES = ["tether.tension_max", "net.tension_max"]
 SERIES += [f"contact.force[{i}]" for i in (1, 2, 3)] + [f"contact.torque[{i}]" for i in (1, 2, 3)]
 SERIES += [f"target.h_body[{i}]" for i in (1, 2, 3)] + [f"target.omega_body[{i}]" for i in (1, 2, 3)]
@@ -58,29 +59,11 @@ def run(scene, tow_s, unzip, md):
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    winches = [vr[f"winch[{k}].reeled"] for k in (1, 2, 3, 4)] if scene == "iod" else []
+    host = CaptureHost(fmu, vr, replace(LAW, tow_s=tow_s), winches=scene == "iod", name=scene)
     reals = [vr[n] for n in SERIES]
-    t_impact = 0.0 if not winches else None
-    t_tow = None
     log = []
     t = 0.0
-    reeled = 0.0
-    while True:
-        if t_impact is None and fmu.getBoolean([vr["contact.impact"]])[0]:
-            t_impact = t
-        if t_impact is not None:
-            t_close = t_impact + CLOSE_DELAY_S
-            if t_tow is None and t >= t_close:
-                if winches and fmu.getReal([vr["net.closing_tension_max"]])[0] < STALL_N:
-                    reeled = min(REEL_M, reeled + WINCH_M_S * H_S)
-                    fmu.setReal(winches, [reeled] * 4)
-                if not winches or reeled >= REEL_M or t >= t_close + CLOSE_MAX_S:
-                    t_tow = t
-            if t_tow is not None:
-                if t - t_tow >= tow_s - 1e-9:
-                    break
-                fmu.setReal([vr["thrust"]], [THRUST_N])
-        assert t_impact is not None or t < 10.0, f"{scene}: no impact in 10 s"
+    while host.command(t):
         fmu.doStep(currentCommunicationPoint=t, communicationStepSize=H_S)
         t += H_S
         log.append([t] + list(fmu.getReal(reals)) + list(fmu.getInteger([vr["contact.count"]])))
@@ -88,7 +71,7 @@ def run(scene, tow_s, unzip, md):
     fmu.freeInstance()
     a = np.array(log)
     cols = {n: a[:, i + 1] for i, n in enumerate(SERIES + ["contact.count"])}
-    return {"time": a[:, 0], **cols}, t_impact, t_tow, reeled
+    return {"time": a[:, 0], **cols}, host.t_impact, host.t_tow, host.reeled
 
 
 def hnorm(r):
