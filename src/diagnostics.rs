@@ -69,6 +69,9 @@ pub fn energy(model: &Model, rigging: &Rigging, state: &State) -> Energy {
             .map(|p| model.point_state(&state.y, p).0)
             .collect();
         e.elastic_j += crate::contact::query::elastic_energy(model, cm, &state.y, &r);
+        if !cm.threads.is_empty() {
+            e.elastic_j += crate::contact::threads::elastic_energy(model, cm, &state.y, &r);
+        }
     }
     if let (Some(law), Some(pair)) = (&model.body_contact, &model.pair) {
         let poses = crate::contact::body_pair::poses(&model.layout, pair, &state.y);

@@ -5,6 +5,7 @@
 //! function of the configuration, so the ledger closes.
 
 use super::box_point::{BoxContact, sphere_box};
+use super::segment_box::segment_box;
 use crate::math::{Mat3, Vec3};
 
 /// One box of a compound.
@@ -124,6 +125,48 @@ impl Compound {
                     box_index: k,
                 });
             }
+        }
+    }
+
+    /// Every contact of the capsule from `a_body` to `b_body` (body axes,
+    /// from the centre of mass) \[m\] of radius `radius_m`, passed to `out`
+    /// with its place t along the segment.
+    pub fn segment_contacts(
+        &self,
+        a_body: &Vec3,
+        b_body: &Vec3,
+        radius_m: f64,
+        mut out: impl FnMut(f64, BodyContact),
+    ) {
+        for (k, (b, &plain)) in self.boxes.iter().zip(&self.plain).enumerate() {
+            let to_box = |p: &Vec3| {
+                if plain {
+                    *p
+                } else {
+                    b.c_body_to_box * (p - b.center_body_m)
+                }
+            };
+            let Some(c) = segment_box(&to_box(a_body), &to_box(b_body), radius_m, &b.half_m) else {
+                continue;
+            };
+            let (normal_body, point_body_m) = if plain {
+                (c.contact.normal, c.contact.point_m)
+            } else {
+                let back = b.c_body_to_box.transpose();
+                (
+                    back * c.contact.normal,
+                    b.center_body_m + back * c.contact.point_m,
+                )
+            };
+            out(
+                c.t,
+                BodyContact {
+                    normal_body,
+                    point_body_m,
+                    depth_m: c.contact.depth_m,
+                    box_index: k,
+                },
+            );
         }
     }
 }

@@ -18,4 +18,7 @@ pub mod hunt_crossley;
 pub mod kick;
 pub mod query;
 pub mod scratch;
+pub mod segment_box;
+pub mod sink;
 pub mod stage;
+pub mod threads;

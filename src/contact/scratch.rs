@@ -24,8 +24,12 @@ pub(crate) struct BodyCache {
 /// One active point-body contact of the last evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Record {
-    /// Point index (free node or attachment).
+    /// Point index (free node or attachment); a thread contact's first end.
     pub point: u32,
+    /// A thread contact's second end (a point contact: `point` again).
+    pub other: u32,
+    /// The second end's share of the force, t in (0, 1) (a point contact: 0).
+    pub w_other: f64,
     /// Shape body index.
     pub body: u32,
     /// Outward normal, ECI axes.

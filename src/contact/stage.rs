@@ -20,8 +20,9 @@ use super::broad::SphereTree;
 use super::compound::Compound;
 use super::query::{candidates, pose, within};
 use super::scratch::{BodyCache, Record, Scratch};
+use super::sink::{Pose, Sink};
 use super::{friction, hunt_crossley};
-use crate::math::{Mat3, Vec3};
+use crate::math::Vec3;
 use crate::model::{ContactModel, Model};
 use crate::profile::{Lap, StageProfile};
 use crate::workspace::Workspace;
@@ -38,22 +39,6 @@ const CACHE_MARGIN_RADII: f64 = 2.0;
 /// Relative shrink of the cache margin: round-off in the drift sum never
 /// keeps a stale cache.
 const CACHE_MARGIN_SHRINK: f64 = 1e-9;
-
-/// Where the stage's forces and power go (disjoint borrows of the workspace).
-struct Sink<'a> {
-    f: &'a mut [Vec3],
-    body_f: &'a mut [Vec3],
-    body_tau: &'a mut [Vec3],
-    p_dissipated: &'a mut f64,
-}
-
-/// A shape body's pose: position \[m\], velocity \[m/s\], rate \[rad/s\], rotation ECI -> body.
-struct Pose {
-    r: Vec3,
-    v: Vec3,
-    w: Vec3,
-    c: Mat3,
-}
 
 /// Broad-phase counters of one evaluation, for the profile.
 #[derive(Default)]
@@ -101,7 +86,8 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
         body_candidates(sc, si, cm, shape, r, &r_b, drift_m, &mut cand, &mut counts);
         counts.narrow_points += cand.len() as u64;
         counts.t_broad += lap.lap();
-        if cand.is_empty() {
+        let threads = !cm.threads.is_empty();
+        if cand.is_empty() && !threads {
             continue;
         }
         let at = Pose {
@@ -111,6 +97,10 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
             c: body_c[*b],
         };
         let target = model.roles.target == Some(*b);
+        if threads {
+            let rv = (&r[..], &v[..]);
+            super::threads::apply(cm, *b, shape, &at, rv, &mut sink, sc, target, &mut records);
+        }
         narrow(
             cm,
             *b,
@@ -263,6 +253,8 @@ fn narrow(
             }
             records.push(Record {
                 point: p as u32,
+                other: p as u32,
+                w_other: 0.0,
                 body: b as u32,
                 normal_eci: n,
                 arm_body_m: p_body,

@@ -21,7 +21,7 @@ pub use parts::{Attachment, Body, BodyRole, Masses, NodeLabel, Rigging, SegmentK
 pub use ring::{ClosingRing, Span, WinchActuator};
 pub use settings::{
     Atmosphere, BodyContactModel, BodyPair, ContactModel, DragModel, Effects, IntegratorSettings,
-    OrbitModel, Propulsion, SrpModel, Stage,
+    OrbitModel, Propulsion, SrpModel, Stage, ThreadCapsule,
 };
 
 use crate::math::{Mat3, Vec3, body_point, rotation_from, vec3_at};

@@ -132,6 +132,19 @@ pub struct ContactModel {
     pub shapes: Vec<(usize, Compound)>,
     /// Points that collide with the shapes: free nodes, then bullet attachments.
     pub points: Vec<u32>,
+    /// Net threads that collide with the shapes as capsules (`contact.threads`; empty when off).
+    pub threads: Vec<ThreadCapsule>,
+}
+
+/// A net thread as a capsule, for thread-against-body contact.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ThreadCapsule {
+    /// First end point index.
+    pub i: u32,
+    /// Second end point index.
+    pub j: u32,
+    /// Capsule radius: half the thread's diameter \[m\].
+    pub radius_m: f64,
 }
 
 /// Reference orbit at t = 0 (ECI) and its constants.

@@ -273,6 +273,11 @@ pub struct ContactSpec {
     /// Node-node contact among free nodes; default false.
     #[serde(default)]
     pub self_contact: bool,
+    /// Thread-against-body contact: every net thread (not the tether or the
+    /// closing ring) is a capsule of its diameter against the bodies' boxes,
+    /// so a thread between knots cannot pass through an edge; default false.
+    #[serde(default)]
+    pub threads: bool,
 }
 
 /// One box of a body's contact shape (default: one box of `size_m`).

@@ -79,8 +79,9 @@ impl Frame {
         f.threads(rigging, ws);
         f.boxes(model, state, &view);
         for rec in &ws.contact.records {
-            let p = rec.point as usize;
-            f.contact_r_m.push(arr(view.rel(ws.r[p], ws.v[p]).0));
+            let (p, q, w) = (rec.point as usize, rec.other as usize, rec.w_other);
+            let r = (1.0 - w) * ws.r[p] + w * ws.r[q];
+            f.contact_r_m.push(arr(view.rel(r, Vec3::zeros()).0));
             let force = rec.f_n * rec.normal_eci + rec.f_t_eci;
             f.contact_force_n.push(arr(view.axes(force)));
         }

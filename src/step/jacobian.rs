@@ -94,16 +94,25 @@ impl Dynamics<'_> {
                 if rec.f_n <= 0.0 {
                     continue;
                 }
-                let p = rec.point as usize;
-                let v_rel = ws.v[p] - rec.v_surface_eci;
+                let (p, q, w) = (rec.point as usize, rec.other as usize, rec.w_other);
+                let v_rel = if w == 0.0 {
+                    ws.v[p] - rec.v_surface_eci
+                } else {
+                    (1.0 - w) * ws.v[p] + w * ws.v[q] - rec.v_surface_eci
+                };
                 let (stiffness, damping) =
                     contact_blocks(cm, rec.normal_eci, rec.depth_m, v_rel, rec.f_n);
-                jac.contacts.push(ContactBlock {
-                    particle: m.particle_of(p) as u32,
-                    stiffness,
-                    damping,
-                    v_rel_m_s: v_rel,
-                });
+                // a thread contact: each end's diagonal block, by its weight
+                // squared (the coupling between the ends is left out)
+                let ends = [(p, (1.0 - w) * (1.0 - w)), (q, w * w)];
+                for &(e, s) in &ends[..if w == 0.0 { 1 } else { 2 }] {
+                    jac.contacts.push(ContactBlock {
+                        particle: m.particle_of(e) as u32,
+                        stiffness: stiffness * s,
+                        damping: damping * s,
+                        v_rel_m_s: v_rel,
+                    });
+                }
             }
         }
     }
@@ -195,6 +204,7 @@ mod tests {
 
     fn contact_model(lambda: f64, mu: f64, v_s: f64) -> ContactModel {
         ContactModel {
+            threads: vec![],
             node_radius_m: 0.01,
             k_c: 500.0,
             lambda,

@@ -7,6 +7,7 @@ use crate::contact::hunt_crossley::{hertz_stiffness, lambda};
 use crate::math::{quat_from_xyzw, v3};
 use crate::model::{
     Attachment, Body, BodyContactModel, BodyPair, BodyRole, ContactModel, Effects, Roles,
+    SegmentKind, Segments, ThreadCapsule,
 };
 use crate::scene::{BodySpec, ContactBody, ContactSpec, Effect, Scene, SceneError};
 
@@ -68,6 +69,7 @@ pub(super) fn contact(spec: &ContactSpec, effects: &Effects) -> R<ContactModel> 
         self_contact: spec.self_contact,
         shapes: vec![],
         points: vec![],
+        threads: vec![],
     })
 }
 
@@ -222,6 +224,24 @@ pub(super) fn set_points(
             cm.points.push((n_nodes + a) as u32);
         }
     }
+}
+
+/// The net's threads as capsules of half their diameters.
+pub(super) fn set_threads(cm: &mut ContactModel, segments: &Segments, diameter_m: &[f64]) {
+    let net = |k: SegmentKind| {
+        matches!(
+            k,
+            SegmentKind::NetPerimeter | SegmentKind::NetMedian | SegmentKind::NetOther
+        )
+    };
+    cm.threads = (0..segments.len())
+        .filter(|&s| net(segments.kind[s]))
+        .map(|s| ThreadCapsule {
+            i: segments.i[s],
+            j: segments.j[s],
+            radius_m: 0.5 * diameter_m[s],
+        })
+        .collect();
 }
 
 /// The chaser and the target with their shapes, when the scene has both.

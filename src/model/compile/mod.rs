@@ -71,6 +71,9 @@ impl Model {
         }
         if let Some(cm) = &mut contact_model {
             contact::set_points(cm, n_nodes, &numbered.attachments, &parts.bld.bodies);
+            if scene.contact.as_ref().is_some_and(|c| c.threads) {
+                contact::set_threads(cm, &numbered.segments, &parts.bld.seg_diameter_m);
+            }
         }
         let env = environment::environment(
             scene,
