@@ -7,7 +7,7 @@ VPY := $(VENV)/bin/python
 REQS := tests/python/requirements.txt
 STAMP := $(VENV)/.installed
 FMU := target/fmu/tethernet.fmu
-# towing time of the demo [s]: the paper's 400 s (about 70 s wall on one core)
+# towing time of the demo [s]: the paper's 400 s (about 2 min wall on one core)
 DEMO_TOW_S ?= 400
 
 .PHONY: venv fmu demo demo-deorbit campaign fuzz test rust-test python-test examples clean-out bench
@@ -36,7 +36,8 @@ fmu: venv $(ZIGBUILD)
 	$(PYTHON) fmu/package.py --lib-dir $(ZIG_LIBS)
 	$(PYTHON) fmu/package.py --model tethernet_gnc --lib-dir $(ZIG_LIBS)
 
-# the paper's IOD capture + 400 s tow and the fixed-point comparison (plots in out/)
+# the paper's IOD capture + 400 s tow and the fixed-point comparison: plots,
+# the ParaView series out/iod_series/ and the animation out/iod_capture.gif
 demo: fmu venv
 	$(VPY) examples/iod_capture.py $(DEMO_TOW_S)
 

@@ -13,7 +13,10 @@ same law as tests/iod_capture.rs; examples/campaign.py runs it too.
 
 Plots like the paper's Figs. 8-10 go to out/: max tensions, contact force and
 torque, target angular momentum (total, along and across the tow line) and
-body rates, and the comparison with `iod_fixed_point`. Usage:
+body rates, and the comparison with `iod_fixed_point`. The `iod` run writes
+its ParaView series to out/iod_series/ (a frame per 0.1 s), and
+examples/animate.py draws out/iod_capture.gif from it (out/iod_capture.mp4
+too where ffmpeg exists) and a still, out/iod_capture_still.png. Usage:
 python examples/iod_capture.py [TOW_S] (default 400). Ends with assertions:
 all finite, impact latched, the ring closed, friction damps the angular
 momentum across the tow line in the net capture (last 20 s below 10% of its
@@ -37,6 +40,7 @@ import numpy as np  # noqa: E402
 from fmpy import extract, read_model_description  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
+import animate  # noqa: E402
 from campaign_lib.law import CaptureHost, CaptureLaw  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -45,17 +49,25 @@ OUT = ROOT / "out"
 LAW = CaptureLaw()  # the paper's settings (campaign_lib/law.py, shared with examples/campaign.py)
 H_S = LAW.h_s
 REEL_M = LAW.reel_m
+SERIES_DIR = OUT / "iod_series"  # the iod run's ParaView time series (output.vtk_dir)
+VTK_INTERVAL_S = 0.1  # a frame per 0.1 s: 4074 frames, 182 MB, with the 400 s tow
+ANIM_DENSE_S = 5.0  # the animation shows every 0.1 s frame until this long into the tow,
+ANIM_SPARSE_S = 4.0  # then one per ANIM_SPARSE_S
 SERIES = ["tether.tension_max", "net.tension_max"]
 SERIES += [f"contact.force[{i}]" for i in (1, 2, 3)] + [f"contact.torque[{i}]" for i in (1, 2, 3)]
 SERIES += [f"target.h_body[{i}]" for i in (1, 2, 3)] + [f"target.omega_body[{i}]" for i in (1, 2, 3)]
 SERIES += ["target.h_tow_axial", "target.h_tow_cross"]
 
 
-def run(scene, tow_s, unzip, md):
+def run(scene, tow_s, unzip, md, strings=None, reals=None):
     vr = {v.name: v.valueReference for v in md.modelVariables}
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=scene)
     fmu.instantiate()
     fmu.setString([vr["scene"]], [scene])
+    for name, value in (strings or {}).items():
+        fmu.setString([vr[name]], [value])
+    for name, value in (reals or {}).items():
+        fmu.setReal([vr[name]], [value])
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
@@ -74,6 +86,25 @@ def run(scene, tow_s, unzip, md):
     return {"time": a[:, 0], **cols}, host.t_impact, host.t_tow, host.reeled
 
 
+def animate_capture(t_imp, t_tow):
+    """The animation of the `iod` run's ParaView series (examples/animate.py):
+    a frame per 0.1 s through the shot, the capture, the closing and the
+    first ANIM_DENSE_S s of the tow, then one per ANIM_SPARSE_S s; a GIF, an
+    MP4 too where ffmpeg exists, and a still just after the ring closed."""
+    t0 = time.time()
+    until = (t_tow if t_tow is not None else 10.0) + ANIM_DENSE_S
+    frames = animate.load_series(SERIES_DIR, dense_until=until, dense_dt=0.1, sparse_dt=ANIM_SPARSE_S)
+    t_close = t_imp + LAW.close_delay_s if t_imp is not None else None
+    events = {"impact": t_imp, "close": t_close, "tow": t_tow, "thrust_n": LAW.thrust_n}
+    still = ((t_tow if t_tow is not None else frames[-1].t) + 0.5, OUT / "iod_capture_still.png")
+    outs = [animate.render(frames, OUT / "iod_capture.gif", fps=10, events=events, still=still)]
+    if shutil.which("ffmpeg"):
+        outs.append(animate.render(frames, OUT / "iod_capture.mp4", fps=10, events=events))
+    size = sum(f.stat().st_size for f in SERIES_DIR.iterdir()) / 1e6
+    print(f"series in {SERIES_DIR} ({len(animate.collection(SERIES_DIR))} frames, {size:.0f} MB)")
+    print(f"animation ({len(frames)} frames, t = {frames[0].t:.1f}..{frames[-1].t:.1f} s, {time.time() - t0:.0f} s wall): " + " ".join(str(o) for o in outs) + f" {still[1]}")
+
+
 def hnorm(r):
     return np.sqrt(sum(r[f"target.h_body[{i}]"] ** 2 for i in (1, 2, 3)))
 
@@ -86,7 +117,10 @@ def main():
     OUT.mkdir(exist_ok=True)
     try:
         t0 = time.time()
-        iod, t_imp, t_tow, reeled = run("iod", tow_s, unzip, md)
+        if SERIES_DIR.exists():
+            shutil.rmtree(SERIES_DIR)
+        vtk = {"strings": {"output.vtk_dir": str(SERIES_DIR)}, "reals": {"output.vtk_interval": VTK_INTERVAL_S}}
+        iod, t_imp, t_tow, reeled = run("iod", tow_s, unzip, md, **vtk)
         wall_iod = time.time() - t0
         t0 = time.time()
         fix, _, f_tow, _ = run("iod_fixed_point", tow_s, unzip, md)
@@ -156,6 +190,7 @@ def main():
     )
     print(f"iod_fixed_point: tow from {f_tow:.2f} s, wall {wall_fix:.0f} s; |h| end / initial = {ratio_fix:.3f}")
     print(f"plots in {OUT}: iod_tensions.png iod_contact.png iod_target_motion.png iod_vs_fixed_point.png")
+    animate_capture(t_imp, t_tow)
 
     assert t_imp is not None, "the net hit the target"
     assert reeled >= REEL_M, f"the ring closed ({reeled} m reeled)"
