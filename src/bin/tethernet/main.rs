@@ -99,7 +99,7 @@ struct RunArgs {
     /// Constant main-engine thrust [N].
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     thrust: f64,
-    /// Progress bar: auto (on a terminal, runs over a second), always or never.
+    /// Progress bar on stderr: auto (when stdout and stderr are terminals, runs over a second), always or never.
     #[arg(long, default_value = "auto", value_parser = ["auto", "always", "never"])]
     progress: String,
 }
@@ -259,7 +259,8 @@ fn draw_target(mode: &str) -> indicatif::ProgressDrawTarget {
     let on = match mode {
         "always" => true,
         "never" => false,
-        _ => std::io::stderr().is_terminal(),
+        // auto: only when a person watches (neither stream redirected)
+        _ => std::io::stdout().is_terminal() && std::io::stderr().is_terminal(),
     };
     if on {
         indicatif::ProgressDrawTarget::stderr()
