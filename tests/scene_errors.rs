@@ -359,21 +359,32 @@ fn size_over_mesh_not_an_integer_is_refused() {
         &msg,
         &[
             "net.mesh_m = 0.3: net.size_m / net.mesh_m = 1.333",
-            "must be an even integer >= 2",
+            "must be an integer >= 1 (cells a side)",
         ],
     );
 }
 
 #[test]
-fn odd_cell_count_is_refused() {
+fn odd_cell_count_builds() {
+    // issue 11: any whole cell count; 3 cells of 0.25 m make 4 x 4 knots
     let text = set_in(
-        &set("size_m = 0.4", "size_m = 0.75"),
-        "mesh_m = 0.2",
-        "mesh_m = 0.25",
+        &set_in(
+            &set("size_m = 0.4", "size_m = 0.75"),
+            "mesh_m = 0.2",
+            "mesh_m = 0.25",
+        ),
+        "mass_kg = 0.02",
+        "mass_kg = 0.05",
     );
+    let m = build(&text).expect("a 3-cell net builds");
+    assert_eq!(m.roles.net_side, 4);
+}
+
+#[test]
+fn cell_count_below_one_is_refused() {
     assert_eq!(
-        err(&text),
-        "net.mesh_m = 0.25: net.size_m / net.mesh_m = 3 must be an even integer >= 2 (the medians need a centre line)"
+        err(&set("size_m = 0.4", "size_m = 0.1")),
+        "net.mesh_m = 0.2: net.size_m / net.mesh_m = 0.5 must be an integer >= 1 (cells a side)"
     );
 }
 
@@ -524,6 +535,129 @@ fn tether_damping_keys_exclude_each_other_and_one_is_needed() {
 fn negative_damping_coefficient_is_refused() {
     let msg = err(&set("damping_ratio = 0.3", "damping_n_s_m = -2.0"));
     assert_eq!(msg, "tether.damping_n_s_m = -2: must be >= 0 N s/m");
+}
+
+// --- 3-D nets (conical, pyramidal) ----------------------------------------
+
+/// BASE with a conical net: 0.4 m mouth, 2 rings of 4 knots and the apex
+/// (9 knots, as the planar BASE, so the bullets' nodes stay in range).
+fn cone(extra: &str) -> String {
+    set(
+        "topology = \"planar\"",
+        &format!("topology = \"conical\"\nrings = 2\nmeridians = 4\n{extra}"),
+    )
+}
+
+#[test]
+fn conical_base_builds() {
+    let m = build(&cone("")).expect("the conical BASE is valid");
+    assert_eq!(m.roles.net_points.len(), 9);
+    assert_eq!(m.roles.net_side, 0, "a 3-D net has no side");
+}
+
+#[test]
+fn conical_net_without_rings_names_the_missing_key() {
+    let text = set_in(&cone(""), "rings = 2\n", "");
+    assert_eq!(err(&text), "net: missing key `rings` (topology conical)");
+    let text = set_in(&cone(""), "meridians = 4\n", "");
+    assert_eq!(
+        err(&text),
+        "net: missing key `meridians` (topology conical)"
+    );
+}
+
+#[test]
+fn shell_keys_on_a_planar_net_are_refused() {
+    let text = set("topology = \"planar\"", "topology = \"planar\"\nrings = 2");
+    assert_eq!(err(&text), "net.rings: is not a key of topology planar");
+    let text = set(
+        "topology = \"planar\"",
+        "topology = \"pyramidal\"\nrings = 2\nmeridians = 4",
+    );
+    assert_eq!(
+        err(&text),
+        "net.meridians: is not a key of topology pyramidal"
+    );
+}
+
+#[test]
+fn ring_and_meridian_counts_out_of_range_are_refused() {
+    assert_eq!(
+        err(&set_in(&cone(""), "meridians = 4", "meridians = 2")),
+        "net.meridians = 2: must be in 3..=4000"
+    );
+    assert_eq!(
+        err(&set_in(&cone(""), "rings = 2", "rings = 0")),
+        "net.rings = 0: must be in 1..=1000"
+    );
+    assert_eq!(
+        err(&set_in(&cone(""), "meridians = 4", "meridians = 4001")),
+        "net.meridians = 4001: must be in 3..=4000"
+    );
+}
+
+#[test]
+fn huge_3d_net_is_capped() {
+    let text = set_in(
+        &set_in(&cone(""), "meridians = 4", "meridians = 4000"),
+        "rings = 2",
+        "rings = 1000",
+    );
+    assert_eq!(
+        err(&text),
+        "net.rings = 1000: 1000 rings of 4000 knots and the apex make 4000001 knots; at most 1002001"
+    );
+}
+
+#[test]
+fn slant_not_beyond_the_mouth_is_refused() {
+    // 1 ring of 0.2 m: the slant equals the 0.2 m radius, no depth
+    assert_has(
+        &err(&set_in(&cone(""), "rings = 2", "rings = 1")),
+        &[
+            "net.rings = 1: the slant net.rings * net.mesh_m = 0.2 m",
+            "must exceed the mouth's radius 0.2 m",
+        ],
+    );
+}
+
+#[test]
+fn diagonals_on_a_3d_net_are_refused() {
+    assert_eq!(
+        err(&cone("diagonals = true")),
+        "net.diagonals = true: only a planar net has cell diagonals, not a conical one"
+    );
+}
+
+#[test]
+fn pyramid_mouth_edge_must_hold_whole_cells() {
+    let text = set(
+        "topology = \"planar\"",
+        "topology = \"pyramidal\"\nrings = 2",
+    );
+    let text = set_in(&text, "mesh_m = 0.2", "mesh_m = 0.3");
+    assert_has(
+        &err(&text),
+        &[
+            "net.mesh_m = 0.3: net.size_m / net.mesh_m = 1.333",
+            "must be an integer >= 1 (cells per mouth edge)",
+        ],
+    );
+}
+
+#[test]
+fn cone_closing_min_segment_names_the_mouth_chord() {
+    // mouth chord 0.4 sin(pi / 4) = 0.2828 m
+    let text = format!(
+        "{}\n[net.closing]\ndiameter_m = 0.001\nmin_segment_m = 0.3\n",
+        cone("")
+    );
+    assert_has(
+        &err(&text),
+        &[
+            "net.closing.min_segment_m = 0.3: must be <= the mouth chord net.size_m * sin(pi / net.meridians) = 0.28284",
+        ],
+    );
 }
 
 // --- bullets --------------------------------------------------------------
@@ -1565,9 +1699,10 @@ fn assignments_change_the_scene_they_name() {
     assert_eq!(s.bullet[2].speed_m_s, 2.0);
     assert_eq!(s.integrator.method, tethernet::scene::Method::Dopri5);
     let e = Model::build(&s).unwrap_err().to_string();
-    assert!(
-        e.starts_with("net.mesh_m = 0.4: net.size_m / net.mesh_m = 5"),
-        "{e}"
+    // 5 cells are a net now (issue 11): 6 x 6 knots, the preset's corner 110 is out
+    assert_eq!(
+        e,
+        "bullet[2].node = 110: net knot index out of range: the net has 36 knots (0..=35)"
     );
     let s = with_sets(
         "net.mesh_m = 0.25; bullet[1].node = 8; bullet[2].node = 72; bullet[3].node = 80",

@@ -11,7 +11,7 @@
 
 mod compile;
 mod layout;
-mod net;
+pub mod net;
 mod parts;
 pub mod ring;
 mod settings;
@@ -40,9 +40,13 @@ pub struct Roles {
     pub tether: Range<usize>,
     /// Net segments.
     pub net: Range<usize>,
-    /// Knots per side of the net (0 without a net).
+    /// Knots per side of a planar net (0 without a net, or for a conical
+    /// or pyramidal one).
     pub net_side: usize,
-    /// Point index of net knot (row, col) is `net_points[row * side + col]`.
+    /// Point index of net knot k, numbered as its topology's generator
+    /// does ([`crate::scene::NetSpec`]): planar (row, col) is
+    /// `row * side + col`; 3-D (ring, meridian) `ring * meridians +
+    /// meridian`, the apex last.
     pub net_points: Vec<u32>,
     /// Closing-ring segment slots (empty without a ring), after the tether's.
     pub closing: Range<usize>,

@@ -9,7 +9,8 @@ use crate::math::{Mat3, Vec3};
 pub enum NodeLabel {
     /// Tether bead, counted from the `from` end (bead 1 is next to it).
     Tether(u32),
-    /// Net knot at (row, col).
+    /// Net knot at (row, col) of a planar net, (ring, meridian) of a 3-D
+    /// one (the apex: (rings, 0)).
     Net(u32, u32),
 }
 
@@ -20,7 +21,8 @@ pub enum SegmentKind {
     Tether,
     /// A thread along the net's border (the mouth).
     NetPerimeter,
-    /// A thread of the central row or column.
+    /// A thread of a planar net's central row or column (its medians), or
+    /// of a 3-D net's meridians (the ribs from the apex to the mouth).
     NetMedian,
     /// Any other net thread.
     NetOther,

@@ -555,12 +555,48 @@ fn default_to() -> TetherEnd {
     TetherEnd::Target
 }
 
-/// Net topology generator.
+/// Net topology generator. Each places the net in its own axes (e1, e2,
+/// axis): axis along `net.initial.shoot_axis`, e1 and e2 spanning the
+/// plane normal to it, with its origin at `net.initial.center_m`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Topology {
-    /// Square mesh in a plane.
+    /// Square mesh in the plane normal to the axis, `size_m / mesh_m` cells
+    /// a side (any count in 1..=1000), n = cells + 1 knots a side. Knot
+    /// (row, col) is `row * n + col`, at ((col - (n - 1) / 2) mesh,
+    /// (row - (n - 1) / 2) mesh) in (e1, e2). Threads: rows and columns,
+    /// every one `mesh_m` long. Classes: the border lines are the
+    /// perimeter (the mouth); the medians are the line index n / 2 (rounded
+    /// down) in each direction, and for an odd cell count (no central knot
+    /// line) also the line n / 2 - 1: the two lines astride the centre.
+    /// The tether's knot ("net") is (n / 2, n / 2): the centre knot for an
+    /// even cell count, else the central cell's corner toward (+e1, +e2).
     Planar,
+    /// Cone, mouth first along the axis: mouth diameter `size_m`, `rings`
+    /// rings of `meridians` knots and an apex; the mesh `mesh_m` is the
+    /// thread length along a meridian, so the slant (mouth to apex) is
+    /// rings * mesh_m and the apex lies depth = sqrt(slant^2 - R^2) behind
+    /// the mouth (R = size_m / 2). Knot (ring i, meridian j) is
+    /// `i * meridians + j`, at the fraction i / rings of the way from the
+    /// mouth to the apex along meridian j, which meets the mouth at angle
+    /// 360 deg j / meridians from e1 toward e2; the apex is knot
+    /// `rings * meridians`. Threads: meridians (class median, `mesh_m` long)
+    /// and rings (chords 2 r_i sin(pi / meridians); ring 0 is the mouth,
+    /// class perimeter, the others class other). The tether's knot is the
+    /// apex; the closing ring runs along ring 0.
+    Conical,
+    /// Square pyramid, mouth first along the axis: mouth side `size_m`
+    /// cut into `size_m / mesh_m` cells per edge (an integer in 1..=1000),
+    /// so meridians = 4 cells mouth knots; `rings` square rings and an
+    /// apex, the slant of a face's mid-line rings * mesh_m (depth =
+    /// sqrt(slant^2 - (size_m / 2)^2)). Numbering as the cone: knot
+    /// (ring i, meridian j) is `i * meridians + j`, the apex last; meridian
+    /// j starts at the mouth corner (-size_m / 2, -size_m / 2) in (e1, e2)
+    /// and runs counter-clockwise (along +e1 first): the corners are
+    /// j = 0, cells, 2 cells, 3 cells, the mid-edges j = cells / 2 + k cells
+    /// when cells is even. Ring i is the mouth scaled by 1 - i / rings
+    /// toward the apex. Classes, tether and closing ring as the cone.
+    Pyramidal,
 }
 
 /// Thread diameters by role \[m\].
@@ -588,7 +624,9 @@ pub struct NetInitial {
     /// Shooting direction, normal to the net plane (unit after normalising).
     pub shoot_axis: [f64; 3],
     /// Initial size as a fraction of the deployed size (0 < f <= 1): a folded
-    /// net starts shrunk in its plane with slack threads.
+    /// net starts with every knot's offset from `center_m` scaled by f (in
+    /// its plane, and along the axis for a 3-D net), so every thread is
+    /// slack.
     #[serde(default = "one")]
     pub fold_scale: f64,
     /// Velocity of every knot [m/s]; default 0.
@@ -606,10 +644,31 @@ fn one() -> f64 {
 pub struct NetSpec {
     /// The net's shape generator.
     pub topology: Topology,
-    /// Side length of the square net \[m\], > 0.
+    /// Width of the net \[m\], > 0: planar, the side of the square;
+    /// conical, the mouth's diameter; pyramidal, the mouth's side.
     pub size_m: f64,
-    /// Mesh (thread length between knots) \[m\], > 0; `size_m / mesh_m` must be an even integer, at most 1000.
+    /// Mesh \[m\], > 0: planar, the thread length between knots
+    /// (`size_m / mesh_m` an integer in 1..=1000, the cells a side);
+    /// conical, the thread length along a meridian; pyramidal, the thread
+    /// length along the mouth's edges (`size_m / mesh_m` an integer in
+    /// 1..=1000, the cells per edge). See [`Topology`].
     pub mesh_m: f64,
+    /// Knot rings of a conical or pyramidal net, mouth included, apex not
+    /// \[-\], in 1..=1000 with at most 1002001 knots in all; required there,
+    /// refused for planar. rings * mesh_m is the slant from mouth to apex
+    /// and must exceed the mouth's radius (half side).
+    #[serde(default)]
+    pub rings: Option<usize>,
+    /// Knots per ring of a conical net \[-\], in 3..=4000; required there,
+    /// refused otherwise (a pyramid has 4 size_m / mesh_m).
+    #[serde(default)]
+    pub meridians: Option<usize>,
+    /// Planar only: add both diagonals of every cell (mesh_m sqrt(2) long,
+    /// crossing without a knot); those on the net's two main diagonals
+    /// are class median (reinforcements toward the tether's knot, paper
+    /// 4.2), the others class other. Default false.
+    #[serde(default)]
+    pub diagonals: bool,
     /// Total net mass \[kg\]: threads from density, the rest spread over the knots. Default: threads only.
     #[serde(default)]
     pub mass_kg: Option<f64>,
@@ -710,7 +769,9 @@ pub struct BulletSpec {
     pub mass_kg: f64,
     /// Inertia in body axes [kg m^2].
     pub inertia_kg_m2: Inertia,
-    /// Net knot held, row-major index `row * n + col` with n knots a side.
+    /// Net knot held, in its topology's numbering (see [`Topology`]):
+    /// planar, row-major `row * n + col` with n knots a side; 3-D,
+    /// `ring * meridians + meridian` (the mouth is ring 0).
     pub node: usize,
     /// Shooting speed relative to the net's initial velocity [m/s], >= 0.
     pub speed_m_s: f64,

@@ -80,8 +80,11 @@ pub(super) fn unit_quaternion(path: &str, q: [f64; 4]) -> R<[f64; 4]> {
     Ok(q)
 }
 
-/// Largest net: cells a side (1001 x 1001 knots, about 2 million threads).
+/// Largest net: cells a side (1001 x 1001 knots, about 2 million threads);
+/// also the most rings of a 3-D net and cells per pyramid mouth edge.
 pub(super) const MAX_NET_CELLS: usize = 1000;
+/// Most knots of a 3-D net (as many as the largest planar one).
+pub(super) const MAX_NET_KNOTS: usize = (MAX_NET_CELLS + 1) * (MAX_NET_CELLS + 1);
 /// Longest tether discretisation \[segments\].
 pub(super) const MAX_TETHER_SEGMENTS: usize = 100_000;
 

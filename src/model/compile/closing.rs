@@ -1,4 +1,5 @@
-//! The closing ring along the planar net's mouth, through the bullets' knots.
+//! The closing ring along the net's mouth (the generator's ordered, closed
+//! ring of knots), through the bullets' knots.
 
 use super::checks::{R, material, non_negative, positive};
 use super::points::{Builder, damping};
@@ -10,7 +11,8 @@ use std::ops::Range;
 pub(super) struct RingPre {
     /// (bullet number, bullet body, provisional points from its knot to the next bullet's).
     pub(super) spans: Vec<(usize, usize, Vec<usize>)>,
-    pub(super) mesh_m: f64,
+    /// Nominal length of every ring segment: the mouth's thread \[m\].
+    pub(super) gap_m: f64,
     pub(super) diameter_m: f64,
     pub(super) ea_n: f64,
     pub(super) rho_a_kg_m: f64,
@@ -19,10 +21,14 @@ pub(super) struct RingPre {
     pub(super) winch: Option<WinchActuator>,
 }
 
-/// The planar net's mouth and who holds its knots.
+/// The net's mouth and who holds its knots.
 pub(super) struct Mouth<'a> {
-    /// Knots a side.
-    pub(super) side: usize,
+    /// The mouth's knots in ring order, closed (the last joins the first).
+    pub(super) knots: &'a [usize],
+    /// Rest length of every mouth thread \[m\].
+    pub(super) thread_m: f64,
+    /// What names that length in messages (a key or a formula of keys).
+    pub(super) thread_name: &'static str,
     /// Bullet number holding each knot, if any.
     pub(super) holder: &'a [Option<usize>],
     /// Body index of each bullet.
@@ -31,32 +37,27 @@ pub(super) struct Mouth<'a> {
     pub(super) net_first: usize,
 }
 
-/// Validate `[net.closing]` and lay the ring along the planar net's
-/// perimeter through the bullets' knots.
-pub(super) fn closing_ring(
-    spec: &ClosingSpec,
-    net_mat: &Material,
-    mesh_m: f64,
-    mouth: &Mouth,
-) -> R<RingPre> {
+/// Validate `[net.closing]` and lay the ring along the net's mouth
+/// through the bullets' knots.
+pub(super) fn closing_ring(spec: &ClosingSpec, net_mat: &Material, mouth: &Mouth) -> R<RingPre> {
     let d = positive("net.closing.diameter_m", spec.diameter_m, "m")?;
     let mat = spec.material(net_mat);
     material("net.closing", &mat)?;
-    let min_segment_m = min_segment(spec, mesh_m)?;
+    let gap_m = mouth.thread_m;
+    let min_segment_m = min_segment(spec, gap_m, mouth.thread_name)?;
     if mouth.bullet_bodies.is_empty() {
         return Err(SceneError::new(
             "net.closing",
             "the closing ring needs at least one [[bullet]] to hold a winch",
         ));
     }
-    let perimeter = perimeter(mouth.side);
-    let spans = spans(&perimeter, mouth)?;
+    let spans = spans(mouth.knots, mouth)?;
     let area = std::f64::consts::PI * d * d / 4.0;
     let ea_n = mat.youngs_modulus_pa * area;
     let rho_a_kg_m = mat.density_kg_m3 * area;
     // c = 2 xi sqrt(m_s k) = 2 xi sqrt(rho E) A: no l0 in it
     let c_n_s_m = damping(&mat, rho_a_kg_m, ea_n);
-    let ring_kg = rho_a_kg_m * perimeter.len() as f64 * mesh_m;
+    let ring_kg = rho_a_kg_m * mouth.knots.len() as f64 * gap_m;
     if !(ring_kg.is_finite() && ring_kg > 0.0 && ea_n.is_finite() && c_n_s_m.is_finite()) {
         return Err(SceneError::new(
             "net.closing",
@@ -68,7 +69,7 @@ pub(super) fn closing_ring(
     }
     Ok(RingPre {
         spans,
-        mesh_m,
+        gap_m,
         diameter_m: d,
         ea_n,
         rho_a_kg_m,
@@ -97,34 +98,24 @@ fn winch(spec: &WinchSpec) -> R<WinchActuator> {
     })
 }
 
-/// `min_segment_m`, in (0, mesh]; default half the mesh.
-fn min_segment(spec: &ClosingSpec, mesh_m: f64) -> R<f64> {
+/// `min_segment_m`, in (0, gap]; default half the mouth's thread `gap_m`
+/// (named `name` in the message).
+fn min_segment(spec: &ClosingSpec, gap_m: f64, name: &str) -> R<f64> {
     let Some(l) = spec.min_segment_m else {
-        return Ok(0.5 * mesh_m);
+        return Ok(0.5 * gap_m);
     };
     let l = positive("net.closing.min_segment_m", l, "m")?;
-    if l > mesh_m {
+    if l > gap_m {
         return Err(SceneError::value(
             "net.closing.min_segment_m",
             l,
-            format!("must be <= net.mesh_m = {mesh_m} m (the ring starts at one segment per mesh)"),
+            format!("must be <= {name} = {gap_m} m (the ring starts at one segment per mesh)"),
         ));
     }
     Ok(l)
 }
 
-/// Perimeter knots of a `side` x `side` mesh in ring order: row 0, the
-/// last column, the last row back, the first column back.
-fn perimeter(side: usize) -> Vec<usize> {
-    let n = side;
-    let mut perimeter: Vec<usize> = (0..n).collect();
-    perimeter.extend((1..n).map(|r| r * n + n - 1));
-    perimeter.extend((0..n - 1).rev().map(|c| (n - 1) * n + c));
-    perimeter.extend((1..n - 1).rev().map(|r| r * n));
-    perimeter
-}
-
-/// One span per bullet, from its knot along `perimeter` to the next
+/// One span per bullet, from its knot along the mouth `perimeter` to the next
 /// bullet's knot, sorted by bullet number.
 fn spans(perimeter: &[usize], mouth: &Mouth) -> R<Vec<(usize, usize, Vec<usize>)>> {
     let on_ring: Vec<(usize, usize)> = perimeter
@@ -165,7 +156,7 @@ pub(super) fn add_ring_segments(ring: Option<&RingPre>, bld: &mut Builder) -> Ra
     if let Some(pre) = ring {
         for (_, _, pts) in &pre.spans {
             for w in pts.windows(2) {
-                let (l0, k) = (pre.mesh_m, pre.ea_n / pre.mesh_m);
+                let (l0, k) = (pre.gap_m, pre.ea_n / pre.gap_m);
                 bld.segs
                     .push((w[0], w[1], l0, k, pre.c_n_s_m, SegmentKind::Closing));
                 bld.seg_diameter_m.push(pre.diameter_m);
@@ -194,7 +185,7 @@ pub(super) fn attach_ring(model: &mut Model, pre: RingPre, index: &[u32], first_
                     .collect(),
                 points,
                 segments: segs,
-                length_m: m as f64 * pre.mesh_m,
+                length_m: m as f64 * pre.gap_m,
             })
         })
         .collect();

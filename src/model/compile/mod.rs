@@ -163,7 +163,7 @@ fn assign_roles(parts: &mut Parts, numbered: &Numbered) {
     roles.tether = parts.tether.clone();
     roles.closing = parts.closing.clone();
     roles.net_side = net.side;
-    roles.net_points = (0..net.side * net.side)
+    roles.net_points = (0..net.knots)
         .map(|k| numbered.index[net.first + k])
         .collect();
 }

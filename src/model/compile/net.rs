@@ -2,24 +2,28 @@
 //! over their knots; the closing ring is laid out here too (segments later).
 
 use super::checks::{
-    MAX_NET_CELLS, MIN_DIRECTION_NORM, R, finite, finite3, inertia, material, non_negative,
-    positive, unit3,
+    MAX_NET_CELLS, MAX_NET_KNOTS, MIN_DIRECTION_NORM, R, finite, finite3, inertia, material,
+    non_negative, positive, unit3,
 };
 use super::closing::{Mouth, RingPre, closing_ring};
 use super::frames::Frames;
 use super::points::{BodyInit, Builder, Pt};
 use crate::math::Vec3;
-use crate::model::net::{NetGeometry, planar, plane_axes};
+use crate::model::net::{NetGeometry, conical, planar, plane_axes, pyramidal};
 use crate::model::{Body, BodyRole, NodeLabel, Roles, SegmentKind};
 use crate::scene::{BulletSpec, Frame, NetSpec, Scene, SceneError, Topology};
 use std::ops::Range;
 
 /// What the later phases need to know of the net.
 pub(super) struct NetPart {
-    /// First provisional point of the knots (row-major).
+    /// First provisional point of the knots.
     pub(super) first: usize,
-    /// Knots a side (0 without a net).
+    /// Knots a side of a planar net (0 without a net or for a 3-D one).
     pub(super) side: usize,
+    /// Knots of the net, numbered as its generator does (0 without a net).
+    pub(super) knots: usize,
+    /// The knot a tether end `"net"` attaches to (`None` without a net).
+    pub(super) tether_knot: Option<usize>,
     /// The net's segments.
     pub(super) segments: Range<usize>,
     /// The closing ring's layout, when the net has one.
@@ -54,15 +58,17 @@ pub(super) fn add_net_and_bullets(
         return Ok(NetPart {
             first,
             side: 0,
+            knots: 0,
+            tether_knot: None,
             segments: 0..bld.segs.len(),
             ring: None,
         });
     };
-    let (geo, mesh) = geometry(net)?;
+    let geo = geometry(net)?;
     let diameters = diameters(net)?;
     let place = placement(net)?;
     add_knots(net, &geo, &place, frames, bld);
-    add_threads(net, &geo, mesh, diameters, first, bld);
+    add_threads(net, &geo, diameters, first, bld);
     spread_knot_mass(net, geo.knots.len(), first, bld)?;
     let at = Shot {
         geo: &geo,
@@ -75,54 +81,158 @@ pub(super) fn add_net_and_bullets(
     let ring = match &net.closing {
         Some(spec) => {
             let mouth = Mouth {
-                side: geo.side,
+                knots: &geo.mouth,
+                thread_m: geo.mouth_thread_m,
+                thread_name: match net.topology {
+                    Topology::Conical => "the mouth chord net.size_m * sin(pi / net.meridians)",
+                    _ => "net.mesh_m",
+                },
                 holder: &holder,
                 bullet_bodies: &roles.bullets,
                 net_first: first,
             };
-            Some(closing_ring(spec, &net.material(), mesh, &mouth)?)
+            Some(closing_ring(spec, &net.material(), &mouth)?)
         }
         None => None,
     };
     Ok(NetPart {
         first,
         side: geo.side,
+        knots: geo.knots.len(),
+        tether_knot: Some(geo.tether_knot),
         segments: 0..bld.segs.len(),
         ring,
     })
 }
 
-/// The generator's knots and threads for `net.size_m` / `net.mesh_m`
-/// cells a side (an even count, for the medians).
-fn geometry(net: &NetSpec) -> R<(NetGeometry, f64)> {
+/// The topology's generator, its keys checked: `net.size_m` and
+/// `net.mesh_m` always, `net.rings` and `net.meridians` where they apply.
+fn geometry(net: &NetSpec) -> R<NetGeometry> {
     let size = positive("net.size_m", net.size_m, "m")?;
     let mesh = positive("net.mesh_m", net.mesh_m, "m")?;
+    let shell_key = |key: &str, given: bool, wanted: bool| match (given, wanted) {
+        (true, false) => Err(SceneError::new(
+            format!("net.{key}"),
+            format!("is not a key of topology {:?}", net.topology).to_lowercase(),
+        )),
+        (false, true) => Err(SceneError::new(
+            "net",
+            format!("missing key `{key}` (topology {:?})", net.topology).to_lowercase(),
+        )),
+        _ => Ok(()),
+    };
+    let planar_net = net.topology == Topology::Planar;
+    shell_key("rings", net.rings.is_some(), !planar_net)?;
+    shell_key(
+        "meridians",
+        net.meridians.is_some(),
+        net.topology == Topology::Conical,
+    )?;
+    if net.diagonals && !planar_net {
+        return Err(SceneError::value(
+            "net.diagonals",
+            true,
+            format!(
+                "only a planar net has cell diagonals, not a {:?} one",
+                net.topology
+            )
+            .to_lowercase(),
+        ));
+    }
+    Ok(match net.topology {
+        Topology::Planar => planar(cells(size, mesh, "a side")? + 1, mesh, net.diagonals),
+        Topology::Conical => {
+            let rings = count("net.rings", net.rings, 1, MAX_NET_CELLS)?;
+            let meridians = count("net.meridians", net.meridians, 3, 4 * MAX_NET_CELLS)?;
+            knot_cap(rings, meridians)?;
+            let depth = depth(size / 2.0, rings, mesh, "radius")?;
+            conical(size / 2.0, depth, rings, meridians)
+        }
+        Topology::Pyramidal => {
+            let n = cells(size, mesh, "per mouth edge")?;
+            let rings = count("net.rings", net.rings, 1, MAX_NET_CELLS)?;
+            knot_cap(rings, 4 * n)?;
+            let depth = depth(size / 2.0, rings, mesh, "half side")?;
+            pyramidal(size, n, depth, rings)
+        }
+    })
+}
+
+/// `size / mesh`: an integer count of cells `what` (a side, per mouth
+/// edge) in 1..=[`MAX_NET_CELLS`].
+fn cells(size: f64, mesh: f64, what: &str) -> R<usize> {
     let cells = size / mesh;
     if cells.is_nan() || cells > MAX_NET_CELLS as f64 + 0.5 {
         return Err(SceneError::value(
             "net.mesh_m",
             mesh,
-            format!("net.size_m / net.mesh_m = {cells} cells a side; at most {MAX_NET_CELLS}"),
+            format!("net.size_m / net.mesh_m = {cells} cells {what}; at most {MAX_NET_CELLS}"),
         ));
     }
     let n_cells = cells.round();
     // size / mesh is rounded: a relative 1e-9 is round-off, more is a misfit
-    if (cells - n_cells).abs() > 1e-9 * cells
-        || n_cells < 2.0
-        || !(n_cells as usize).is_multiple_of(2)
-    {
+    if (cells - n_cells).abs() > 1e-9 * cells || n_cells < 1.0 {
         return Err(SceneError::value(
             "net.mesh_m",
             mesh,
+            format!("net.size_m / net.mesh_m = {cells} must be an integer >= 1 (cells {what})"),
+        ));
+    }
+    Ok(n_cells as usize)
+}
+
+/// A count key in `lo..=hi`.
+fn count(path: &str, v: Option<usize>, lo: usize, hi: usize) -> R<usize> {
+    let v = v.unwrap_or(0);
+    if (lo..=hi).contains(&v) {
+        Ok(v)
+    } else {
+        Err(SceneError::value(
+            path,
+            v,
+            format!("must be in {lo}..={hi}"),
+        ))
+    }
+}
+
+/// A 3-D net of `rings` x `per_ring` knots and its apex within [`MAX_NET_KNOTS`].
+fn knot_cap(rings: usize, per_ring: usize) -> R<()> {
+    let knots = rings * per_ring + 1;
+    if knots > MAX_NET_KNOTS {
+        return Err(SceneError::value(
+            "net.rings",
+            rings,
             format!(
-                "net.size_m / net.mesh_m = {cells} must be an even integer >= 2 (the medians need a centre line)"
+                "{rings} rings of {per_ring} knots and the apex make {knots} knots; at most {MAX_NET_KNOTS}"
             ),
         ));
     }
-    let geo = match net.topology {
-        Topology::Planar => planar(n_cells as usize + 1, mesh),
-    };
-    Ok((geo, mesh))
+    Ok(())
+}
+
+/// Mouth plane to apex \[m\]: the slant `rings * mesh` (cone: a generatrix;
+/// pyramid: a face's mid-line) is the hypotenuse over the mouth's `r`.
+fn depth(r: f64, rings: usize, mesh: f64, what: &str) -> R<f64> {
+    let slant = rings as f64 * mesh;
+    let depth = ((slant - r) * (slant + r)).sqrt();
+    if !(depth.is_finite() && depth > 0.0) {
+        return Err(SceneError::value(
+            "net.rings",
+            rings,
+            format!(
+                "the slant net.rings * net.mesh_m = {slant} m must exceed the mouth's {what} {r} m \
+                 (the apex lies sqrt(slant^2 - {what}^2) behind the mouth)"
+            ),
+        ));
+    }
+    Ok(depth)
+}
+
+impl Placement {
+    /// Knot `p` of the deployed net, folded, in the scene frame \[m\].
+    fn folded(&self, p: &Vec3) -> Vec3 {
+        self.centre + self.fold * (p.x * self.e1 + p.y * self.e2 + p.z * self.axis)
+    }
 }
 
 fn placement(net: &NetSpec) -> R<Placement> {
@@ -150,11 +260,11 @@ fn placement(net: &NetSpec) -> R<Placement> {
 }
 
 /// One free point per knot, folded about the centre, all at the net's velocity.
+/// Every distance shrinks by the fold: a folded net's threads are all slack.
 fn add_knots(net: &NetSpec, geo: &NetGeometry, at: &Placement, frames: &Frames, bld: &mut Builder) {
     for (k, p) in geo.knots.iter().enumerate() {
-        let r_frame = at.centre + at.fold * (p.x * at.e1 + p.y * at.e2 + p.z * at.axis);
-        let (r, v) = frames.to_eci(net.initial.frame, r_frame, at.velocity);
-        let label = NodeLabel::Net((k / geo.side) as u32, (k % geo.side) as u32);
+        let (r, v) = frames.to_eci(net.initial.frame, at.folded(p), at.velocity);
+        let label = NodeLabel::Net((k / geo.columns) as u32, (k % geo.columns) as u32);
         bld.pts.push(Pt::Free {
             mass: 0.0,
             r,
@@ -178,23 +288,22 @@ fn diameters(net: &NetSpec) -> R<[f64; 3]> {
     Ok([d_per, d_med, d_oth])
 }
 
-/// Every thread at the mesh length with its class's diameter.
+/// Every thread at its deployed length with its class's diameter.
 fn add_threads(
     net: &NetSpec,
     geo: &NetGeometry,
-    mesh: f64,
     [d_per, d_med, d_oth]: [f64; 3],
     first: usize,
     bld: &mut Builder,
 ) {
     let mat = net.material();
-    for &(a, b, kind) in &geo.threads {
-        let d = match kind {
+    for t in &geo.threads {
+        let d = match t.kind {
             SegmentKind::NetPerimeter => d_per,
             SegmentKind::NetMedian => d_med,
             _ => d_oth,
         };
-        bld.thread(first + a, first + b, mesh, d, &mat, kind);
+        bld.thread(first + t.a, first + t.b, t.length_m, d, &mat, t.kind);
     }
 }
 
@@ -315,8 +424,9 @@ fn add_bullet(
         .try_normalize(MIN_DIRECTION_NORM)
         .unwrap_or(Vec3::zeros());
     let dv_frame = speed * (div.to_radians().cos() * pl.axis + div.to_radians().sin() * out);
-    let r_frame = pl.centre + pl.fold * (local.x * pl.e1 + local.y * pl.e2);
-    let (r, v) = at.frames.to_eci(at.frame, r_frame, pl.velocity + dv_frame);
+    let (r, v) = at
+        .frames
+        .to_eci(at.frame, pl.folded(&local), pl.velocity + dv_frame);
     let body = Body {
         role: BodyRole::Bullet(k as u32),
         inv_inertia_body: inv_ib,

@@ -1,5 +1,5 @@
 //! The tether: a straight chain of beads between its two ends (bodies'
-//! tether points or the net's centre knot), velocities interpolated.
+//! tether points or the net's tether knot), velocities interpolated.
 
 use super::checks::{MAX_TETHER_SEGMENTS, R, non_negative, positive};
 use super::net::NetPart;
@@ -151,7 +151,8 @@ struct Ends<'a> {
 
 impl Ends<'_> {
     /// The provisional point of end `which` (`from` or `to`): the net's
-    /// centre knot, or a new attachment at the body's tether point.
+    /// tether knot (its generator's: a planar net's centre, a 3-D net's
+    /// apex), or a new attachment at the body's tether point.
     fn point(&self, which: &str, e: TetherEnd, bld: &mut Builder) -> R<usize> {
         let want = |role: Option<usize>, name: &str| {
             role.ok_or_else(|| {
@@ -164,14 +165,15 @@ impl Ends<'_> {
         };
         let net = self.net;
         let bi = match e {
-            TetherEnd::Net if net.side == 0 => {
-                return Err(SceneError::value(
-                    format!("tether.{which}"),
-                    "\"net\"",
-                    "the scene has no [net]",
-                ));
+            TetherEnd::Net => {
+                return net.tether_knot.map(|k| net.first + k).ok_or_else(|| {
+                    SceneError::value(
+                        format!("tether.{which}"),
+                        "\"net\"",
+                        "the scene has no [net]",
+                    )
+                });
             }
-            TetherEnd::Net => return Ok(net.first + (net.side / 2) * net.side + net.side / 2),
             TetherEnd::Chaser => want(self.roles.chaser, "chaser")?,
             TetherEnd::Target => want(self.roles.target, "target")?,
         };
