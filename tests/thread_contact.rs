@@ -222,3 +222,23 @@ fn the_energy_ledger_closes_with_thread_contact() {
         e0.kinetic_j
     );
 }
+
+#[test]
+fn the_thread_cache_gives_the_brute_force_trajectory_bit_for_bit() {
+    let run = |brute: bool| {
+        let text = scene_text(
+            true,
+            0.05,
+            3.0,
+            2.0,
+            "\"contact\", \"friction\"",
+            "method = \"verlet\"",
+        );
+        let mut s = sim(&text);
+        s.set_contact_brute_force(brute);
+        s.advance_to(0.15).unwrap();
+        assert!(s.outputs().contact_impact);
+        s.state().y.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    };
+    assert_eq!(run(false), run(true));
+}

@@ -48,6 +48,24 @@ pub struct Record {
     pub p_friction_w: f64,
 }
 
+/// Thread candidate cache of one shape body: the threads within its
+/// bounding sphere + their radius + a margin at the last query, reused
+/// until the points' drift plus the body's displacement eats the margin (a
+/// segment moves no farther than its ends).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct ThreadCache {
+    /// Thread indices, ascending.
+    pub(crate) threads: Vec<u32>,
+    /// Body position at the query \[m\].
+    pub(crate) centre_m: Vec3,
+    /// Point drift bound accumulated since the query \[m\].
+    pub(crate) drift_m: f64,
+    /// Set by a query.
+    pub(crate) valid: bool,
+    /// This evaluation's candidates, ascending.
+    pub(crate) cand: Vec<u32>,
+}
+
 /// Contact results of one evaluation and the broad phase's memory.
 #[derive(Debug, Clone, Default)]
 pub struct Scratch {
@@ -68,6 +86,8 @@ pub struct Scratch {
     pub(crate) tree: Option<SphereTree>,
     /// Per shape body: points near it at the last query.
     pub(crate) cache: Vec<BodyCache>,
+    /// Per shape body: threads near it at the last query (`contact.threads`).
+    pub(crate) thread_cache: Vec<ThreadCache>,
     /// Candidates of the body being handled (kept to reuse the allocation).
     pub(crate) candidates: Vec<u32>,
     /// Self-contact pairs of the tree (likewise).

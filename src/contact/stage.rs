@@ -19,7 +19,7 @@
 use super::broad::SphereTree;
 use super::compound::Compound;
 use super::query::{candidates, pose, within};
-use super::scratch::{BodyCache, Record, Scratch};
+use super::scratch::{BodyCache, Record, Scratch, ThreadCache};
 use super::sink::{Pose, Sink};
 use super::{friction, hunt_crossley};
 use crate::math::Vec3;
@@ -96,23 +96,17 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
             w: w_b,
             c: body_c[*b],
         };
-        let target = model.roles.target == Some(*b);
-        if threads {
-            let rv = (&r[..], &v[..]);
-            super::threads::apply(cm, *b, shape, &at, rv, &mut sink, sc, target, &mut records);
-        }
-        narrow(
-            cm,
-            *b,
+        let on = Shaped {
+            si,
+            b: *b,
             shape,
-            &at,
-            &cand,
-            (r, v),
-            &mut sink,
-            sc,
-            target,
-            &mut records,
-        );
+            at,
+            target: model.roles.target == Some(*b),
+        };
+        if threads {
+            thread_pass(cm, &on, (r, v), drift_m, &mut sink, sc, &mut records);
+        }
+        narrow(cm, &on, &cand, (r, v), &mut sink, sc, &mut records);
         counts.t_narrow += lap.lap();
     }
     if cm.self_contact {
@@ -134,6 +128,33 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
     sc.candidates = cand;
 }
 
+/// The shape body a pass handles: its index among the shapes and the
+/// bodies, its shape and pose, and whether it is the target.
+struct Shaped<'a> {
+    si: usize,
+    b: usize,
+    shape: &'a Compound,
+    at: Pose,
+    target: bool,
+}
+
+/// The thread contacts of shape body `on`, from its thread cache.
+fn thread_pass(
+    cm: &ContactModel,
+    on: &Shaped,
+    rv: (&[Vec3], &[Vec3]),
+    drift_m: f64,
+    sink: &mut Sink,
+    sc: &mut Scratch,
+    records: &mut Vec<Record>,
+) {
+    let mut tc = std::mem::take(&mut sc.thread_cache[on.si]);
+    super::threads::candidates(cm, on.shape, &on.at.r, rv.0, drift_m, &mut tc);
+    let hit = (&tc.cand[..], on.target);
+    super::threads::apply(cm, on.b, on.shape, &on.at, rv, sink, sc, hit, records);
+    sc.thread_cache[on.si] = tc;
+}
+
 /// Clear the target sums and bring the broad phase up to date: a tree or
 /// cache left behind by brute force would miss the drift of those
 /// evaluations; the lazy tree takes the drift bound, a first call builds it.
@@ -153,6 +174,9 @@ fn begin(sc: &mut Scratch, cm: &ContactModel, r: &[Vec3], drift_m: f64) {
     }
     if sc.cache.len() != cm.shapes.len() {
         sc.cache = vec![BodyCache::default(); cm.shapes.len()];
+    }
+    if sc.brute_force || sc.thread_cache.len() != cm.shapes.len() {
+        sc.thread_cache = vec![ThreadCache::default(); cm.shapes.len()];
     }
 }
 
@@ -209,21 +233,18 @@ fn body_candidates(
     );
 }
 
-/// Normal law and friction of every candidate of body `b` (`target`: it
-/// is the target, whose sums the outputs report).
-#[allow(clippy::too_many_arguments)] // disjoint parts of the workspace
+/// Normal law and friction of every candidate of shape body `on` (its target flag:
+/// the target's sums are what the outputs report).
 fn narrow(
     cm: &ContactModel,
-    b: usize,
-    shape: &Compound,
-    at: &Pose,
+    on: &Shaped,
     cand: &[u32],
     (r, v): (&[Vec3], &[Vec3]),
     sink: &mut Sink,
     sc: &mut Scratch,
-    target: bool,
     records: &mut Vec<Record>,
 ) {
+    let (b, shape, at, target) = (on.b, on.shape, &on.at, on.target);
     let ct = at.c.transpose();
     for &p in cand {
         let p = p as usize;

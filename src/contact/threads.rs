@@ -8,11 +8,13 @@
 //! the shares act at r_i and r_j, whose weighted sum is c.
 //!
 //! Broad phase: a thread is a candidate when its segment comes within the
-//! body's bounding sphere plus its radius (brute force over the threads).
+//! body's bounding sphere plus its radius; per body a cache of the threads
+//! within that plus a margin, re-queried by brute force when the drift
+//! bound eats the margin, gives the brute-force set at every evaluation.
 
 use super::compound::Compound;
 use super::query::pose;
-use super::scratch::{Record, Scratch};
+use super::scratch::{Record, Scratch, ThreadCache};
 use super::sink::{Pose, Sink};
 use super::{friction, hunt_crossley};
 use crate::math::{Vec3, rotation_from};
@@ -30,24 +32,75 @@ fn near(a: &Vec3, b: &Vec3, centre: &Vec3, reach: f64) -> bool {
     (a + d * t - centre).norm_squared() <= reach * reach
 }
 
-/// Every thread-shape contact of body `b` at pose `at`, calling
+/// Cache margin in node radii (as the points' cache).
+const CACHE_MARGIN_RADII: f64 = 2.0;
+
+/// Relative shrink of the margin: round-off in the drift sum never keeps a stale cache.
+const CACHE_MARGIN_SHRINK: f64 = 1e-9;
+
+/// Whether thread `th` comes within the reach of `shape` at `centre` (+ `margin_m`).
+fn near_shape(
+    th: &ThreadCapsule,
+    r: &[Vec3],
+    shape: &Compound,
+    centre: &Vec3,
+    margin_m: f64,
+) -> bool {
+    let reach = shape.bound_radius_m + th.radius_m + margin_m;
+    near(&r[th.i as usize], &r[th.j as usize], centre, reach)
+}
+
+/// This evaluation's candidate threads of `shape` at `centre` into
+/// `tc.cand`, ascending: the brute-force set, from the cache (re-queried
+/// when the drift ate its margin).
+pub(super) fn candidates(
+    cm: &ContactModel,
+    shape: &Compound,
+    centre: &Vec3,
+    r: &[Vec3],
+    drift_m: f64,
+    tc: &mut ThreadCache,
+) {
+    let margin_m = CACHE_MARGIN_RADII * cm.node_radius_m;
+    tc.drift_m += drift_m;
+    let moved = tc.drift_m + (centre - tc.centre_m).norm();
+    if !(tc.valid && moved < margin_m * (1.0 - CACHE_MARGIN_SHRINK)) {
+        tc.threads.clear();
+        let all = cm.threads.iter().zip(0u32..);
+        tc.threads.extend(
+            all.filter(|(th, _)| near_shape(th, r, shape, centre, margin_m))
+                .map(|(_, k)| k),
+        );
+        (tc.centre_m, tc.drift_m, tc.valid) = (*centre, 0.0, true);
+    }
+    tc.cand.clear();
+    let cached = tc.threads.iter().copied();
+    tc.cand
+        .extend(cached.filter(|&k| near_shape(&cm.threads[k as usize], r, shape, centre, 0.0)));
+}
+
+/// Every contact of the threads `cand` with `shape` at pose `at`, calling
 /// `out(thread, t, contact)` (`contact` in body axes).
-pub(super) fn each_contact(
+fn each_contact(
     cm: &ContactModel,
     shape: &Compound,
     at: &Pose,
     r: &[Vec3],
+    cand: impl IntoIterator<Item = u32>,
     mut out: impl FnMut(&ThreadCapsule, f64, &super::compound::BodyContact),
 ) {
-    for th in &cm.threads {
-        let (ri, rj) = (r[th.i as usize], r[th.j as usize]);
-        if !near(&ri, &rj, &at.r, shape.bound_radius_m + th.radius_m) {
+    for k in cand {
+        let th = &cm.threads[k as usize];
+        if !near_shape(th, r, shape, &at.r, 0.0) {
             continue;
         }
-        let (a, b) = (at.c * (ri - at.r), at.c * (rj - at.r));
-        shape.segment_contacts(&a, &b, th.radius_m, |t, k| {
+        let (a, b) = (
+            at.c * (r[th.i as usize] - at.r),
+            at.c * (r[th.j as usize] - at.r),
+        );
+        shape.segment_contacts(&a, &b, th.radius_m, |t, c| {
             if t > 0.0 && t < 1.0 {
-                out(th, t, &k);
+                out(th, t, &c);
             }
         });
     }
@@ -63,11 +116,11 @@ pub(super) fn apply(
     (r, v): (&[Vec3], &[Vec3]),
     sink: &mut Sink,
     sc: &mut Scratch,
-    target: bool,
+    (cand, target): (&[u32], bool),
     records: &mut Vec<Record>,
 ) {
     let ct = at.c.transpose();
-    each_contact(cm, shape, at, r, |th, t, k| {
+    each_contact(cm, shape, at, r, cand.iter().copied(), |th, t, k| {
         let (i, j) = (th.i as usize, th.j as usize);
         let arm = at.c * ((1.0 - t) * r[i] + t * r[j] - at.r);
         let n = ct * k.normal_body;
@@ -121,7 +174,8 @@ pub fn elastic_energy(model: &Model, cm: &ContactModel, y: &[f64], r: &[Vec3]) -
             w: w_b,
             c,
         };
-        each_contact(cm, shape, &at, r, |_, _, k| {
+        let all = 0..cm.threads.len() as u32;
+        each_contact(cm, shape, &at, r, all, |_, _, k| {
             e += hunt_crossley::elastic_energy(k.depth_m, cm.k_c);
         });
     }
