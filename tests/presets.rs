@@ -34,7 +34,15 @@ fn count(model: &Model, kind: SegmentKind) -> usize {
 fn every_preset_loads_and_builds() {
     assert_eq!(
         scene::preset_names(),
-        ["deploy", "tug", "iod", "iod_fixed_point", "deorbit"]
+        [
+            "deploy",
+            "tug",
+            "iod",
+            "iod_fixed_point",
+            "deorbit",
+            "envisat",
+            "envisat_conical"
+        ]
     );
     for name in scene::preset_names() {
         let (scene, model) = load(name);
@@ -45,6 +53,55 @@ fn every_preset_loads_and_builds() {
         );
     }
     assert!(scene::preset_names().contains(&scene::DEFAULT_PRESET));
+}
+
+/// Net, tether, ring and bullets of a preset \[kg\]: the model's total
+/// less the scene's chaser and target (their lumped thread shares stay in).
+fn capture_system_kg(s: &Scene, m: &Model) -> f64 {
+    let bodies: f64 = [&s.chaser, &s.target]
+        .iter()
+        .flat_map(|b| b.as_ref())
+        .map(|b| b.mass_kg)
+        .sum();
+    m.rigging.masses.total_kg() - bodies
+}
+
+#[test]
+fn envisat_is_the_papers_full_scale_net_and_budget() {
+    let (s, m) = load("envisat");
+    assert_eq!(m.roles.net_points.len(), 56 * 56, "55 x 55 m, 1 m mesh");
+    assert_eq!(m.roles.bullets.len(), 4);
+    let net = s.net.as_ref().unwrap();
+    assert_eq!((net.size_m, net.mesh_m), (55.0, 1.0));
+    assert!(s.bullet.iter().all(|b| b.speed_m_s == 5.0), "paper: 5 m/s");
+    let kg = capture_system_kg(&s, &m);
+    assert!(close(kg, 8.3, 1e-9), "paper: 8.3 kg in all, not {kg}");
+    let t = m.roles.target.unwrap();
+    assert_eq!(s.target.as_ref().unwrap().mass_kg, 8000.0);
+    assert!(m.rigging.masses.body_kg[t] >= 8000.0);
+    let w = s.target.as_ref().unwrap().initial.omega_body_deg_s;
+    let i = s.target.as_ref().unwrap().inertia_kg_m2.clone();
+    assert_eq!(w, [0.0, 0.0, 5.0], "5 deg/s about z");
+    let tethernet::scene::Inertia::Diagonal(i) = i else {
+        panic!("principal inertia")
+    };
+    assert!(i[2] > i[0] && i[2] > i[1], "z is the maximum-inertia axis");
+    assert!(
+        m.contact.as_ref().unwrap().threads.len() > 6000,
+        "thread contact on"
+    );
+}
+
+#[test]
+fn envisat_conical_keeps_the_budget_with_8_bullets_on_its_mouth() {
+    let (s, m) = load("envisat_conical");
+    assert_eq!(m.roles.bullets.len(), 8);
+    assert_eq!(m.roles.net_points.len(), 30 * 128 + 1);
+    assert!(
+        close(capture_system_kg(&s, &m), 8.3, 1e-9),
+        "the same 8.3 kg as envisat"
+    );
+    assert_eq!(m.winches(), 8);
 }
 
 #[test]

@@ -139,6 +139,10 @@ impl Compound {
         mut out: impl FnMut(f64, BodyContact),
     ) {
         for (k, (b, &plain)) in self.boxes.iter().zip(&self.plain).enumerate() {
+            // a box's bounding sphere rejects most segments of a large net cheaply
+            if !segment_near(a_body, b_body, &b.center_body_m, b.half_m.norm() + radius_m) {
+                continue;
+            }
             let to_box = |p: &Vec3| {
                 if plain {
                     *p
@@ -169,4 +173,16 @@ impl Compound {
             );
         }
     }
+}
+
+/// Whether the segment from `a` to `b` comes within `reach` of `centre`.
+pub fn segment_near(a: &Vec3, b: &Vec3, centre: &Vec3, reach: f64) -> bool {
+    let d = b - a;
+    let l2 = d.norm_squared();
+    let t = if l2 > 0.0 {
+        ((centre - a).dot(&d) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (a + d * t - centre).norm_squared() <= reach * reach
 }

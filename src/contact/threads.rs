@@ -12,25 +12,13 @@
 //! within that plus a margin, re-queried by brute force when the drift
 //! bound eats the margin, gives the brute-force set at every evaluation.
 
-use super::compound::Compound;
+use super::compound::{Compound, segment_near as near};
 use super::query::pose;
 use super::scratch::{Record, Scratch, ThreadCache};
 use super::sink::{Pose, Sink};
 use super::{friction, hunt_crossley};
 use crate::math::{Vec3, rotation_from};
 use crate::model::{ContactModel, Model, ThreadCapsule};
-
-/// Whether the segment from `a` to `b` comes within `reach` of `centre`.
-fn near(a: &Vec3, b: &Vec3, centre: &Vec3, reach: f64) -> bool {
-    let d = b - a;
-    let l2 = d.norm_squared();
-    let t = if l2 > 0.0 {
-        ((centre - a).dot(&d) / l2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (a + d * t - centre).norm_squared() <= reach * reach
-}
 
 /// Cache margin in node radii (as the points' cache).
 const CACHE_MARGIN_RADII: f64 = 2.0;

@@ -24,7 +24,15 @@ pub const PRESETS: &[(&str, &str)] = crate::with_presets!(preset_table);
 #[macro_export]
 macro_rules! with_presets {
     ($m:ident) => {
-        $m!("deploy", "tug", "iod", "iod_fixed_point", "deorbit")
+        $m!(
+            "deploy",
+            "tug",
+            "iod",
+            "iod_fixed_point",
+            "deorbit",
+            "envisat",
+            "envisat_conical"
+        )
     };
 }
 
