@@ -227,7 +227,10 @@ fn run(a: &RunArgs) -> Result<(), String> {
                 .map_err(|e| e.to_string())?;
         }
         if let Some(w) = csv.as_mut() {
-            writeln!(w, "{}", cols.row(&mut sim)).map_err(|e| e.to_string())?;
+            // a row a reader can see at once: long runs are watched
+            writeln!(w, "{}", cols.row(&mut sim))
+                .and_then(|_| w.flush())
+                .map_err(|e| e.to_string())?;
         }
         if let Some(s) = series.as_mut() {
             s.write(&sim.frame())?;
