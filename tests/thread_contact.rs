@@ -242,3 +242,62 @@ fn the_thread_cache_gives_the_brute_force_trajectory_bit_for_bit() {
     };
     assert_eq!(run(false), run(true));
 }
+
+#[test]
+fn friction_on_the_ridge_follows_the_regularised_law_at_the_contact_points_velocity() {
+    // at rest on the ridge, 6 mm deep; each crossing thread's ends slide
+    // along the ridge (y) at a and b: the contact point at mid-span slips
+    // at (a + b) / 2, in the creep regime (below v_s = 1 mm/s) or sliding
+    let (mu, v_s, gap) = (0.3, 1e-3, 0.004);
+    let f_n = K_C * (RADIUS_M - gap).powf(1.5);
+    let law = |slip: f64| {
+        mu * f_n
+            * if slip < v_s {
+                (slip / v_s) * (2.0 - slip / v_s)
+            } else {
+                1.0
+            }
+    };
+    for (a, b) in [(3e-4, 3e-4), (0.0, 6e-4), (3e-3, 3e-3), (-1e-3, 3e-4)] {
+        let text = scene_text(
+            true,
+            gap,
+            0.0,
+            1e6,
+            "\"contact\", \"friction\"",
+            "method = \"verlet\"",
+        );
+        let mut s = sim(&text);
+        let lay = s.model().layout;
+        let mut st = s.state().clone();
+        for row in 0..3 {
+            for (k, v) in [(3 * row, a), (3 * row + 1, b), (3 * row + 2, b)] {
+                st.y[lay.node_v(k) + 1] = v;
+            }
+        }
+        s.set_state(st).unwrap();
+        let o = s.outputs();
+        let slip: f64 = 0.5 * (a + b);
+        let expected = law(slip.abs());
+        assert_eq!(o.contact_count, 3);
+        for rec in &s.contact_scratch().records {
+            assert!(
+                (rec.f_n - f_n).abs() < 1e-9 * f_n,
+                "no normal rate: the static force"
+            );
+            let f_t = rec.f_t_eci;
+            assert!(
+                f_t.x.abs() < 1e-15 && f_t.z.abs() < 1e-15,
+                "along the ridge: {f_t:?}"
+            );
+            assert!(
+                (f_t.y + slip.signum() * expected).abs() < 1e-9 * expected,
+                "{a}, {b}: {} vs {}",
+                f_t.y,
+                -expected
+            );
+        }
+        // the box takes the reactions: friction along +slip
+        assert!((o.contact_force_n[1] - 3.0 * slip.signum() * expected).abs() < 1e-9 * expected);
+    }
+}
