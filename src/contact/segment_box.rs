@@ -43,31 +43,34 @@ fn inner_gap(p: &Vec3, half_m: &Vec3) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// Sorted, deduplicated parameters in [0, 1] where the segment's
-/// coordinates cross the box's slab faces, with 0 and 1.
-fn slab_crossings(a: &Vec3, d: &Vec3, half_m: &Vec3) -> Vec<f64> {
-    let mut ts = vec![0.0, 1.0];
+/// Parameters in [0, 1] where the segment's coordinates cross the box's
+/// slab faces, with 0 and 1, sorted (a fixed array: no allocation in the
+/// hot loop); returns the array and how many it holds.
+fn slab_crossings(a: &Vec3, d: &Vec3, half_m: &Vec3) -> ([f64; 8], usize) {
+    let mut ts = [0.0; 8];
+    ts[1] = 1.0;
+    let mut n = 2;
     for k in 0..3 {
         if d[k] != 0.0 {
             for s in [-half_m[k], half_m[k]] {
                 let t = (s - a[k]) / d[k];
                 if t > 0.0 && t < 1.0 {
-                    ts.push(t);
+                    ts[n] = t;
+                    n += 1;
                 }
             }
         }
     }
-    ts.sort_by(f64::total_cmp);
-    ts.dedup();
-    ts
+    ts[..n].sort_unstable_by(f64::total_cmp);
+    (ts, n)
 }
 
 /// The closest point's parameter and its squared distance: on each piece
 /// between crossings the clamped axes are fixed and the distance a parabola.
 fn closest(a: &Vec3, d: &Vec3, half_m: &Vec3) -> (f64, f64) {
-    let ts = slab_crossings(a, d, half_m);
+    let (ts, n) = slab_crossings(a, d, half_m);
     let mut best = (0.0, sq_distance(a, half_m));
-    for w in ts.windows(2) {
+    for w in ts[..n].windows(2) {
         let (t0, t1) = (w[0], w[1]);
         let mid = at(a, d, 0.5 * (t0 + t1));
         let (mut q2, mut q1) = (0.0, 0.0);
@@ -99,28 +102,34 @@ fn closest(a: &Vec3, d: &Vec3, half_m: &Vec3) -> (f64, f64) {
 
 /// The parameter of the deepest point of a segment that enters the box.
 fn deepest(a: &Vec3, d: &Vec3, half_m: &Vec3) -> f64 {
-    let mut ts = vec![0.0, 1.0];
+    // the gap to each face is a line in t: h_k -+ (a_k + t d_k)
+    let mut lines = [(0.0, 0.0); 6];
+    for k in 0..3 {
+        lines[2 * k] = (half_m[k] - a[k], -d[k]);
+        lines[2 * k + 1] = (half_m[k] + a[k], d[k]);
+    }
+    let mut best = (0.0, f64::NEG_INFINITY);
+    let mut try_t = |t: f64| {
+        if (0.0..=1.0).contains(&t) {
+            let g = inner_gap(&at(a, d, t), half_m);
+            if g > best.1 || (g == best.1 && t < best.0) {
+                best = (t, g);
+            }
+        }
+    };
+    try_t(0.0);
+    try_t(1.0);
     // kinks of |p_k|, and where two faces' gaps are equal
-    let lines: Vec<(f64, f64)> = (0..3)
-        .flat_map(|k| [1.0, -1.0].map(|s| (half_m[k] - s * a[k], -s * d[k])))
-        .collect();
     for k in 0..3 {
         if d[k] != 0.0 {
-            ts.push(-a[k] / d[k]);
+            try_t(-a[k] / d[k]);
         }
     }
     for (i, &(c0, c1)) in lines.iter().enumerate() {
         for &(e0, e1) in &lines[i + 1..] {
             if c1 != e1 {
-                ts.push((e0 - c0) / (c1 - e1));
+                try_t((e0 - c0) / (c1 - e1));
             }
-        }
-    }
-    let mut best = (0.0, f64::NEG_INFINITY);
-    for t in ts.into_iter().filter(|t| (0.0..=1.0).contains(t)) {
-        let g = inner_gap(&at(a, d, t), half_m);
-        if g > best.1 || (g == best.1 && t < best.0) {
-            best = (t, g);
         }
     }
     best.0
