@@ -23,7 +23,7 @@ from fmpy.logging import addLoggerProxy
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 REFERENCE = ROOT / "tests" / "python" / "reference"
-PRESETS = ["deploy", "tug", "iod", "deorbit"]
+PRESETS = ["deploy", "tug", "iod", "deorbit", "envisat", "envisat_conical"]
 
 
 def fmu_file() -> pathlib.Path:

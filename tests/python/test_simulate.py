@@ -10,7 +10,7 @@ from conftest import PRESETS, REFERENCE, load_csv
 from fmpy import simulate_fmu
 
 # short runs: the point is that every preset initialises and steps cleanly
-SHORT_S = {"deploy": 0.2, "tug": 1.0, "iod": 0.2, "deorbit": 1.0}
+SHORT_S = {"deploy": 0.2, "tug": 1.0, "iod": 0.2, "deorbit": 1.0, "envisat": 0.5, "envisat_conical": 0.5}
 
 
 def load_reference(name):
