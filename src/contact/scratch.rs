@@ -3,7 +3,7 @@
 //! shape body's candidate cache. Part of the step's workspace.
 
 use super::broad::SphereTree;
-use crate::math::Vec3;
+use crate::math::{Mat3, Vec3};
 
 /// Candidate cache of one shape body (a Verlet list): the points within
 /// its bounding sphere + node radius + margin at the last tree query,
@@ -48,9 +48,9 @@ pub struct Record {
     pub p_friction_w: f64,
 }
 
-/// Thread candidate cache of one shape body: the threads within its
-/// bounding sphere + their radius + a margin at the last query, reused
-/// until the points' drift plus the body's displacement eats the margin (a
+/// Thread candidate cache of one shape body: the threads within one of its
+/// boxes' bounding spheres + their radius + a margin at the last query,
+/// reused until the points' drift plus the boxes' motion eats the margin (a
 /// segment moves no farther than its ends).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct ThreadCache {
@@ -58,6 +58,8 @@ pub(crate) struct ThreadCache {
     pub(crate) threads: Vec<u32>,
     /// Body position at the query \[m\].
     pub(crate) centre_m: Vec3,
+    /// Body rotation ECI -> body at the query.
+    pub(crate) c_query: Mat3,
     /// Point drift bound accumulated since the query \[m\].
     pub(crate) drift_m: f64,
     /// Set by a query.

@@ -7,12 +7,12 @@
 //! takes the reaction at c. Momentum is exact, and so is angular momentum:
 //! the shares act at r_i and r_j, whose weighted sum is c.
 //!
-//! Broad phase: a thread is a candidate when its segment comes within the
-//! body's bounding sphere plus its radius; per body a cache of the threads
-//! within that plus a margin, re-queried by brute force when the drift
-//! bound eats the margin, gives the brute-force set at every evaluation.
+//! Broad phase: per body a cache of the threads whose segment comes within
+//! one of its boxes' bounding spheres plus their radius and a margin,
+//! re-queried by brute force when the ends' drift and the boxes' motion eat
+//! the margin; each box's exact sphere test then runs on the cached ones.
 
-use super::compound::{Compound, segment_near as near};
+use super::compound::{Compound, OrientedBox, segment_near as near};
 use super::query::pose;
 use super::scratch::{Record, Scratch, ThreadCache};
 use super::sink::{Pose, Sink};
@@ -26,45 +26,59 @@ const CACHE_MARGIN_RADII: f64 = 2.0;
 /// Relative shrink of the margin: round-off in the drift sum never keeps a stale cache.
 const CACHE_MARGIN_SHRINK: f64 = 1e-9;
 
-/// Whether thread `th` comes within the reach of `shape` at `centre` (+ `margin_m`).
-fn near_shape(
-    th: &ThreadCapsule,
-    r: &[Vec3],
-    shape: &Compound,
-    centre: &Vec3,
-    margin_m: f64,
-) -> bool {
-    let reach = shape.bound_radius_m + th.radius_m + margin_m;
-    near(&r[th.i as usize], &r[th.j as usize], centre, reach)
+/// Whether thread `th` (ends `a`, `b` in body axes) comes within the
+/// bounding sphere of one of `shape`'s boxes plus its radius and `margin_m`.
+fn near_a_box(th: &ThreadCapsule, a: &Vec3, b: &Vec3, shape: &Compound, margin_m: f64) -> bool {
+    let reach = |bx: &OrientedBox| bx.half_m.norm() + th.radius_m + margin_m;
+    shape
+        .boxes
+        .iter()
+        .any(|bx| near(a, b, &bx.center_body_m, reach(bx)))
 }
 
-/// This evaluation's candidate threads of `shape` at `centre` into
-/// `tc.cand`, ascending: the brute-force set, from the cache (re-queried
-/// when the drift ate its margin).
+/// How far any box centre of `shape` moved since the query: the body's
+/// centre plus the turn, |(C - C_q)^T c| <= |C - C_q|_F |c| \[m\].
+fn box_motion_m(shape: &Compound, at: &Pose, tc: &ThreadCache) -> f64 {
+    let far = shape
+        .boxes
+        .iter()
+        .map(|bx| bx.center_body_m.norm())
+        .fold(0.0, f64::max);
+    (at.r - tc.centre_m).norm() + (at.c - tc.c_query).norm() * far
+}
+
+/// This evaluation's candidate threads of `shape` at pose `at` into
+/// `tc.cand`, ascending: those whose segment comes within a box's bounding
+/// sphere plus a margin at the last query (re-queried when the ends'
+/// drift and the boxes' motion ate the margin). A thread left out cannot
+/// touch a box (the per-box test of [`Compound::segment_contacts`] would
+/// reject it), so the contacts are the brute-force ones.
 pub(super) fn candidates(
     cm: &ContactModel,
     shape: &Compound,
-    centre: &Vec3,
+    at: &Pose,
     r: &[Vec3],
     drift_m: f64,
     tc: &mut ThreadCache,
 ) {
     let margin_m = CACHE_MARGIN_RADII * cm.node_radius_m;
     tc.drift_m += drift_m;
-    let moved = tc.drift_m + (centre - tc.centre_m).norm();
+    let moved = tc.drift_m + box_motion_m(shape, at, tc);
     if !(tc.valid && moved < margin_m * (1.0 - CACHE_MARGIN_SHRINK)) {
         tc.threads.clear();
-        let all = cm.threads.iter().zip(0u32..);
-        tc.threads.extend(
-            all.filter(|(th, _)| near_shape(th, r, shape, centre, margin_m))
-                .map(|(_, k)| k),
-        );
-        (tc.centre_m, tc.drift_m, tc.valid) = (*centre, 0.0, true);
+        for (th, k) in cm.threads.iter().zip(0u32..) {
+            let (a, b) = (
+                at.c * (r[th.i as usize] - at.r),
+                at.c * (r[th.j as usize] - at.r),
+            );
+            if near_a_box(th, &a, &b, shape, margin_m) {
+                tc.threads.push(k);
+            }
+        }
+        (tc.centre_m, tc.c_query, tc.drift_m, tc.valid) = (at.r, at.c, 0.0, true);
     }
     tc.cand.clear();
-    let cached = tc.threads.iter().copied();
-    tc.cand
-        .extend(cached.filter(|&k| near_shape(&cm.threads[k as usize], r, shape, centre, 0.0)));
+    tc.cand.extend_from_slice(&tc.threads);
 }
 
 /// Every contact of the threads `cand` with `shape` at pose `at`, calling
@@ -79,9 +93,6 @@ fn each_contact(
 ) {
     for k in cand {
         let th = &cm.threads[k as usize];
-        if !near_shape(th, r, shape, &at.r, 0.0) {
-            continue;
-        }
         let (a, b) = (
             at.c * (r[th.i as usize] - at.r),
             at.c * (r[th.j as usize] - at.r),
