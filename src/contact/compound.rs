@@ -128,6 +128,20 @@ impl Compound {
         }
     }
 
+    /// How far any box centre moved \[m\] when the body's centre moved
+    /// `d_r_m` \[m\] and its rotation ECI -> body changed by `d_c`:
+    /// |(C - C_q)^T c| <= |C - C_q|_F |c| (boxes centred on the centre of
+    /// mass: `d_r_m` alone).
+    pub fn box_motion_m(&self, d_r_m: f64, d_c: &Mat3) -> f64 {
+        let far = self
+            .boxes
+            .iter()
+            .map(|bx| bx.center_body_m.norm())
+            .fold(0.0, f64::max);
+        let turn = if far > 0.0 { d_c.norm() * far } else { 0.0 };
+        d_r_m + turn
+    }
+
     /// Every contact of the capsule from `a_body` to `b_body` (body axes,
     /// from the centre of mass) \[m\] of radius `radius_m`, passed to `out`
     /// with its place t along the segment.

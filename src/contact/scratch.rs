@@ -6,8 +6,9 @@ use super::broad::SphereTree;
 use crate::math::{Mat3, Vec3};
 
 /// Candidate cache of one shape body (a Verlet list): the points within
-/// its bounding sphere + node radius + margin at the last tree query,
-/// reused until the points' drift plus the body's displacement since then
+/// its bounding sphere + node radius + margin at the last tree query (and,
+/// for a compound, within one of its boxes' spheres + the same), reused
+/// until the points' drift plus the body's (and boxes') motion since then
 /// eats the margin.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct BodyCache {
@@ -15,6 +16,8 @@ pub(crate) struct BodyCache {
     pub(crate) points: Vec<u32>,
     /// Body position at the query \[m\].
     pub(crate) centre_m: Vec3,
+    /// Body rotation ECI -> body at the query.
+    pub(crate) c_query: Mat3,
     /// Point drift bound accumulated since the query \[m\].
     pub(crate) drift_m: f64,
     /// Set by a query, cleared when the cache is dropped.

@@ -17,12 +17,12 @@
 //! (tests/contact_broad_equivalence.rs).
 
 use super::broad::SphereTree;
-use super::compound::Compound;
+use super::compound::{Compound, OrientedBox};
 use super::query::{candidates, pose, within};
 use super::scratch::{BodyCache, Record, Scratch, ThreadCache};
 use super::sink::{Pose, Sink};
 use super::{friction, hunt_crossley};
-use crate::math::Vec3;
+use crate::math::{Mat3, Vec3};
 use crate::model::{ContactModel, Model};
 use crate::profile::{Lap, StageProfile};
 use crate::workspace::Workspace;
@@ -83,7 +83,18 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
     records.clear();
     for (si, (b, shape)) in cm.shapes.iter().enumerate() {
         let (r_b, v_b, w_b) = pose(model, y, *b);
-        body_candidates(sc, si, cm, shape, r, &r_b, drift_m, &mut cand, &mut counts);
+        let pose_b = (&r_b, &body_c[*b]);
+        body_candidates(
+            sc,
+            si,
+            cm,
+            shape,
+            r,
+            pose_b,
+            drift_m,
+            &mut cand,
+            &mut counts,
+        );
         counts.narrow_points += cand.len() as u64;
         counts.t_broad += lap.lap();
         let threads = !cm.threads.is_empty();
@@ -180,9 +191,11 @@ fn begin(sc: &mut Scratch, cm: &ContactModel, r: &[Vec3], drift_m: f64) {
     }
 }
 
-/// The points within reach of shape body `si` at `r_b`, ascending: from
-/// its cache (re-queried from the tree when drift ate the margin), or by
-/// brute force. The same set either way.
+/// The points within reach of shape body `si` at pose `at`, ascending: from
+/// its cache (re-queried from the tree when drift ate the margin, and kept
+/// to the points near one of its boxes' bounding spheres), or by brute
+/// force. A point the cache leaves out cannot touch a box, so the contacts
+/// and their order are the brute-force ones.
 #[allow(clippy::too_many_arguments)] // disjoint parts of the workspace
 fn body_candidates(
     sc: &mut Scratch,
@@ -190,11 +203,12 @@ fn body_candidates(
     cm: &ContactModel,
     shape: &Compound,
     r: &[Vec3],
-    r_b: &Vec3,
+    at: (&Vec3, &Mat3),
     drift_m: f64,
     cand: &mut Vec<u32>,
     counts: &mut Counts,
 ) {
+    let (r_b, c_b) = at;
     let reach = cm.node_radius_m + shape.bound_radius_m;
     cand.clear();
     let Some(tree) = &mut sc.tree else {
@@ -204,10 +218,11 @@ fn body_candidates(
     let margin_m = CACHE_MARGIN_RADII * cm.node_radius_m;
     let cache = &mut sc.cache[si];
     cache.drift_m += drift_m;
-    // a point outside the cache was farther than reach + margin at the
-    // query; it has come closer by at most the point drift plus the
-    // body's displacement since
-    let moved = cache.drift_m + (r_b - cache.centre_m).norm();
+    // a point outside the cache was farther than reach + margin from the
+    // body (or from each box) at the query; it has come closer by at most
+    // the point drift plus how far the body (and its boxes) moved since
+    let moved =
+        cache.drift_m + shape.box_motion_m((r_b - cache.centre_m).norm(), &(c_b - cache.c_query));
     if !(cache.valid && moved < margin_m * (1.0 - CACHE_MARGIN_SHRINK)) {
         cache.points.clear();
         let tested = tree.query_sphere_lazy(
@@ -217,13 +232,23 @@ fn body_candidates(
             shape.bound_radius_m + margin_m,
             &mut cache.points,
         );
+        if shape.boxes.len() > 1 {
+            let reach_box = |bx: &OrientedBox| bx.half_m.norm() + cm.node_radius_m + margin_m;
+            cache.points.retain(|&p| {
+                let p_body = c_b * (r[p as usize] - r_b);
+                shape
+                    .boxes
+                    .iter()
+                    .any(|bx| (p_body - bx.center_body_m).norm() <= reach_box(bx))
+            });
+        }
         // ascending point index: the brute-force summation order
         cache.points.sort_unstable();
-        (cache.centre_m, cache.drift_m, cache.valid) = (*r_b, 0.0, true);
+        (cache.centre_m, cache.c_query, cache.drift_m, cache.valid) = (*r_b, *c_b, 0.0, true);
         counts.queries += 1;
         counts.misses += u64::from(tested == 1 && cache.points.is_empty());
     }
-    // the brute-force test on the few cached points: the same set
+    // the brute-force test on the few cached points
     cand.extend(
         cache
             .points

@@ -36,17 +36,6 @@ fn near_a_box(th: &ThreadCapsule, a: &Vec3, b: &Vec3, shape: &Compound, margin_m
         .any(|bx| near(a, b, &bx.center_body_m, reach(bx)))
 }
 
-/// How far any box centre of `shape` moved since the query: the body's
-/// centre plus the turn, |(C - C_q)^T c| <= |C - C_q|_F |c| \[m\].
-fn box_motion_m(shape: &Compound, at: &Pose, tc: &ThreadCache) -> f64 {
-    let far = shape
-        .boxes
-        .iter()
-        .map(|bx| bx.center_body_m.norm())
-        .fold(0.0, f64::max);
-    (at.r - tc.centre_m).norm() + (at.c - tc.c_query).norm() * far
-}
-
 /// This evaluation's candidate threads of `shape` at pose `at` into
 /// `tc.cand`, ascending: those whose segment comes within a box's bounding
 /// sphere plus a margin at the last query (re-queried when the ends'
@@ -63,7 +52,7 @@ pub(super) fn candidates(
 ) {
     let margin_m = CACHE_MARGIN_RADII * cm.node_radius_m;
     tc.drift_m += drift_m;
-    let moved = tc.drift_m + box_motion_m(shape, at, tc);
+    let moved = tc.drift_m + shape.box_motion_m((at.r - tc.centre_m).norm(), &(at.c - tc.c_query));
     if !(tc.valid && moved < margin_m * (1.0 - CACHE_MARGIN_SHRINK)) {
         tc.threads.clear();
         for (th, k) in cm.threads.iter().zip(0u32..) {
