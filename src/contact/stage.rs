@@ -82,38 +82,14 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
     let mut records = std::mem::take(&mut sc.records);
     records.clear();
     for (si, (b, shape)) in cm.shapes.iter().enumerate() {
-        let (r_b, v_b, w_b) = pose(model, y, *b);
-        let pose_b = (&r_b, &body_c[*b]);
-        body_candidates(
-            sc,
-            si,
-            cm,
-            shape,
-            r,
-            pose_b,
-            drift_m,
-            &mut cand,
-            &mut counts,
-        );
+        let on = shaped(model, y, (si, *b), shape, &body_c[*b]);
+        body_candidates(sc, cm, &on, r, drift_m, &mut cand, &mut counts);
         counts.narrow_points += cand.len() as u64;
         counts.t_broad += lap.lap();
         let threads = !cm.threads.is_empty();
         if cand.is_empty() && !threads {
             continue;
         }
-        let at = Pose {
-            r: r_b,
-            v: v_b,
-            w: w_b,
-            c: body_c[*b],
-        };
-        let on = Shaped {
-            si,
-            b: *b,
-            shape,
-            at,
-            target: model.roles.target == Some(*b),
-        };
         if threads {
             thread_pass(cm, &on, (r, v), drift_m, &mut sink, sc, &mut records);
         }
@@ -147,6 +123,24 @@ struct Shaped<'a> {
     shape: &'a Compound,
     at: Pose,
     target: bool,
+}
+
+/// Shape body `b` (shape `si`) at its pose in `y`.
+fn shaped<'a>(
+    model: &Model,
+    y: &[f64],
+    (si, b): (usize, usize),
+    shape: &'a Compound,
+    c: &Mat3,
+) -> Shaped<'a> {
+    let (r, v, w) = pose(model, y, b);
+    Shaped {
+        si,
+        b,
+        shape,
+        at: Pose { r, v, w, c: *c },
+        target: model.roles.target == Some(b),
+    }
 }
 
 /// The thread contacts of shape body `on`, from its thread cache.
@@ -191,24 +185,21 @@ fn begin(sc: &mut Scratch, cm: &ContactModel, r: &[Vec3], drift_m: f64) {
     }
 }
 
-/// The points within reach of shape body `si` at pose `at`, ascending: from
+/// The points within reach of shape body `on`, ascending: from
 /// its cache (re-queried from the tree when drift ate the margin, and kept
 /// to the points near one of its boxes' bounding spheres), or by brute
 /// force. A point the cache leaves out cannot touch a box, so the contacts
 /// and their order are the brute-force ones.
-#[allow(clippy::too_many_arguments)] // disjoint parts of the workspace
 fn body_candidates(
     sc: &mut Scratch,
-    si: usize,
     cm: &ContactModel,
-    shape: &Compound,
+    on: &Shaped,
     r: &[Vec3],
-    at: (&Vec3, &Mat3),
     drift_m: f64,
     cand: &mut Vec<u32>,
     counts: &mut Counts,
 ) {
-    let (r_b, c_b) = at;
+    let (si, shape, r_b, c_b) = (on.si, on.shape, &on.at.r, &on.at.c);
     let reach = cm.node_radius_m + shape.bound_radius_m;
     cand.clear();
     let Some(tree) = &mut sc.tree else {
