@@ -44,9 +44,9 @@ class CaptureHost:
     """The law's state on one FMU2Slave: call `command(t)` before each
     doStep from t; it returns False once the tow is over."""
 
-    def __init__(self, fmu, vr, law, winches=True, name="iod"):
+    def __init__(self, fmu, vr, law, winches=True, name="iod", n_winches=4):
         self.fmu, self.vr, self.law, self.name = fmu, vr, law, name
-        self.winches = [vr[f"winch[{k}].reeled"] for k in (1, 2, 3, 4)] if winches else []
+        self.winches = [vr[f"winch[{k}].reeled"] for k in range(1, n_winches + 1)] if winches else []
         self.t_impact = None if winches else 0.0  # without a ring, tow at once
         self.t_tow = None
         self.reeled = 0.0
@@ -74,6 +74,6 @@ class CaptureHost:
         f, vr, law = self.fmu, self.vr, self.law
         if self.winches and f.getReal([vr["net.closing_tension_max"]])[0] < law.stall_n:
             self.reeled = min(law.reel_m, self.reeled + law.winch_m_s * law.h_s)
-            f.setReal(self.winches, [self.reeled] * 4)
+            f.setReal(self.winches, [self.reeled] * len(self.winches))
         if not self.winches or self.reeled >= law.reel_m or t >= t_close + law.close_max_s:
             self.t_tow = t
