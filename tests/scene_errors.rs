@@ -1242,7 +1242,7 @@ fn unknown_preset_lists_the_presets() {
     let e = scene::load("nosuch", None).unwrap_err().to_string();
     assert_eq!(
         e,
-        "scene = \"nosuch\": expected a preset (deploy, tug, iod, iod_fixed_point, deorbit) or a path to a .toml file"
+        "scene = \"nosuch\": expected a preset (deploy, tug, iod, iod_fixed_point, deorbit, envisat, envisat_conical) or a path to a .toml file"
     );
 }
 
