@@ -30,20 +30,9 @@ fn timed(sim: &mut Simulation, span_s: f64, label: &str) {
         1e6 * cpu / evals as f64
     );
     let p = *sim.stage_profile().expect("profiled");
-    let rows = [
-        ("kinematics", p.kinematics_s),
-        ("threads (tension)", p.tension_s),
-        ("other force stages", p.other_stages_s),
-        ("contact broad phase", p.broad_s),
-        ("contact narrow phase + friction", p.narrow_s),
-        ("derivatives", p.derivatives_s),
-        ("stability bound", p.stable_step_s),
-        ("friction + rate kicks", p.kicks_s),
-        ("integration", p.advance_s - p.total_s()),
-    ];
-    for (name, s) in rows {
+    for (name, s) in common::stage_rows(&p) {
         println!(
-            "    {name:<34} {:5.1} %",
+            "    {name:<42} {:5.1} %",
             100.0 * s / p.advance_s.max(1e-300)
         );
     }

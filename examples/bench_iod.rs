@@ -107,23 +107,11 @@ fn main() {
         w.steps
     );
     if let Some(p) = sim.stage_profile() {
-        let total = p.total_s();
         let advance = p.advance_s;
         println!(
             "\nsplit by stage (monotonic clock inside advance_to, {advance:.2} s; shares of it):"
         );
-        let rows = [
-            ("kinematics", p.kinematics_s),
-            ("threads (tension)", p.tension_s),
-            ("other force stages", p.other_stages_s),
-            ("contact broad phase", p.broad_s),
-            ("contact narrow phase + friction", p.narrow_s),
-            ("derivatives (attachments, Newton, Euler)", p.derivatives_s),
-            ("stability bound (per macro step)", p.stable_step_s),
-            ("friction + rate kicks", p.kicks_s),
-            ("integration (verlet kicks, drifts)", advance - total),
-        ];
-        for (name, s) in rows {
+        for (name, s) in common::stage_rows(p) {
             println!(
                 "  {name:<42} {s:8.3} s  {:5.1} %",
                 100.0 * s / advance.max(1e-300)

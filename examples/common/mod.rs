@@ -1,5 +1,5 @@
-//! Shared by the examples (`mod common;`): thread CPU time, a flag reader,
-//! and the host law of the IOD capture. Each example uses a part.
+//! Shared by the examples (`mod common;`): thread CPU time, the stage
+//! profile's rows, a flag reader, and the host law of the IOD capture. Each example uses a part.
 #![allow(dead_code)]
 
 use tethernet::forces::external::Inputs;
@@ -14,6 +14,25 @@ pub fn cpu_seconds() -> f64 {
     // SAFETY: clock_gettime writes into the timespec we own.
     unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
     ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
+/// The stage profile's rows: (stage, seconds); the last, integration, is
+/// what `advance_to` spent outside the right-hand side's stages.
+pub fn stage_rows(p: &tethernet::profile::StageProfile) -> [(&'static str, f64); 9] {
+    [
+        ("kinematics", p.kinematics_s),
+        ("threads (tension)", p.tension_s),
+        ("other force stages", p.other_stages_s),
+        ("contact broad phase", p.broad_s),
+        ("contact narrow phase + friction", p.narrow_s),
+        ("derivatives (attachments, Newton, Euler)", p.derivatives_s),
+        ("stability bound (per macro step)", p.stable_step_s),
+        ("friction + rate kicks", p.kicks_s),
+        (
+            "integration (verlet kicks, drifts)",
+            p.advance_s - p.total_s(),
+        ),
+    ]
 }
 
 /// The number after flag `name` in `args`, if any.

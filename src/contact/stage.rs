@@ -18,10 +18,10 @@
 
 use super::broad::SphereTree;
 use super::compound::{Compound, OrientedBox};
+use super::hunt_crossley;
 use super::query::{candidates, pose, within};
 use super::scratch::{BodyCache, Record, Scratch, ThreadCache};
-use super::sink::{Pose, Sink};
-use super::{friction, hunt_crossley};
+use super::sink::{Pose, Sink, law};
 use crate::math::{Mat3, Vec3};
 use crate::model::{ContactModel, Model};
 use crate::profile::{Lap, StageProfile};
@@ -268,26 +268,10 @@ fn narrow(
         shape.contacts(&p_body, cm.node_radius_m, |k| {
             let n = ct * k.normal_body;
             let v_a = at.v + ct * at.w.cross(&p_body);
-            let v_rel = v[p] - v_a;
-            let x_dot = -n.dot(&v_rel);
-            let (f_n, p_n) = hunt_crossley::normal_force(k.depth_m, x_dot, cm.k_c, cm.lambda);
-            let (f_t, p_t) = if cm.mu > 0.0 {
-                let slip = v_rel - n * n.dot(&v_rel);
-                friction::force(&slip, cm.mu, f_n, cm.v_s_m_s)
-            } else {
-                (Vec3::zeros(), 0.0)
-            };
+            let (f_n, p_n, f_t, p_t) = law(cm, &n, k.depth_m, &(v[p] - v_a));
             let f = n * f_n + f_t;
             sink.f[p] += f;
-            sink.body_f[b] -= f;
-            let tau = p_body.cross(&(at.c * (-f)));
-            sink.body_tau[b] += tau;
-            *sink.p_dissipated += p_n + p_t;
-            if target {
-                sc.target_force_eci_n -= f;
-                sc.target_torque_body_n_m += tau;
-                sc.target_count += 1;
-            }
+            sink.react(sc, (b, target), &at.c, &p_body, f, p_n + p_t);
             records.push(Record {
                 point: p as u32,
                 other: p as u32,

@@ -13,10 +13,10 @@
 //! the margin; each box's exact sphere test then runs on the cached ones.
 
 use super::compound::{Compound, OrientedBox, segment_near as near};
+use super::hunt_crossley;
 use super::query::pose;
 use super::scratch::{Record, Scratch, ThreadCache};
-use super::sink::{Pose, Sink};
-use super::{friction, hunt_crossley};
+use super::sink::{Pose, Sink, law};
 use crate::math::{Vec3, rotation_from};
 use crate::model::{ContactModel, Model, ThreadCapsule};
 
@@ -114,26 +114,11 @@ pub(super) fn apply(
         let n = ct * k.normal_body;
         let v_a = at.v + ct * at.w.cross(&arm);
         let v_rel = (1.0 - t) * v[i] + t * v[j] - v_a;
-        let x_dot = -n.dot(&v_rel);
-        let (f_n, p_n) = hunt_crossley::normal_force(k.depth_m, x_dot, cm.k_c, cm.lambda);
-        let (f_t, p_t) = if cm.mu > 0.0 {
-            let slip = v_rel - n * n.dot(&v_rel);
-            friction::force(&slip, cm.mu, f_n, cm.v_s_m_s)
-        } else {
-            (Vec3::zeros(), 0.0)
-        };
+        let (f_n, p_n, f_t, p_t) = law(cm, &n, k.depth_m, &v_rel);
         let f = n * f_n + f_t;
         sink.f[i] += (1.0 - t) * f;
         sink.f[j] += t * f;
-        sink.body_f[b] -= f;
-        let tau = arm.cross(&(at.c * (-f)));
-        sink.body_tau[b] += tau;
-        *sink.p_dissipated += p_n + p_t;
-        if target {
-            sc.target_force_eci_n -= f;
-            sc.target_torque_body_n_m += tau;
-            sc.target_count += 1;
-        }
+        sink.react(sc, (b, target), &at.c, &arm, f, p_n + p_t);
         records.push(Record {
             point: th.i,
             other: th.j,
