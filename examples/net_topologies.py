@@ -55,14 +55,13 @@ rate:
   tow at 100 N for ENVISAT_TOW_S = 5 s (0.01 m/s^2 on the 9.6 t stack once
   the 100 m tether is taut; in 5 s it stays slack, so the tow only checks
   that the closed net keeps the target, not the towing jerk); no impact by
-  60 s is a failed capture. Why so short: the full-scale runs cost about
-  1 s of CPU per simulated second in the flight, 5-10 once the net touches
-  and up to 25 as the ring shortens (its reeled segments stiffen and lose
-  mass, the explicit step shrinks); the 80% closing in 12 s with a 15 s tow
-  would take over 6 minutes a case. Measured: the planar cases 4.3 and
-  4.7 minutes (48 and 58 s simulated); the conical case ran 60, then 120 s
-  of CPU per simulated second once its ring closed (36.5 s reached in 13
-  minutes), so run it alone: --case envisat_conical (expect 30 minutes).
+  60 s is a failed capture. Why so short: the law was chosen when the
+  full-scale contact was several times slower than now (the conical case
+  then took 60-120 s of CPU per simulated second as its ring closed). With
+  the per-box contact caches the four Envisat cases take 81, 75, 212 and
+  300 s wall (48, 58, 41.5 and 49 s simulated; measured one after the other,
+  the other core busy): `--only envisat` is 8-10 minutes; a longer closing
+  and tow are now affordable.
 
 Measures, per case:
 - time to the first contact [s] (first step with `contact.count` > 0);
