@@ -42,6 +42,10 @@ pub struct Compound {
     /// Per box: centred and aligned with the body (a plain cube), so the
     /// transforms are the identity; set once, not tested per point.
     plain: Vec<bool>,
+    /// Per box: radius of the sphere about its centre enclosing it, |half| \[m\].
+    pub box_radius_m: Vec<f64>,
+    /// Largest distance of a box centre from the centre of mass \[m\].
+    far_centre_m: f64,
 }
 
 impl Compound {
@@ -55,10 +59,17 @@ impl Compound {
             .iter()
             .map(|b| b.center_body_m == Vec3::zeros() && b.c_body_to_box == Mat3::identity())
             .collect();
+        let box_radius_m = boxes.iter().map(|b| b.half_m.norm()).collect();
+        let far_centre_m = boxes
+            .iter()
+            .map(|b| b.center_body_m.norm())
+            .fold(0.0, f64::max);
         Self {
             boxes,
             bound_radius_m,
             plain,
+            box_radius_m,
+            far_centre_m,
         }
     }
 
@@ -133,11 +144,7 @@ impl Compound {
     /// |(C - C_q)^T c| <= |C - C_q|_F |c| (boxes centred on the centre of
     /// mass: `d_r_m` alone).
     pub fn box_motion_m(&self, d_r_m: f64, d_c: &Mat3) -> f64 {
-        let far = self
-            .boxes
-            .iter()
-            .map(|bx| bx.center_body_m.norm())
-            .fold(0.0, f64::max);
+        let far = self.far_centre_m;
         let turn = if far > 0.0 { d_c.norm() * far } else { 0.0 };
         d_r_m + turn
     }
@@ -154,7 +161,12 @@ impl Compound {
     ) {
         for (k, (b, &plain)) in self.boxes.iter().zip(&self.plain).enumerate() {
             // a box's bounding sphere rejects most segments of a large net cheaply
-            if !segment_near(a_body, b_body, &b.center_body_m, b.half_m.norm() + radius_m) {
+            if !segment_near(
+                a_body,
+                b_body,
+                &b.center_body_m,
+                self.box_radius_m[k] + radius_m,
+            ) {
                 continue;
             }
             let to_box = |p: &Vec3| {

@@ -17,7 +17,7 @@
 //! (tests/contact_broad_equivalence.rs).
 
 use super::broad::SphereTree;
-use super::compound::{Compound, OrientedBox};
+use super::compound::Compound;
 use super::hunt_crossley;
 use super::query::{candidates, pose, within};
 use super::scratch::{BodyCache, Record, Scratch, ThreadCache};
@@ -224,13 +224,11 @@ fn body_candidates(
             &mut cache.points,
         );
         if shape.boxes.len() > 1 {
-            let reach_box = |bx: &OrientedBox| bx.half_m.norm() + cm.node_radius_m + margin_m;
+            let reach = |rad: f64| rad + cm.node_radius_m + margin_m;
+            let boxes = || shape.boxes.iter().zip(&shape.box_radius_m);
             cache.points.retain(|&p| {
                 let p_body = c_b * (r[p as usize] - r_b);
-                shape
-                    .boxes
-                    .iter()
-                    .any(|bx| (p_body - bx.center_body_m).norm() <= reach_box(bx))
+                boxes().any(|(bx, &rad)| (p_body - bx.center_body_m).norm() <= reach(rad))
             });
         }
         // ascending point index: the brute-force summation order

@@ -12,7 +12,7 @@
 //! re-queried by brute force when the ends' drift and the boxes' motion eat
 //! the margin; each box's exact sphere test then runs on the cached ones.
 
-use super::compound::{Compound, OrientedBox, segment_near as near};
+use super::compound::{Compound, segment_near as near};
 use super::hunt_crossley;
 use super::query::pose;
 use super::scratch::{Record, Scratch, ThreadCache};
@@ -29,11 +29,9 @@ const CACHE_MARGIN_SHRINK: f64 = 1e-9;
 /// Whether thread `th` (ends `a`, `b` in body axes) comes within the
 /// bounding sphere of one of `shape`'s boxes plus its radius and `margin_m`.
 fn near_a_box(th: &ThreadCapsule, a: &Vec3, b: &Vec3, shape: &Compound, margin_m: f64) -> bool {
-    let reach = |bx: &OrientedBox| bx.half_m.norm() + th.radius_m + margin_m;
-    shape
-        .boxes
-        .iter()
-        .any(|bx| near(a, b, &bx.center_body_m, reach(bx)))
+    let reach = |rad: f64| rad + th.radius_m + margin_m;
+    let mut boxes = shape.boxes.iter().zip(&shape.box_radius_m);
+    boxes.any(|(bx, &rad)| near(a, b, &bx.center_body_m, reach(rad)))
 }
 
 /// This evaluation's candidate threads of `shape` at pose `at` into
