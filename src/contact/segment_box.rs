@@ -135,9 +135,26 @@ fn deepest(a: &Vec3, d: &Vec3, half_m: &Vec3) -> f64 {
     best.0
 }
 
+/// Whether both ends lie beyond one face's plane by more than the radius,
+/// so no point between them is within it of the box: most segments of a
+/// net wrapped on a box, rejected before [`closest`]. The margin covers the
+/// rounding of `a + d t` and of the distances (relative 1e-9 of the radius
+/// and the coordinate, far above it), so a segment this rejects is one
+/// [`closest`] would find at least the radius away.
+fn outside_a_slab(a: &Vec3, b: &Vec3, radius_m: f64, half_m: &Vec3) -> bool {
+    (0..3).any(|k| {
+        let (lo, hi) = (a[k].min(b[k]), a[k].max(b[k]));
+        let margin = radius_m + 1e-9 * (radius_m + lo.abs().max(hi.abs()));
+        lo - half_m[k] > margin || -hi - half_m[k] > margin
+    })
+}
+
 /// Contact of the capsule from `a` to `b` \[m\] of radius `radius_m` with the
 /// box of half extents `half_m` \[m\]; `None` when they do not overlap.
 pub fn segment_box(a: &Vec3, b: &Vec3, radius_m: f64, half_m: &Vec3) -> Option<SegmentContact> {
+    if outside_a_slab(a, b, radius_m, half_m) {
+        return None;
+    }
     let d = b - a;
     let (t, s2) = closest(a, &d, half_m);
     if s2 >= radius_m * radius_m {
