@@ -58,7 +58,7 @@ pub struct Workspace {
     pub altitude: AltitudeCache,
     /// The Sun's ephemeris around the last evaluation (srp only).
     pub sun: SunCache,
-    /// Verlet applies the slow forces (drag, srp) as kicks: `rhs` leaves
+    /// Verlet applies the slow forces ([`crate::model::Stage::is_slow`]) as kicks: `rhs` leaves
     /// them out ([`crate::integrators::System::split_slow`]).
     pub split_slow: bool,
     /// What the chaser met in the last evaluation.

@@ -438,6 +438,15 @@ fn verlet_scene(slow_s: Option<f64>) -> String {
 /// `slow_s` (None: without drag and srp), after 20 s of the 800 N burn:
 /// the chaser's ECI position and the relative position [m].
 fn deorbit_burn(safety: f64, slow_s: Option<f64>) -> (Vec3, Vec3) {
+    match slow_s {
+        Some(s) => deorbit_burn_with(safety, s, true),
+        None => deorbit_burn_with(safety, 0.0, false),
+    }
+}
+
+/// [`deorbit_burn`] with its slow forces every `slow_s` (0: every
+/// substep), with or without drag and srp (`environment`).
+fn deorbit_burn_with(safety: f64, slow_s: f64, environment: bool) -> (Vec3, Vec3) {
     let preset = tethernet::scene::PRESETS
         .iter()
         .find(|(n, _)| *n == "deorbit")
@@ -447,12 +456,9 @@ fn deorbit_burn(safety: f64, slow_s: Option<f64>) -> (Vec3, Vec3) {
     // kicks' share grows: at 10 segments 1.7%, a seventh of the step's effect)
     let mut text = preset.replace("segments = 5 ", "segments = 20 ").replace(
         "[integrator]",
-        &format!(
-            "[integrator]\nsafety = {safety}\nslow_step_s = {}",
-            slow_s.unwrap_or(0.0)
-        ),
+        &format!("[integrator]\nsafety = {safety}\nslow_step_s = {slow_s}"),
     );
-    if slow_s.is_none() {
+    if !environment {
         assert!(
             text.contains(", \"drag\", \"srp\""),
             "the preset's effects changed"
@@ -497,6 +503,24 @@ fn slow_force_kicks_follow_the_forces_of_every_substep() {
     );
     assert!(moved > 1e-6, "{moved} m");
     assert!(apart < 1e-2 * moved, "{apart} m of {moved} m");
+    assert!(apart < 0.1 * step, "{apart} m against {step} m");
+}
+
+#[test]
+fn gravity_kicks_follow_gravity_at_every_substep() {
+    // without drag and srp the slow stages are the gravity field's (point
+    // mass difference, J2, gradient): kicked every 10 ms (~150 substeps)
+    // against evaluated at every substep, after 20 s of the burn, the
+    // stack moves by less than a tenth of what a 10% shorter substep does
+    let every = deorbit_burn_with(0.9, 0.0, false);
+    let kicked = deorbit_burn_with(0.9, 0.01, false);
+    let other_step = deorbit_burn_with(0.8, 0.0, false);
+    let d = |a: &(Vec3, Vec3), b: &(Vec3, Vec3)| (a.0 - b.0).norm() + (a.1 - b.1).norm();
+    let (apart, step) = (d(&kicked, &every), d(&other_step, &every));
+    eprintln!(
+        "gravity kicks change the stack by {apart:.3e} m, a 10% shorter substep by {step:.3e} m"
+    );
+    assert!(apart > 0.0, "the kicks took over");
     assert!(apart < 0.1 * step, "{apart} m against {step} m");
 }
 

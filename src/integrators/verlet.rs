@@ -14,7 +14,7 @@
 //! rotation was first order (tests/rigid_body.rs). Contact friction is
 //! kicked locally implicitly after each velocity kick
 //! ([`System::kick_implicit`]), so a tiny friction threshold v_s does not
-//! bound the step. Slow forces (drag, solar pressure) may instead be kicked
+//! bound the step. Slow forces (the gravity field, drag, solar pressure) may instead be kicked
 //! once per interval of several substeps ([`SlowKicks`]): one slow
 //! evaluation per interval, not counted in `rhs_evals`.
 

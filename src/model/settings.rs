@@ -52,10 +52,17 @@ pub enum Stage {
 }
 
 impl Stage {
-    /// Weak, smooth forces verlet may kick on a longer interval than its
-    /// substep ([`crate::integrators::System::slow_rhs`]).
+    /// Smooth forces on the orbit's time scale that verlet may kick on a
+    /// longer interval than its substep
+    /// ([`crate::integrators::System::slow_rhs`]): the environment (drag,
+    /// solar pressure) and the gravity field's differences across the scene
+    /// (point mass, J2, gradient), which change over minutes while the
+    /// substep is set by the threads' axial modes (tens of microseconds).
     pub fn is_slow(&self) -> bool {
-        matches!(self, Stage::Drag | Stage::Srp)
+        matches!(
+            self,
+            Stage::Gravity | Stage::J2 | Stage::GravityGradient | Stage::Drag | Stage::Srp
+        )
     }
 }
 

@@ -861,7 +861,8 @@ pub struct IntegratorSpec {
     /// Dopri5: use the fixed `step_s` without error control (for convergence studies); default false.
     #[serde(default)]
     pub fixed_step: bool,
-    /// Verlet: interval of the slow forces (drag, solar pressure) \[s\], in
+    /// Verlet: interval of the slow forces (gravity, J2, gravity gradient,
+    /// drag, solar pressure) \[s\], in
     /// [0, 1]: they are evaluated and kicked once per interval around the
     /// substeps (impulse multiple time stepping); 0 evaluates them at every
     /// substep; default 0.01 s.

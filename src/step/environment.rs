@@ -7,7 +7,7 @@ use crate::environment::atmosphere::Profile;
 use crate::environment::shadow;
 use crate::forces::{drag, srp};
 use crate::math::{Vec3, vec3_at};
-use crate::model::{Atmosphere, Layout, Stage};
+use crate::model::{Atmosphere, Layout};
 use crate::workspace::Workspace;
 
 impl Dynamics<'_> {
@@ -108,10 +108,8 @@ impl Dynamics<'_> {
         self.kinematics(y);
         self.clear_loads();
         for stage in &self.model.stages {
-            match stage {
-                Stage::Drag => self.drag(t, y),
-                Stage::Srp => self.srp(t, y),
-                _ => {}
+            if stage.is_slow() {
+                self.slow_stage(*stage, t, y);
             }
         }
         self.attachments();

@@ -62,9 +62,7 @@ impl Dynamics<'_> {
         let mut t_other = 0.0;
         for stage in &self.model.stages {
             match stage {
-                Stage::Gravity => self.gravity(y),
-                Stage::J2 => self.j2(y),
-                Stage::GravityGradient => self.gravity_gradient(y),
+                s if s.is_slow() && self.ws.split_slow => {}
                 Stage::ChaserInputs => self.chaser_inputs(y),
                 Stage::Contact => {
                     t_other += lap.lap();
@@ -72,10 +70,8 @@ impl Dynamics<'_> {
                     self.contact(y);
                     lap.lap();
                 }
-                s if s.is_slow() && self.ws.split_slow => {}
-                Stage::Drag => self.drag(t, y),
-                Stage::Srp => self.srp(t, y),
                 Stage::BodyContact => self.body_contact(y),
+                slow => self.slow_stage(*slow, t, y),
             }
         }
         t_other += lap.lap();
@@ -87,6 +83,18 @@ impl Dynamics<'_> {
             p.tension_s += t_ten;
             p.other_stages_s += t_other;
             p.derivatives_s += lap.lap();
+        }
+    }
+
+    /// One of the [`Stage::is_slow`] stages (a fast one does nothing here).
+    fn slow_stage(&mut self, stage: Stage, t: f64, y: &[f64]) {
+        match stage {
+            Stage::Gravity => self.gravity(y),
+            Stage::J2 => self.j2(y),
+            Stage::GravityGradient => self.gravity_gradient(y),
+            Stage::Drag => self.drag(t, y),
+            Stage::Srp => self.srp(t, y),
+            Stage::ChaserInputs | Stage::Contact | Stage::BodyContact => {}
         }
     }
 
