@@ -35,6 +35,12 @@ pub trait System {
     fn split_slow(&mut self, _on: bool) -> bool {
         false
     }
+    /// Fewest substeps per slow interval for which the split pays: one
+    /// slow evaluation per interval against the slow stages' share of
+    /// every substep. Default: never.
+    fn slow_split_min(&self) -> usize {
+        usize::MAX
+    }
     /// The slow forces alone at `(t, y)`: their accelerations, rate
     /// derivatives and ledger rates in `dy`'s velocity, rate and ledger
     /// entries (the rest untouched).

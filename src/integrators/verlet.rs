@@ -115,8 +115,9 @@ impl Verlet {
     /// The substeps from `t0` to `t_end`, and how many of them make one
     /// interval of the slow forces (0: no split, the slow forces are in
     /// every `rhs`). A split takes whole intervals of at most
-    /// `slow_step_s`, each of whole substeps within the bound; it is only
-    /// worth it when an interval holds more than one substep.
+    /// `slow_step_s`, each of whole substeps within the bound
+    /// ([`intervals`]); it is only worth it when an interval holds at least
+    /// [`System::slow_split_min`] substeps.
     fn split(
         &self,
         sys: &mut dyn System,
@@ -128,9 +129,8 @@ impl Verlet {
         if self.slow_step_s <= 0.0 {
             return Ok((steps, 0));
         }
-        let intervals = substeps(t_end - t0, self.slow_step_s);
-        let per = steps.div_ceil(intervals);
-        if per < 2 || !sys.split_slow(true) {
+        let (per, intervals) = intervals(steps, substeps(t_end - t0, self.slow_step_s));
+        if per < sys.slow_split_min().max(2) || !sys.split_slow(true) {
             return Ok((steps, 0));
         }
         Ok((per * intervals, per))
@@ -163,6 +163,26 @@ impl Verlet {
         }
         Ok(steps)
     }
+}
+
+/// Substeps per interval and intervals for `steps` substeps in at least
+/// `fewest` intervals: whole intervals take `per x intervals >= steps`
+/// substeps, so the count is chosen to waste the fewest evaluations, the
+/// extra substeps plus one slow evaluation per interval (`fewest` alone
+/// rounds 103 substeps in 10 intervals up to 110; 13 of 8 waste 1).
+/// The cost is at least the interval count, so no count past the best
+/// cost can win.
+fn intervals(steps: usize, fewest: usize) -> (usize, usize) {
+    let cost = |m: usize| steps.div_ceil(m) * m - steps + m;
+    let mut best = fewest.max(1);
+    let mut m = best + 1;
+    while m < cost(best) && m <= steps {
+        if cost(m) < cost(best) {
+            best = m;
+        }
+        m += 1;
+    }
+    (steps.div_ceil(best), best)
 }
 
 /// The slow forces as kicks (impulse multiple time stepping, "r-RESPA":
@@ -227,5 +247,34 @@ fn drift(lay: &Layout, y: &mut [f64], h: f64) {
         let q = quat_from_xyzw([y[o], y[o + 1], y[o + 2], y[o + 3]]);
         let q = quat_advance(&q, w, h);
         y[o..o + 4].copy_from_slice(&quat_to_xyzw(&q));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::intervals;
+
+    #[test]
+    fn intervals_waste_the_fewest_evaluations() {
+        assert_eq!(intervals(100, 10), (10, 10));
+        assert_eq!(intervals(103, 10), (8, 13));
+        assert_eq!(intervals(5, 10), (1, 10));
+        for steps in 1..300 {
+            for fewest in 1..40 {
+                let (per, m) = intervals(steps, fewest);
+                assert!(
+                    per * m >= steps && (per - 1) * m < steps,
+                    "{steps} {fewest}"
+                );
+                assert!(m >= fewest, "{steps} {fewest}");
+                let cost = |m: usize| steps.div_ceil(m) * m - steps + m;
+                let brute = (fewest..=steps.max(fewest)).map(cost).min().unwrap();
+                assert_eq!(
+                    cost(m),
+                    brute,
+                    "{steps} substeps, at least {fewest} intervals"
+                );
+            }
+        }
     }
 }

@@ -64,6 +64,21 @@ impl Stage {
             Stage::Gravity | Stage::J2 | Stage::GravityGradient | Stage::Drag | Stage::Srp
         )
     }
+
+    /// Fewest substeps per slow interval for which kicking this stage pays
+    /// ([`crate::integrators::System::slow_split_min`]; `usize::MAX`: a
+    /// fast stage). Drag and solar pressure cost several evaluations'
+    /// worth of a small scene, so any interval of two substeps pays; the
+    /// gravity field is a few multiplications per point, so it pays only
+    /// where the substeps are many (a stiff net: 100-400 per 10 ms; the
+    /// 5-segment deorbit tether's 10 were 20% slower split).
+    pub fn split_min(&self) -> usize {
+        match self {
+            Stage::Drag | Stage::Srp => 2,
+            Stage::Gravity | Stage::J2 | Stage::GravityGradient => 32,
+            _ => usize::MAX,
+        }
+    }
 }
 
 /// The density model of a drag scene.

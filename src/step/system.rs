@@ -35,6 +35,11 @@ impl System for Dynamics<'_> {
         any
     }
 
+    fn slow_split_min(&self) -> usize {
+        let stages = self.model.stages.iter();
+        stages.map(Stage::split_min).min().unwrap_or(usize::MAX)
+    }
+
     fn slow_rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         Dynamics::slow_rhs(self, t, y, dy)
     }
