@@ -3,7 +3,7 @@
 //! closed after impact and a short tow. The state stays finite throughout,
 //! the energy ledger closes through the shot and the closing within 15% of
 //! the energy that went through the net (dissipated plus winch work;
-//! measured 9%: leapfrog at its stability bound conserves a shadow energy,
+//! measured 9-12% as the trajectory changes: leapfrog at its stability bound conserves a shadow energy,
 //! the deploy test allows 10% of the shot's; half the step cuts the drift
 //! 2.6 times), and the closed net stays on the target through the tow.
 
