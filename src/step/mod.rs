@@ -63,6 +63,9 @@ impl Dynamics<'_> {
         for stage in &self.model.stages {
             match stage {
                 s if s.is_slow() && self.ws.split_slow => {}
+                Stage::Gravity => self.gravity(y),
+                Stage::J2 => self.j2(y),
+                Stage::GravityGradient => self.gravity_gradient(y),
                 Stage::ChaserInputs => self.chaser_inputs(y),
                 Stage::Contact => {
                     t_other += lap.lap();
@@ -70,8 +73,9 @@ impl Dynamics<'_> {
                     self.contact(y);
                     lap.lap();
                 }
+                Stage::Drag => self.drag(t, y),
+                Stage::Srp => self.srp(t, y),
                 Stage::BodyContact => self.body_contact(y),
-                slow => self.slow_stage(*slow, t, y),
             }
         }
         t_other += lap.lap();
