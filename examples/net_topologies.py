@@ -58,10 +58,11 @@ rate:
   60 s is a failed capture. Why so short: the law was chosen when the
   full-scale contact was several times slower than now (the conical case
   then took 60-120 s of CPU per simulated second as its ring closed). With
-  the per-box contact caches the four Envisat cases take 81, 75, 212 and
-  300 s wall (48, 58, 41.5 and 49 s simulated; measured one after the other,
-  the other core busy): `--only envisat` is 8-10 minutes; a longer closing
-  and tow are now affordable.
+  the per-box contact caches and the gravity kicks the four Envisat cases
+  take 58, 59, 159 and 209 s wall (48.4, 58, 41.5 and 48.5 s simulated;
+  measured one after the other, the other core busy): `--only envisat` is
+  about 8 minutes, all eight cases 557 s; a longer closing and tow are now
+  affordable.
 
 Measures, per case:
 - time to the first contact [s] (first step with `contact.count` > 0);

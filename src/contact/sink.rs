@@ -31,6 +31,10 @@ pub(crate) struct Pose {
 /// outward normal `n` at depth `depth_m`, friction on the slip of `v_rel`
 /// (point velocity less the surface's): (f_n \[N\], its power \[W\],
 /// friction force \[N\], its power \[W\]).
+///
+/// `#[inline]`: the knot pass calls it per candidate, and from another
+/// codegen unit it was a call (the IOD capture 10-20% slower).
+#[inline]
 pub(crate) fn law(
     cm: &ContactModel,
     n: &Vec3,
@@ -52,6 +56,7 @@ impl Sink<'_> {
     /// Body `b` (rotation ECI -> body `c`) takes the reaction of the force
     /// `f` \[N\] a point got at `arm_body_m` \[m\], `power_w` is dissipated,
     /// and the target's sums (`target`) count it; returns the torque on the body.
+    #[inline]
     pub(crate) fn react(
         &mut self,
         sc: &mut Scratch,

@@ -3,7 +3,11 @@ the same stack with the target tumbling at [1, -5, 1] deg/s under the GNC
 FMU. Held at a fixed point, the target's angular momentum across the tow
 line settles into a limit cycle well above the initial tumble (tail
 wagging); held in the closed net, friction damps it (paper sections 3.1,
-4.1). Through the fmpy master, a 150 s burn."""
+4.1). Through the fmpy master, a 300 s burn: the net's wagging is one
+chaotic trajectory, and after 150 s its mean over the last 60 s ranged
+from 0.03 to 0.15 of the burn's peak as the slow-force interval went from
+10 to 9.5 ms (before and after the gravity kicks); after 300 s it is
+0.04-0.06, against the bound 0.1."""
 
 import sys
 
@@ -13,7 +17,7 @@ from conftest import ROOT
 sys.path.insert(0, str(ROOT / "examples"))
 import deorbit_link  # noqa: E402
 
-BURN_S = 150.0
+BURN_S = 300.0
 
 
 @pytest.fixture(scope="module")
