@@ -14,9 +14,10 @@
 //! rotation was first order (tests/rigid_body.rs). Contact friction is
 //! kicked locally implicitly after each velocity kick
 //! ([`System::kick_implicit`]), so a tiny friction threshold v_s does not
-//! bound the step. Slow forces (the gravity field, drag, solar pressure) may instead be kicked
-//! once per interval of several substeps ([`SlowKicks`]): one slow
-//! evaluation per interval, not counted in `rhs_evals`.
+//! bound the step. Slow forces (the gravity field, drag, solar pressure)
+//! may instead be kicked once per interval of several substeps
+//! ([`SlowKicks`]): one slow evaluation per interval, not counted in
+//! `rhs_evals`.
 
 use super::common::{IntegrationError, Integrator, System, substeps};
 use crate::math::{Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
@@ -168,8 +169,9 @@ impl Verlet {
 /// Substeps per interval and intervals for `steps` substeps in at least
 /// `fewest` intervals: whole intervals take `per x intervals >= steps`
 /// substeps, so the count is chosen to waste the fewest evaluations, the
-/// extra substeps plus one slow evaluation per interval (`fewest` alone
-/// rounds 103 substeps in 10 intervals up to 110; 13 of 8 waste 1).
+/// extra substeps plus one slow evaluation per interval (103 substeps in
+/// at least 10 intervals: 10 of 11 cost 7 extra substeps and 10 slow
+/// evaluations, 13 of 8 cost 1 and 13).
 /// The cost is at least the interval count, so no count past the best
 /// cost can win.
 fn intervals(steps: usize, fewest: usize) -> (usize, usize) {

@@ -59,10 +59,7 @@ impl Stage {
     /// (point mass, J2, gradient), which change over minutes while the
     /// substep is set by the threads' axial modes (tens of microseconds).
     pub fn is_slow(&self) -> bool {
-        matches!(
-            self,
-            Stage::Gravity | Stage::J2 | Stage::GravityGradient | Stage::Drag | Stage::Srp
-        )
+        self.split_min() != usize::MAX
     }
 
     /// Fewest substeps per slow interval for which kicking this stage pays
