@@ -10,7 +10,7 @@ FMU := target/fmu/tethernet.fmu
 # towing time of the demo [s]: the paper's 400 s (about 2 min wall on one core)
 DEMO_TOW_S ?= 400
 
-.PHONY: venv fmu demo demo-deorbit campaign fuzz test rust-test python-test examples clean-out bench
+.PHONY: venv fmu demo demo-deorbit campaign fuzz test rust-test python-test examples clean-out bench bench-contact
 
 venv: $(STAMP)
 
@@ -83,3 +83,9 @@ clean-out:
 bench: venv
 	cargo run --release --example bench_deploy -- --csv out/work_precision.csv
 	$(VPY) examples/plot_work_precision.py out/work_precision.csv
+
+# work-precision of the IOD capture by ensembles (6 runs per setting, a 10 s
+# tow; about 3.5 minutes on both cores): out/iod_precision.{csv,png}
+bench-contact: venv
+	cargo run --release --example bench_iod_precision -- --runs 6 --tow 10 --csv out/iod_precision.csv
+	$(VPY) examples/plot_iod_precision.py out/iod_precision.csv
