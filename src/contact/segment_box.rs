@@ -195,6 +195,38 @@ mod tests {
     }
 
     #[test]
+    fn a_segment_the_slab_test_rejects_is_a_radius_away_or_more() {
+        // the nearer end (1 + delta) radii beyond one face, the other up to
+        // two radii further, the other coordinates over that face: what the
+        // slab test rejects the closest-point search finds a radius away or
+        // more, no end at or within the radius is rejected, and from a
+        // millionth of a radius beyond (the margin is 5e-7 here) every one is
+        let r = 0.001;
+        let deltas = [
+            -1e-3, -1e-9, -1e-12, 0.0, 1e-12, 1e-9, 1e-7, 1e-6, 1e-3, 0.5,
+        ];
+        let mut rejected = 0;
+        for i in 0..3000 {
+            let (f, delta) = (i as f64, deltas[i % deltas.len()]);
+            let k = (i / deltas.len()) % 3;
+            let sign = if i % 7 < 3 { 1.0 } else { -1.0 };
+            let mut a = Vec3::new((0.7 * f).sin(), (1.1 * f).cos(), (0.3 * f).sin()) * 0.45;
+            let mut b = Vec3::new((1.3 * f).cos(), (0.9 * f).sin(), (1.7 * f).cos()) * 0.45;
+            a[k] = sign * (H[k] + r * (1.0 + delta));
+            b[k] = sign * (H[k] + r * (1.0 + delta + 1.0 + (0.37 * f).sin()));
+            let out = outside_a_slab(&a, &b, r, &H);
+            if out {
+                rejected += 1;
+                let (_, s2) = closest(&a, &(b - a), &H);
+                assert!(s2 >= r * r, "{a:?} {b:?}: {s2} < {}", r * r);
+                assert!(delta > 0.0, "rejected at {delta} radii beyond");
+            }
+            assert!(out || delta < 1e-6, "kept at {delta} radii beyond");
+        }
+        assert_eq!(rejected, 900, "the deltas from 1e-6 up: 3 of every 10");
+    }
+
+    #[test]
     fn the_closest_point_agrees_with_sampling_for_skew_segments() {
         let cases = [
             (Vec3::new(1.0, -2.0, 0.7), Vec3::new(-0.3, 2.0, 0.55)),
