@@ -435,18 +435,10 @@ fn verlet_scene(slow_s: Option<f64>) -> String {
 }
 
 /// The `deorbit` preset at verlet `safety` with its slow forces every
-/// `slow_s` (None: without drag and srp), after 20 s of the 800 N burn:
-/// the chaser's ECI position and the relative position [m].
-fn deorbit_burn(safety: f64, slow_s: Option<f64>) -> (Vec3, Vec3) {
-    match slow_s {
-        Some(s) => deorbit_burn_with(safety, s, true),
-        None => deorbit_burn_with(safety, 0.0, false),
-    }
-}
-
-/// [`deorbit_burn`] with its slow forces every `slow_s` (0: every
-/// substep), with or without drag and srp (`environment`).
-fn deorbit_burn_with(safety: f64, slow_s: f64, environment: bool) -> (Vec3, Vec3) {
+/// `slow_s` (0: every substep), with or without drag and srp
+/// (`environment`), after 20 s of the 800 N burn: the chaser's ECI position
+/// and the relative position [m].
+fn deorbit_burn(safety: f64, slow_s: f64, environment: bool) -> (Vec3, Vec3) {
     let preset = tethernet::scene::PRESETS
         .iter()
         .find(|(n, _)| *n == "deorbit")
@@ -492,10 +484,10 @@ fn slow_force_kicks_follow_the_forces_of_every_substep() {
     // stack by less than 1% of what the environment moves it in 20 s
     // (measured: 0.15%), and by a tenth of what a 10% shorter substep
     // does (measured: a twentieth)
-    let every = deorbit_burn(0.9, Some(0.0));
-    let kicked = deorbit_burn(0.9, Some(0.01));
-    let other_step = deorbit_burn(0.8, Some(0.0));
-    let off = deorbit_burn(0.9, None);
+    let every = deorbit_burn(0.9, 0.0, true);
+    let kicked = deorbit_burn(0.9, 0.01, true);
+    let other_step = deorbit_burn(0.8, 0.0, true);
+    let off = deorbit_burn(0.9, 0.0, false);
     let d = |a: &(Vec3, Vec3), b: &(Vec3, Vec3)| (a.0 - b.0).norm() + (a.1 - b.1).norm();
     let (moved, apart, step) = (d(&every, &off), d(&kicked, &every), d(&other_step, &every));
     eprintln!(
@@ -512,9 +504,9 @@ fn gravity_kicks_follow_gravity_at_every_substep() {
     // mass difference, J2, gradient): kicked every 10 ms (~150 substeps)
     // against evaluated at every substep, after 20 s of the burn, the
     // stack moves by less than a tenth of what a 10% shorter substep does
-    let every = deorbit_burn_with(0.9, 0.0, false);
-    let kicked = deorbit_burn_with(0.9, 0.01, false);
-    let other_step = deorbit_burn_with(0.8, 0.0, false);
+    let every = deorbit_burn(0.9, 0.0, false);
+    let kicked = deorbit_burn(0.9, 0.01, false);
+    let other_step = deorbit_burn(0.8, 0.0, false);
     let d = |a: &(Vec3, Vec3), b: &(Vec3, Vec3)| (a.0 - b.0).norm() + (a.1 - b.1).norm();
     let (apart, step) = (d(&kicked, &every), d(&other_step, &every));
     eprintln!(

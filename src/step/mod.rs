@@ -62,10 +62,7 @@ impl Dynamics<'_> {
         let mut t_other = 0.0;
         for stage in &self.model.stages {
             match stage {
-                s if s.is_slow() && self.ws.split_slow => {}
-                Stage::Gravity => self.gravity(y),
-                Stage::J2 => self.j2(y),
-                Stage::GravityGradient => self.gravity_gradient(y),
+                s if self.ws.split_slow && s.is_slow() => {}
                 Stage::ChaserInputs => self.chaser_inputs(y),
                 Stage::Contact => {
                     t_other += lap.lap();
@@ -73,9 +70,8 @@ impl Dynamics<'_> {
                     self.contact(y);
                     lap.lap();
                 }
-                Stage::Drag => self.drag(t, y),
-                Stage::Srp => self.srp(t, y),
                 Stage::BodyContact => self.body_contact(y),
+                slow => self.slow_stage(*slow, t, y),
             }
         }
         t_other += lap.lap();
@@ -90,7 +86,9 @@ impl Dynamics<'_> {
         }
     }
 
-    /// One of the [`Stage::is_slow`] stages (a fast one does nothing here).
+    /// One of the [`Stage::is_slow`] stages (a fast one does nothing here):
+    /// `rhs` calls it for them unless verlet has split them off, `slow_rhs` then.
+    #[inline]
     fn slow_stage(&mut self, stage: Stage, t: f64, y: &[f64]) {
         match stage {
             Stage::Gravity => self.gravity(y),
