@@ -1,9 +1,14 @@
 //! Work-precision benchmark on the `deploy` preset (121 knots, 220
 //! threads, 4 bullets, 1.5 s simulated): for each integrator and setting,
 //! CPU time per simulated second, force evaluations, and the error of the
-//! four corner (bullet) positions at t = 0.5 s against the independent
-//! reference (scipy DOP853 with the slack/taut switches located, committed
-//! in tests/python/reference/deploy_reference.csv).
+//! four corner (bullet) positions at t = 0.3 and 0.5 s against the
+//! independent reference (scipy DOP853 with the slack/taut switches
+//! located, committed in tests/python/reference/deploy_reference.csv);
+//! then, from a second run to 1.5 s that stops every 0.01 s (the reference
+//! rows' spacing, as an FMU host would), its CPU time and the largest
+//! corner error over the predictable window [0, 0.4] s, and the cheapest
+//! setting within 1 mm there against issue 12's 10 ms CPU per simulated
+//! second.
 //!
 //! `cargo run --release --example bench_deploy [-- --csv out/work_precision.csv]`
 //! Times are this thread's CPU time (robust to a loaded machine); ratios
@@ -38,18 +43,65 @@ struct Row {
     factorizations: u64,
     /// Max corner error at each checkpoint [m].
     err_m: Vec<f64>,
+    /// Max corner error over the predictable window, at every reference row [m].
+    window_err_m: f64,
+    /// CPU seconds per simulated second of the window run (stops every 0.01 s to the end).
+    window_cpu_s_s: f64,
+}
+
+/// The predictable window of a net shot from rest (goal 3 of issue 12).
+const WINDOW_S: f64 = 0.4;
+
+/// Max corner error over [0, `WINDOW_S`] at every reference row, from a
+/// run that stops every 0.01 s (the rows' spacing, as an FMU host with
+/// 0.01 s steps) to `until`, and its CPU seconds per simulated second.
+fn window_run(
+    ov: &Overrides,
+    reference: &[(f64, Vec<Vec3>)],
+    until: f64,
+) -> Result<(f64, f64), String> {
+    let mut sim = Simulation::from_source("deploy", None, ov).map_err(|e| e.to_string())?;
+    let t0 = cpu_seconds();
+    let mut worst: f64 = 0.0;
+    let stops = (until / 0.01).round() as usize;
+    for k in 1..=stops {
+        let t = k as f64 * 0.01;
+        sim.advance_to(t).map_err(|e| e.to_string())?;
+        if let Some((_, r)) = reference
+            .iter()
+            .find(|(t_r, _)| (t_r - t).abs() < 1e-9 && t <= WINDOW_S + 1e-9)
+        {
+            let c = corners(&sim);
+            worst = c
+                .iter()
+                .zip(r)
+                .map(|(a, b)| (a - b).norm())
+                .fold(worst, f64::max);
+        }
+    }
+    Ok((worst, (cpu_seconds() - t0) / sim.time()))
 }
 
 /// Checkpoints where corners are compared: before the first chaotic
 /// amplification (0.3 s) and the issue's 0.5 s.
 const CHECKPOINTS_S: [f64; 2] = [0.3, 0.5];
 
-fn run(label: &str, ov: Overrides, reference: &[Vec<Vec3>], until: f64) -> Result<Row, String> {
+fn run(
+    label: &str,
+    ov: Overrides,
+    reference: &[(f64, Vec<Vec3>)],
+    until: f64,
+) -> Result<Row, String> {
     let mut sim = Simulation::from_source("deploy", None, &ov).map_err(|e| e.to_string())?;
     let t0 = cpu_seconds();
     let mut err_m = vec![];
-    for (t, r) in CHECKPOINTS_S.iter().zip(reference) {
-        sim.advance_to(*t).map_err(|e| e.to_string())?;
+    for t in CHECKPOINTS_S {
+        let r = &reference
+            .iter()
+            .find(|(t_r, _)| (t_r - t).abs() < 1e-9)
+            .expect("a reference row")
+            .1;
+        sim.advance_to(t).map_err(|e| e.to_string())?;
         let c = corners(&sim);
         err_m.push(
             c.iter()
@@ -61,6 +113,7 @@ fn run(label: &str, ov: Overrides, reference: &[Vec<Vec3>], until: f64) -> Resul
     sim.advance_to(until).map_err(|e| e.to_string())?;
     let cpu = cpu_seconds() - t0;
     let w = sim.state().work;
+    let (window_err_m, window_cpu_s_s) = window_run(&ov, reference, until)?;
     Ok(Row {
         label: label.to_string(),
         cpu_s: cpu,
@@ -69,16 +122,18 @@ fn run(label: &str, ov: Overrides, reference: &[Vec<Vec3>], until: f64) -> Resul
         rejected: w.rejected,
         factorizations: w.factorizations,
         err_m,
+        window_err_m,
+        window_cpu_s_s,
     })
 }
 
-/// Bullet positions at `t_s` from the committed reference CSV (comment lines start with '#').
-fn reference_corners(t_s: f64) -> Option<Vec<Vec3>> {
+/// Bullet positions at every time of the committed reference CSV (comment lines start with '#').
+fn reference_corners() -> Vec<(f64, Vec<Vec3>)> {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/tests/python/reference/deploy_reference.csv"
     );
-    let text = std::fs::read_to_string(path).ok()?;
+    let text = std::fs::read_to_string(path).expect("tests/python/reference/deploy_reference.csv");
     text.lines()
         .filter(|l| !l.starts_with('#') && !l.starts_with("t_s"))
         .map(|l| {
@@ -87,12 +142,12 @@ fn reference_corners(t_s: f64) -> Option<Vec<Vec3>> {
                 .collect::<Result<Vec<_>, _>>()
         })
         .filter_map(Result::ok)
-        .find(|row| row.len() == 13 && (row[0] - t_s).abs() < 1e-9)
+        .filter(|row| row.len() == 13)
         .map(|row| {
-            (0..4)
-                .map(|k| Vec3::new(row[1 + 3 * k], row[2 + 3 * k], row[3 + 3 * k]))
-                .collect()
+            let c = (0..4).map(|k| Vec3::new(row[1 + 3 * k], row[2 + 3 * k], row[3 + 3 * k]));
+            (row[0], c.collect())
         })
+        .collect()
 }
 
 fn main() {
@@ -103,10 +158,7 @@ fn main() {
         .and_then(|i| args.get(i + 1).cloned());
     let until = 1.5;
 
-    let reference: Vec<Vec<Vec3>> = CHECKPOINTS_S
-        .iter()
-        .map(|&t| reference_corners(t).expect("tests/python/reference/deploy_reference.csv row"))
-        .collect();
+    let reference = reference_corners();
     println!(
         "reference: scipy DOP853 rtol 1e-10 with located slack/taut switches (tests/python/reference/deploy_reference.csv)\n"
     );
@@ -155,7 +207,7 @@ fn main() {
     }
 
     println!(
-        "{:<30} {:>12} {:>12} {:>10} {:>10} {:>9} {:>8} {:>13} {:>13}",
+        "{:<30} {:>12} {:>12} {:>10} {:>10} {:>9} {:>8} {:>13} {:>13} {:>13} {:>15}",
         "case",
         "CPU s/sim s",
         "x real time",
@@ -164,14 +216,16 @@ fn main() {
         "rejected",
         "factor.",
         "err@0.3s m",
-        "err@0.5s m"
+        "err@0.5s m",
+        "CPU @0.01 s",
+        "max err 0-0.4s"
     );
     let mut rows = vec![];
     for (label, ov) in cases {
         match run(&label, ov, &reference, until) {
             Ok(row) => {
                 println!(
-                    "{:<30} {:>12.4} {:>12.1} {:>10} {:>10} {:>9} {:>8} {:>13.3e} {:>13.3e}",
+                    "{:<30} {:>12.4} {:>12.1} {:>10} {:>10} {:>9} {:>8} {:>13.3e} {:>13.3e} {:>13.4} {:>15.3e}",
                     row.label,
                     row.cpu_s / until,
                     until / row.cpu_s,
@@ -180,20 +234,23 @@ fn main() {
                     row.rejected,
                     row.factorizations,
                     row.err_m[0],
-                    row.err_m[1]
+                    row.err_m[1],
+                    row.window_cpu_s_s,
+                    row.window_err_m
                 );
                 rows.push(row);
             }
             Err(e) => println!("{label:<30} failed: {e}"),
         }
     }
+    goal_line(&rows);
     if let Some(path) = csv {
         let mut s = String::from(
-            "case,cpu_s_per_sim_s,evals,steps,rejected,factorizations,corner_err_0p3_m,corner_err_m\n",
+            "case,cpu_s_per_sim_s,evals,steps,rejected,factorizations,corner_err_0p3_m,corner_err_m,window_max_err_m,window_cpu_s_per_sim_s\n",
         );
         for r in &rows {
             s += &format!(
-                "{},{},{},{},{},{},{},{}\n",
+                "{},{},{},{},{},{},{},{},{},{}\n",
                 r.label,
                 r.cpu_s / until,
                 r.evals,
@@ -201,7 +258,9 @@ fn main() {
                 r.rejected,
                 r.factorizations,
                 r.err_m[0],
-                r.err_m[1]
+                r.err_m[1],
+                r.window_err_m,
+                r.window_cpu_s_s
             );
         }
         if let Some(dir) = std::path::Path::new(&path).parent() {
@@ -209,5 +268,26 @@ fn main() {
         }
         std::fs::write(&path, s).expect("write csv");
         println!("\nwrote {path}");
+    }
+}
+
+/// Goal 3 of issue 12: the cheapest setting within 1 mm on the window, against 10 ms CPU per simulated s.
+fn goal_line(rows: &[Row]) {
+    let within = rows.iter().filter(|r| r.window_err_m < 1e-3);
+    match within.min_by(|a, b| a.window_cpu_s_s.total_cmp(&b.window_cpu_s_s)) {
+        Some(r) => println!(
+            "\ngoal: under 0.01 CPU s per simulated s with the corners within 1 mm on [0, {WINDOW_S}] s: \
+             the cheapest setting within 1 mm is {} at {:.4} CPU s/s ({:.0}x real time, max error {:.2e} m): {}",
+            r.label,
+            r.window_cpu_s_s,
+            1.0 / r.window_cpu_s_s,
+            r.window_err_m,
+            if r.window_cpu_s_s <= 0.01 {
+                "met"
+            } else {
+                "not met"
+            }
+        ),
+        None => println!("\ngoal: no setting keeps the corners within 1 mm on [0, {WINDOW_S}] s"),
     }
 }
