@@ -7,8 +7,12 @@
 //! broad phase and (3,136 knots) by brute force: contact-stage time per
 //! evaluation and candidates per evaluation.
 //!
+//! Then the campaign's use of both cores: two free flights at once on two
+//! threads against one alone, in wall time (threads inside one run did
+//! not pay: docs/design.md).
+//!
 //! `cargo run --release --example bench_envisat [-- --quick]` (--quick:
-//! the growth rows only). Times are this thread's CPU time.
+//! the growth rows only). Times are this thread's CPU time unless wall.
 
 use tethernet::scene::{self, Overrides};
 use tethernet::sim::Simulation;
@@ -17,7 +21,7 @@ mod common;
 use common::cpu_seconds;
 
 /// CPU seconds per simulated second over `span_s` from the current time, and the stage shares.
-fn timed(sim: &mut Simulation, span_s: f64, label: &str) {
+fn timed(sim: &mut Simulation, span_s: f64, label: &str) -> f64 {
     sim.set_stage_profile(true);
     let (t0, c0, e0) = (sim.time(), cpu_seconds(), sim.state().work.rhs_evals);
     sim.advance_to(t0 + span_s).unwrap();
@@ -37,6 +41,33 @@ fn timed(sim: &mut Simulation, span_s: f64, label: &str) {
         );
     }
     sim.set_stage_profile(false);
+    cpu / span_s
+}
+
+/// Wall seconds of `span_s` of free flight of `runs` nets at once, one thread each.
+fn flights_at_once(runs: usize, span_s: f64) -> f64 {
+    let wall = std::time::Instant::now();
+    let flights: Vec<_> = (0..runs)
+        .map(|_| {
+            std::thread::spawn(move || {
+                let mut sim = Simulation::from_source("envisat", None, &Overrides::default()).unwrap();
+                sim.advance_to(span_s).unwrap();
+            })
+        })
+        .collect();
+    flights.into_iter().for_each(|f| f.join().unwrap());
+    wall.elapsed().as_secs_f64()
+}
+
+/// A campaign's use of both cores: two runs at once against one alone.
+fn campaign_row() {
+    let span_s = 4.0;
+    let one = flights_at_once(1, span_s);
+    let two = flights_at_once(2, span_s);
+    println!(
+        "both cores, a campaign of runs: {span_s} s of free flight alone in {one:.2} s wall, two at once in {two:.2} s: {:.2}x the throughput",
+        2.0 * one / two
+    );
 }
 
 /// The preset with a deployed `cells` x `cells` net 1.5 m before the
@@ -98,13 +129,22 @@ fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     if !quick {
         let mut sim = Simulation::from_source("envisat", None, &Overrides::default()).unwrap();
-        timed(&mut sim, 10.0, "deployment (free flight)");
+        let flight = timed(&mut sim, 10.0, "deployment (free flight)");
         while !sim.outputs().contact_impact {
             let t = sim.time();
             sim.advance_to(t + 0.5).unwrap();
             assert!(t < 80.0, "no contact in 80 s");
         }
-        timed(&mut sim, 5.0, "capture (contact on)");
+        let capture = timed(&mut sim, 5.0, "capture (contact on)");
+        let verdict = |cpu_s_s: f64| if cpu_s_s <= 1.0 { "met" } else { "not met" };
+        println!(
+            "goal: at least real time on one core: free flight {:.2}x ({}), capture {:.2}x ({})",
+            1.0 / flight,
+            verdict(flight),
+            1.0 / capture,
+            verdict(capture)
+        );
+        campaign_row();
     }
     println!("contact stage near the target, 3 s of a deployed net moving onto it at 1 m/s:");
     for cells in [31, 55, 99] {

@@ -106,6 +106,14 @@ fn main() {
         1e6 * cpu / w.rhs_evals as f64,
         w.steps
     );
+    if tow_s == 400.0 {
+        println!(
+            "goal: capture + 400 s tow under 20 s wall on one core: {wall:.1} s, {:.1}x the goal: {}{}",
+            wall / 20.0,
+            if wall < 20.0 { "met" } else { "not met" },
+            if profile { " (stage profile on: --no-profile for the figure)" } else { "" }
+        );
+    }
     if let Some(p) = sim.stage_profile() {
         let advance = p.advance_s;
         println!(
