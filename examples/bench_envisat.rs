@@ -50,7 +50,8 @@ fn flights_at_once(runs: usize, span_s: f64) -> f64 {
     let flights: Vec<_> = (0..runs)
         .map(|_| {
             std::thread::spawn(move || {
-                let mut sim = Simulation::from_source("envisat", None, &Overrides::default()).unwrap();
+                let mut sim =
+                    Simulation::from_source("envisat", None, &Overrides::default()).unwrap();
                 sim.advance_to(span_s).unwrap();
             })
         })

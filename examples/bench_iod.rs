@@ -111,7 +111,11 @@ fn main() {
             "goal: capture + 400 s tow under 20 s wall on one core: {wall:.1} s, {:.1}x the goal: {}{}",
             wall / 20.0,
             if wall < 20.0 { "met" } else { "not met" },
-            if profile { " (stage profile on: --no-profile for the figure)" } else { "" }
+            if profile {
+                " (stage profile on: --no-profile for the figure)"
+            } else {
+                ""
+            }
         );
     }
     if let Some(p) = sim.stage_profile() {
