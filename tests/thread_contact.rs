@@ -243,6 +243,31 @@ fn the_thread_cache_gives_the_brute_force_trajectory_bit_for_bit() {
     assert_eq!(run(false), run(true));
 }
 
+/// The same from 3 m above the ridge at 12 m/s: the net starts beyond the
+/// far test's reach (no thread can come near a box while the point tree's
+/// root sphere is out of every box's), passes into it and lands.
+#[test]
+fn the_far_test_gives_the_brute_force_trajectory_bit_for_bit() {
+    let run = |brute: bool| {
+        let effects = "\"contact\", \"friction\"";
+        let mut s = sim(&scene_text(
+            true,
+            3.0,
+            12.0,
+            2.0,
+            effects,
+            "method = \"verlet\"",
+        ));
+        s.set_contact_brute_force(brute);
+        s.advance_to(0.1).unwrap();
+        assert!(!s.outputs().contact_impact, "still far at 0.1 s");
+        s.advance_to(0.4).unwrap();
+        assert!(s.outputs().contact_impact, "landed by 0.4 s");
+        s.state().y.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    };
+    assert_eq!(run(false), run(true));
+}
+
 #[test]
 fn friction_on_the_ridge_follows_the_regularised_law_at_the_contact_points_velocity() {
     // at rest on the ridge, 6 mm deep; each crossing thread's ends slide

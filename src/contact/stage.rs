@@ -154,7 +154,8 @@ fn thread_pass(
     records: &mut Vec<Record>,
 ) {
     let mut tc = std::mem::take(&mut sc.thread_cache[on.si]);
-    super::threads::candidates(cm, on.shape, &on.at, rv.0, drift_m, &mut tc);
+    let tree = sc.tree.as_ref();
+    super::threads::candidates(cm, (on.shape, &on.at), rv.0, (drift_m, tree), &mut tc);
     let hit = (&tc.cand[..], on.target);
     super::threads::apply(cm, on.b, on.shape, &on.at, rv, sink, sc, hit, records);
     sc.thread_cache[on.si] = tc;

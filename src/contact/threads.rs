@@ -10,8 +10,11 @@
 //! Broad phase: per body a cache of the threads whose segment comes within
 //! one of its boxes' bounding spheres plus their radius and a margin,
 //! re-queried by brute force when the ends' drift and the boxes' motion eat
-//! the margin; each box's exact sphere test then runs on the cached ones.
+//! the margin (in O(boxes) while the points' lazy tree says the whole net
+//! is beyond every box: a net in flight); each box's exact sphere test
+//! then runs on the cached ones.
 
+use super::broad::SphereTree;
 use super::compound::{Compound, segment_near as near};
 use super::hunt_crossley;
 use super::query::pose;
@@ -25,6 +28,41 @@ const CACHE_MARGIN_RADII: f64 = 2.0;
 
 /// Relative shrink of the margin: round-off in the drift sum never keeps a stale cache.
 const CACHE_MARGIN_SHRINK: f64 = 1e-9;
+
+/// Relative growth of the far test's reach against round-off in the body axes.
+const FAR_GROWTH: f64 = 1e-9;
+
+/// Whether no thread can come near a box of `shape`: with every thread end
+/// a point of the lazy tree, every segment lies in the tree's root sphere
+/// (it bounds the points' current positions), and that sphere is beyond
+/// every box's bounding sphere plus `reach_m` (the thickest thread's
+/// radius and the cache margin). O(boxes) instead of O(threads).
+fn all_far(tree: &SphereTree, shape: &Compound, at: &Pose, reach_m: f64) -> bool {
+    if tree.is_empty() {
+        return false;
+    }
+    let (centre, radius_m) = tree.root();
+    let centre_body = at.c * (centre - at.r);
+    let mut boxes = shape.boxes.iter().zip(&shape.box_radius_m);
+    boxes.all(|(bx, &rad)| {
+        (centre_body - bx.center_body_m).norm() > (radius_m + rad + reach_m) * (1.0 + FAR_GROWTH)
+    })
+}
+
+/// The far test's condition and reach, once per cache: whether every
+/// thread end is a contact point, and the thickest thread's radius \[m\].
+fn far_test(cm: &ContactModel, r: &[Vec3]) -> (bool, f64) {
+    let mut is_point = vec![false; r.len()];
+    cm.points.iter().for_each(|&p| is_point[p as usize] = true);
+    let ends = cm
+        .threads
+        .iter()
+        .all(|th| is_point[th.i as usize] && is_point[th.j as usize]);
+    (
+        ends,
+        cm.threads.iter().map(|th| th.radius_m).fold(0.0, f64::max),
+    )
+}
 
 /// Whether thread `th` (ends `a`, `b` in body axes) comes within the
 /// bounding sphere of one of `shape`'s boxes plus its radius and `margin_m`.
@@ -42,10 +80,9 @@ fn near_a_box(th: &ThreadCapsule, a: &Vec3, b: &Vec3, shape: &Compound, margin_m
 /// reject it), so the contacts are the brute-force ones.
 pub(super) fn candidates(
     cm: &ContactModel,
-    shape: &Compound,
-    at: &Pose,
+    (shape, at): (&Compound, &Pose),
     r: &[Vec3],
-    drift_m: f64,
+    (drift_m, tree): (f64, Option<&SphereTree>),
     tc: &mut ThreadCache,
 ) {
     let margin_m = CACHE_MARGIN_RADII * cm.node_radius_m;
@@ -53,7 +90,10 @@ pub(super) fn candidates(
     let moved = tc.drift_m + shape.box_motion_m((at.r - tc.centre_m).norm(), &(at.c - tc.c_query));
     if !(tc.valid && moved < margin_m * (1.0 - CACHE_MARGIN_SHRINK)) {
         tc.threads.clear();
-        for (th, k) in cm.threads.iter().zip(0u32..) {
+        let (ends_are_points, thickest_m) = *tc.far_test.get_or_insert_with(|| far_test(cm, r));
+        let far = |t: &SphereTree| all_far(t, shape, at, thickest_m + margin_m);
+        let none_near = ends_are_points && tree.is_some_and(far);
+        for (th, k) in cm.threads.iter().zip(0u32..).filter(|_| !none_near) {
             let (a, b) = (
                 at.c * (r[th.i as usize] - at.r),
                 at.c * (r[th.j as usize] - at.r),
