@@ -69,9 +69,6 @@ pub(crate) struct ThreadCache {
     pub(crate) valid: bool,
     /// This evaluation's candidates, ascending.
     pub(crate) cand: Vec<u32>,
-    /// Whether every thread end is a tree point, and the thickest thread's
-    /// radius \[m\] (the far test's condition and reach; found once).
-    pub(crate) far_test: Option<(bool, f64)>,
 }
 
 /// Contact results of one evaluation and the broad phase's memory.

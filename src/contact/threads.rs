@@ -38,30 +38,22 @@ const FAR_GROWTH: f64 = 1e-9;
 /// every box's bounding sphere plus `reach_m` (the thickest thread's
 /// radius and the cache margin). O(boxes) instead of O(threads).
 fn all_far(tree: &SphereTree, shape: &Compound, at: &Pose, reach_m: f64) -> bool {
-    if tree.is_empty() {
-        return false;
-    }
-    let (centre, radius_m) = tree.root();
+    !tree.is_empty() && sphere_beyond(tree.root(), shape, at, reach_m)
+}
+
+/// Whether the sphere (centre, radius) \[m\] is beyond every box's bounding
+/// sphere plus `reach_m`.
+fn sphere_beyond(
+    (centre, radius_m): (Vec3, f64),
+    shape: &Compound,
+    at: &Pose,
+    reach_m: f64,
+) -> bool {
     let centre_body = at.c * (centre - at.r);
     let mut boxes = shape.boxes.iter().zip(&shape.box_radius_m);
     boxes.all(|(bx, &rad)| {
         (centre_body - bx.center_body_m).norm() > (radius_m + rad + reach_m) * (1.0 + FAR_GROWTH)
     })
-}
-
-/// The far test's condition and reach, once per cache: whether every
-/// thread end is a contact point, and the thickest thread's radius \[m\].
-fn far_test(cm: &ContactModel, r: &[Vec3]) -> (bool, f64) {
-    let mut is_point = vec![false; r.len()];
-    cm.points.iter().for_each(|&p| is_point[p as usize] = true);
-    let ends = cm
-        .threads
-        .iter()
-        .all(|th| is_point[th.i as usize] && is_point[th.j as usize]);
-    (
-        ends,
-        cm.threads.iter().map(|th| th.radius_m).fold(0.0, f64::max),
-    )
 }
 
 /// Whether thread `th` (ends `a`, `b` in body axes) comes within the
@@ -90,9 +82,8 @@ pub(super) fn candidates(
     let moved = tc.drift_m + shape.box_motion_m((at.r - tc.centre_m).norm(), &(at.c - tc.c_query));
     if !(tc.valid && moved < margin_m * (1.0 - CACHE_MARGIN_SHRINK)) {
         tc.threads.clear();
-        let (ends_are_points, thickest_m) = *tc.far_test.get_or_insert_with(|| far_test(cm, r));
-        let far = |t: &SphereTree| all_far(t, shape, at, thickest_m + margin_m);
-        let none_near = ends_are_points && tree.is_some_and(far);
+        let far = |t: &SphereTree| all_far(t, shape, at, cm.thickest_thread_m + margin_m);
+        let none_near = cm.threads_end_at_points && tree.is_some_and(far);
         for (th, k) in cm.threads.iter().zip(0u32..).filter(|_| !none_near) {
             let (a, b) = (
                 at.c * (r[th.i as usize] - at.r),
@@ -191,4 +182,98 @@ pub fn elastic_energy(model: &Model, cm: &ContactModel, y: &[f64], r: &[Vec3]) -
         });
     }
     e
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::compound::OrientedBox;
+    use crate::math::Mat3;
+
+    /// Deterministic uniform numbers in [-0.5, 0.5).
+    fn rng(seed: u64) -> impl FnMut() -> f64 {
+        let mut s = seed;
+        move || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        }
+    }
+
+    /// Knots on a sphere joined in a chain, their tree built, then moved and
+    /// the tree inflated by the largest move (as the lazy tree is): wherever
+    /// its root sphere, or the tightest sphere about the knots, says no
+    /// thread is near, the brute-force test near_a_box finds none; it says
+    /// so at the far placements and not at the near ones.
+    #[test]
+    fn all_far_is_never_wrong_and_answers_when_far() {
+        let mut rand = rng(3);
+        let shape = Compound::new(vec![
+            OrientedBox {
+                center_body_m: Vec3::new(1.0, 0.0, 0.0),
+                c_body_to_box: Mat3::identity(),
+                half_m: Vec3::new(1.0, 0.5, 0.5),
+            },
+            OrientedBox {
+                center_body_m: Vec3::new(-2.0, 0.5, 0.0),
+                c_body_to_box: Mat3::identity(),
+                half_m: Vec3::new(0.2, 2.0, 0.2),
+            },
+        ]);
+        let c = Mat3::new(0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0);
+        let at = Pose {
+            r: Vec3::new(5.0, -3.0, 2.0),
+            v: Vec3::zeros(),
+            w: Vec3::zeros(),
+            c,
+        };
+        let (margin, thick) = (0.04, 0.01);
+        const N: usize = 400;
+        let (mut far_said, mut near_said) = (0, 0);
+        // centres 2 to 7 m from the body: across where the answer turns
+        for k in 0..2000 {
+            let dist = 2.0 + 5.0 * k as f64 / 2000.0;
+            let dir = Vec3::new(rand(), rand(), rand()).normalize();
+            let centre = at.r + dir * dist;
+            // on a sphere, so the tree's root sphere is nearly tight
+            let mut on_sphere = || Vec3::new(rand(), rand(), rand()).normalize() * 1.5;
+            let mut r: Vec<Vec3> = (0..N).map(|_| centre + on_sphere()).collect();
+            let points: Vec<u32> = (0..N as u32).collect();
+            let mut tree = SphereTree::build(&points, &r);
+            let mut moved: f64 = 0.0;
+            for p in &mut r {
+                let d = Vec3::new(rand(), rand(), rand()) * 0.02;
+                *p += d;
+                moved = moved.max(d.norm());
+            }
+            tree.inflate(moved);
+            // the tree's root, and the tightest sphere about the centre
+            let tight_m = r.iter().map(|p| (p - centre).norm()).fold(0.0, f64::max);
+            let far_tight = sphere_beyond((centre, tight_m), &shape, &at, thick + margin);
+            let far = all_far(&tree, &shape, &at, thick + margin) || far_tight;
+            let any_near = (0..N as u32 - 1).any(|i| {
+                let th = ThreadCapsule {
+                    i,
+                    j: i + 1,
+                    radius_m: thick,
+                };
+                let (a, b) = (
+                    at.c * (r[i as usize] - at.r),
+                    at.c * (r[i as usize + 1] - at.r),
+                );
+                near_a_box(&th, &a, &b, &shape, margin)
+            });
+            assert!(
+                !(far && any_near),
+                "placement {k}: said far with a thread near"
+            );
+            far_said += usize::from(far);
+            near_said += usize::from(any_near);
+        }
+        assert!(
+            far_said > 200 && near_said > 200,
+            "{far_said} far, {near_said} near of 2000"
+        );
+    }
 }

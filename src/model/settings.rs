@@ -153,6 +153,11 @@ pub struct ContactModel {
     pub points: Vec<u32>,
     /// Net threads that collide with the shapes as capsules (`contact.threads`; empty when off).
     pub threads: Vec<ThreadCapsule>,
+    /// Every thread end is one of `points`, so the points' tree bounds every
+    /// thread (set with the threads; false without).
+    pub threads_end_at_points: bool,
+    /// Radius of the thickest thread capsule \[m\] (0 without threads).
+    pub thickest_thread_m: f64,
 }
 
 /// A net thread as a capsule, for thread-against-body contact.

@@ -214,6 +214,8 @@ mod tests {
             self_contact: false,
             shapes: vec![],
             points: vec![],
+            threads_end_at_points: false,
+            thickest_thread_m: 0.0,
         }
     }
 
