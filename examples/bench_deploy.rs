@@ -49,6 +49,21 @@ struct Row {
     window_cpu_s_s: f64,
 }
 
+/// The reference corners at `t_s`, if the CSV has that row.
+fn reference_at(reference: &[(f64, Vec<Vec3>)], t_s: f64) -> Option<&[Vec3]> {
+    let row = reference.iter().find(|(t_r, _)| (t_r - t_s).abs() < 1e-9);
+    row.map(|(_, r)| r.as_slice())
+}
+
+/// Largest corner (bullet) position error against `reference` corners [m].
+fn corner_error(sim: &Simulation, reference: &[Vec3]) -> f64 {
+    let c = corners(sim);
+    c.iter()
+        .zip(reference)
+        .map(|(a, b)| (a - b).norm())
+        .fold(0.0, f64::max)
+}
+
 /// The predictable window of a net shot from rest (goal 3 of issue 12).
 const WINDOW_S: f64 = 0.4;
 
@@ -67,16 +82,8 @@ fn window_run(
     for k in 1..=stops {
         let t = k as f64 * 0.01;
         sim.advance_to(t).map_err(|e| e.to_string())?;
-        if let Some((_, r)) = reference
-            .iter()
-            .find(|(t_r, _)| (t_r - t).abs() < 1e-9 && t <= WINDOW_S + 1e-9)
-        {
-            let c = corners(&sim);
-            worst = c
-                .iter()
-                .zip(r)
-                .map(|(a, b)| (a - b).norm())
-                .fold(worst, f64::max);
+        if let Some(r) = reference_at(reference, t).filter(|_| t <= WINDOW_S + 1e-9) {
+            worst = worst.max(corner_error(&sim, r));
         }
     }
     Ok((worst, (cpu_seconds() - t0) / sim.time()))
@@ -96,19 +103,9 @@ fn run(
     let t0 = cpu_seconds();
     let mut err_m = vec![];
     for t in CHECKPOINTS_S {
-        let r = &reference
-            .iter()
-            .find(|(t_r, _)| (t_r - t).abs() < 1e-9)
-            .expect("a reference row")
-            .1;
+        let r = reference_at(reference, t).expect("a reference row at each checkpoint");
         sim.advance_to(t).map_err(|e| e.to_string())?;
-        let c = corners(&sim);
-        err_m.push(
-            c.iter()
-                .zip(r)
-                .map(|(a, b)| (a - b).norm())
-                .fold(0.0, f64::max),
-        );
+        err_m.push(corner_error(&sim, r));
     }
     sim.advance_to(until).map_err(|e| e.to_string())?;
     let cpu = cpu_seconds() - t0;
