@@ -69,6 +69,10 @@ pub(crate) struct ThreadCache {
     pub(crate) valid: bool,
     /// This evaluation's candidates, ascending.
     pub(crate) cand: Vec<u32>,
+    /// Query buffers: points near a box, and one bit per thread (set: an end is near).
+    pub(crate) near_points: Vec<u32>,
+    /// See `near_points`.
+    pub(crate) marks: Vec<u64>,
 }
 
 /// Contact results of one evaluation and the broad phase's memory.

@@ -82,21 +82,83 @@ pub(super) fn candidates(
     let moved = tc.drift_m + shape.box_motion_m((at.r - tc.centre_m).norm(), &(at.c - tc.c_query));
     if !(tc.valid && moved < margin_m * (1.0 - CACHE_MARGIN_SHRINK)) {
         tc.threads.clear();
-        let far = |t: &SphereTree| all_far(t, shape, at, cm.thickest_thread_m + margin_m);
-        let none_near = cm.threads_end_at_points && tree.is_some_and(far);
-        for (th, k) in cm.threads.iter().zip(0u32..).filter(|_| !none_near) {
-            let (a, b) = (
-                at.c * (r[th.i as usize] - at.r),
-                at.c * (r[th.j as usize] - at.r),
-            );
-            if near_a_box(th, &a, &b, shape, margin_m) {
-                tc.threads.push(k);
+        match tree.filter(|_| cm.threads_end_at_points) {
+            None => {
+                let all = (0..cm.threads.len() as u32).map(|k| (k, &cm.threads[k as usize]));
+                near_threads(shape, at, r, margin_m, all, &mut tc.threads);
             }
+            Some(t) if all_far(t, shape, at, cm.thickest_thread_m + margin_m) => {}
+            Some(t) => from_tree(cm, (shape, at), r, t, margin_m, tc),
         }
         (tc.centre_m, tc.c_query, tc.drift_m, tc.valid) = (at.r, at.c, 0.0, true);
     }
     tc.cand.clear();
     tc.cand.extend_from_slice(&tc.threads);
+}
+
+/// Push onto `out` those of `threads` (index, capsule; ascending) that come
+/// within a box's bounding sphere plus their radius and `margin_m`.
+fn near_threads<'a>(
+    shape: &Compound,
+    at: &Pose,
+    r: &[Vec3],
+    margin_m: f64,
+    threads: impl Iterator<Item = (u32, &'a ThreadCapsule)>,
+    out: &mut Vec<u32>,
+) {
+    for (k, th) in threads {
+        let a = at.c * (r[th.i as usize] - at.r);
+        let b = at.c * (r[th.j as usize] - at.r);
+        if near_a_box(th, &a, &b, shape, margin_m) {
+            out.push(k);
+        }
+    }
+}
+
+/// The re-query of [`candidates`] from the points' tree: a segment within
+/// reach of a box centre has an end within reach plus half its length, so
+/// the threads at the tree's points that near (a superset, marked one bit
+/// per thread) go through the exact test in ascending order, which gives
+/// the brute-force list.
+fn from_tree(
+    cm: &ContactModel,
+    (shape, at): (&Compound, &Pose),
+    r: &[Vec3],
+    tree: &SphereTree,
+    margin_m: f64,
+    tc: &mut ThreadCache,
+) {
+    let ends = |th: &ThreadCapsule| r[th.j as usize] - r[th.i as usize];
+    let l2_max = cm
+        .threads
+        .iter()
+        .map(|th| ends(th).norm_squared())
+        .fold(0.0, f64::max);
+    let reach_m = cm.thickest_thread_m + margin_m + 0.5 * l2_max.sqrt();
+    tc.marks.clear();
+    tc.marks.resize(cm.threads.len().div_ceil(64), 0);
+    let c_body_to_eci = at.c.transpose();
+    for (bx, &rad) in shape.boxes.iter().zip(&shape.box_radius_m) {
+        let centre = at.r + c_body_to_eci * bx.center_body_m;
+        tc.near_points.clear();
+        tree.query_sphere(
+            &centre,
+            (rad + reach_m) * (1.0 + FAR_GROWTH),
+            &mut tc.near_points,
+        );
+        for &p in &tc.near_points {
+            for &k in cm.threads_at(p) {
+                tc.marks[k as usize / 64] |= 1 << (k % 64);
+            }
+        }
+    }
+    let marked = tc.marks.iter().zip(0u32..).flat_map(|(&word, w)| {
+        let bits = std::iter::successors(Some(word), |&b| Some(b & b.wrapping_sub(1)));
+        bits.take_while(|&b| b != 0)
+            .map(move |b| 64 * w + b.trailing_zeros())
+    });
+    let threads = marked.map(|k| (k, &cm.threads[k as usize]));
+    near_threads(shape, at, r, margin_m, threads, &mut tc.threads);
 }
 
 /// Every contact of the threads `cand` with `shape` at pose `at`, calling
@@ -274,6 +336,85 @@ mod tests {
         assert!(
             far_said > 200 && near_said > 200,
             "{far_said} far, {near_said} near of 2000"
+        );
+    }
+
+    /// Threads 3 m long (each its own pair of knots) laid across a 0.2 m box
+    /// through random points near it, the knots then moved and the tree
+    /// inflated as the lazy tree is: the tree's re-query gives the
+    /// brute-force list, and many of the threads it finds have both ends
+    /// beyond the box's bounding sphere plus the margin (what the half
+    /// length in the reach is for).
+    #[test]
+    fn the_tree_requery_gives_the_brute_force_threads() {
+        let mut rand = rng(7);
+        let shape = Compound::new(vec![OrientedBox {
+            center_body_m: Vec3::new(0.5, 0.0, 0.0),
+            c_body_to_box: Mat3::identity(),
+            half_m: Vec3::new(0.1, 0.1, 0.1),
+        }]);
+        let at = Pose {
+            r: Vec3::new(1.0, 2.0, -1.0),
+            v: Vec3::zeros(),
+            w: Vec3::zeros(),
+            c: Mat3::new(0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0),
+        };
+        let centre = at.r + at.c.transpose() * shape.boxes[0].center_body_m;
+        const N: u32 = 300;
+        let mut r = vec![];
+        for _ in 0..N {
+            let through = centre + Vec3::new(rand(), rand(), rand()) * 0.8;
+            let dir = Vec3::new(rand(), rand(), rand()).normalize();
+            r.extend([through - dir * 1.5, through + dir * 1.5]);
+        }
+        let threads: Vec<ThreadCapsule> = (0..N)
+            .map(|k| ThreadCapsule {
+                i: 2 * k,
+                j: 2 * k + 1,
+                radius_m: 0.001 * (1.0 + (k % 3) as f64),
+            })
+            .collect();
+        let mut cm = crate::model::ContactModel {
+            node_radius_m: 0.01,
+            k_c: 1.0,
+            lambda: 0.0,
+            alpha_s_m: 0.0,
+            mu: 0.0,
+            v_s_m_s: 1e-4,
+            self_contact: false,
+            shapes: vec![],
+            points: (0..2 * N).collect(),
+            threads,
+            threads_end_at_points: false,
+            thickest_thread_m: 0.0,
+            point_thread_start: vec![],
+            point_threads: vec![],
+        };
+        cm.index_threads();
+        let mut tree = SphereTree::build(&cm.points, &r);
+        let mut moved: f64 = 0.0;
+        for p in &mut r {
+            let d = Vec3::new(rand(), rand(), rand()) * 0.01;
+            *p += d;
+            moved = moved.max(d.norm());
+        }
+        tree.inflate(moved);
+        let margin = CACHE_MARGIN_RADII * cm.node_radius_m;
+        let mut brute = vec![];
+        let all = cm.threads.iter().zip(0u32..).map(|(th, k)| (k, th));
+        near_threads(&shape, &at, &r, margin, all, &mut brute);
+        let mut tc = ThreadCache::default();
+        from_tree(&cm, (&shape, &at), &r, &tree, margin, &mut tc);
+        assert_eq!(tc.threads, brute);
+        let reach = shape.box_radius_m[0] + cm.thickest_thread_m + margin;
+        let beyond = |p: u32| (r[p as usize] - centre).norm() > reach;
+        let ends_beyond = brute
+            .iter()
+            .filter(|&&k| beyond(2 * k) && beyond(2 * k + 1));
+        let (found, crossing) = (brute.len(), ends_beyond.count());
+        assert!(
+            found > 30 && crossing > 10,
+            "{found} near, {crossing} with both ends beyond"
         );
     }
 }

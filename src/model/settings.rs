@@ -158,6 +158,57 @@ pub struct ContactModel {
     pub threads_end_at_points: bool,
     /// Radius of the thickest thread capsule \[m\] (0 without threads).
     pub thickest_thread_m: f64,
+    /// Per point index p, where its threads start in `point_threads`
+    /// (CSR, see [`ContactModel::threads_at`]; empty without threads).
+    pub point_thread_start: Vec<u32>,
+    /// Indices into `threads`, ascending per point.
+    pub point_threads: Vec<u32>,
+}
+
+impl ContactModel {
+    /// Set what follows from `threads` and `points`: whether every thread
+    /// end is a point, the thickest radius and the threads per point.
+    pub fn index_threads(&mut self) {
+        let is_point = |p: u32| self.points.binary_search(&p).is_ok();
+        let ends = |th: &ThreadCapsule| is_point(th.i) && is_point(th.j);
+        self.threads_end_at_points = self.threads.iter().all(ends);
+        self.thickest_thread_m = self
+            .threads
+            .iter()
+            .map(|th| th.radius_m)
+            .fold(0.0, f64::max);
+        // CSR: counts per point index up to the largest end, then the fill
+        let n = self
+            .threads
+            .iter()
+            .map(|th| th.i.max(th.j) as usize + 1)
+            .max();
+        let mut start = vec![0u32; n.map_or(0, |n| n + 1)];
+        for th in &self.threads {
+            start[th.i as usize + 1] += 1;
+            start[th.j as usize + 1] += 1;
+        }
+        for p in 1..start.len() {
+            start[p] += start[p - 1];
+        }
+        let mut fill = start.clone();
+        let mut list = vec![0u32; 2 * self.threads.len()];
+        for (th, k) in self.threads.iter().zip(0u32..) {
+            for p in [th.i as usize, th.j as usize] {
+                list[fill[p] as usize] = k;
+                fill[p] += 1;
+            }
+        }
+        (self.point_thread_start, self.point_threads) = (start, list);
+    }
+
+    /// The threads with an end at point `p`, ascending (none past the last end).
+    pub fn threads_at(&self, p: u32) -> &[u32] {
+        match self.point_thread_start.get(p as usize..p as usize + 2) {
+            Some(s) => &self.point_threads[s[0] as usize..s[1] as usize],
+            None => &[],
+        }
+    }
 }
 
 /// A net thread as a capsule, for thread-against-body contact.

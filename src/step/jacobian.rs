@@ -216,6 +216,8 @@ mod tests {
             points: vec![],
             threads_end_at_points: false,
             thickest_thread_m: 0.0,
+            point_thread_start: vec![],
+            point_threads: vec![],
         }
     }
 

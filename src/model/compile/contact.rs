@@ -72,6 +72,8 @@ pub(super) fn contact(spec: &ContactSpec, effects: &Effects) -> R<ContactModel> 
         threads: vec![],
         threads_end_at_points: false,
         thickest_thread_m: 0.0,
+        point_thread_start: vec![],
+        point_threads: vec![],
     })
 }
 
@@ -245,9 +247,7 @@ pub(super) fn set_threads(cm: &mut ContactModel, segments: &Segments, diameter_m
             radius_m: 0.5 * diameter_m[s],
         })
         .collect();
-    let is_point = |p: u32| cm.points.binary_search(&p).is_ok();
-    cm.threads_end_at_points = cm.threads.iter().all(|th| is_point(th.i) && is_point(th.j));
-    cm.thickest_thread_m = cm.threads.iter().map(|th| th.radius_m).fold(0.0, f64::max);
+    cm.index_threads();
 }
 
 /// The chaser and the target with their shapes, when the scene has both.
