@@ -150,23 +150,26 @@ impl Compound {
     }
 
     /// Every contact of the capsule from `a_body` to `b_body` (body axes,
-    /// from the centre of mass) \[m\] of radius `radius_m`, passed to `out`
-    /// with its place t along the segment.
+    /// from the centre of mass) \[m\] of radius `radius_m` with the boxes in
+    /// `boxes`, passed to `out` with its place t along the segment.
     pub fn segment_contacts(
         &self,
         a_body: &Vec3,
         b_body: &Vec3,
         radius_m: f64,
+        boxes: BoxMask,
         mut out: impl FnMut(f64, BodyContact),
     ) {
         for (k, (b, &plain)) in self.boxes.iter().zip(&self.plain).enumerate() {
             // a box's bounding sphere rejects most segments of a large net cheaply
-            if !segment_near(
-                a_body,
-                b_body,
-                &b.center_body_m,
-                self.box_radius_m[k] + radius_m,
-            ) {
+            if boxes & box_bit(k) == 0
+                || !segment_near(
+                    a_body,
+                    b_body,
+                    &b.center_body_m,
+                    self.box_radius_m[k] + radius_m,
+                )
+            {
                 continue;
             }
             let to_box = |p: &Vec3| {
@@ -199,6 +202,19 @@ impl Compound {
             );
         }
     }
+}
+
+/// A set of a compound's boxes, bit k for box k (bit 31 for box 31 and
+/// every one after it, so a set never leaves a box out).
+pub type BoxMask = u32;
+
+/// Every box.
+pub const ALL_BOXES: BoxMask = BoxMask::MAX;
+
+/// The bit of box `k` in a [`BoxMask`].
+#[inline]
+pub fn box_bit(k: usize) -> BoxMask {
+    1 << k.min(31)
 }
 
 /// Whether the segment from `a` to `b` comes within `reach` of `centre`.

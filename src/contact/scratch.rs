@@ -57,7 +57,7 @@ pub struct Record {
 /// segment moves no farther than its ends).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct ThreadCache {
-    /// Thread indices, ascending.
+    /// Thread indices, ascending: this evaluation's candidates.
     pub(crate) threads: Vec<u32>,
     /// Body position at the query \[m\].
     pub(crate) centre_m: Vec3,
@@ -67,8 +67,8 @@ pub(crate) struct ThreadCache {
     pub(crate) drift_m: f64,
     /// Set by a query.
     pub(crate) valid: bool,
-    /// This evaluation's candidates, ascending.
-    pub(crate) cand: Vec<u32>,
+    /// Per thread of `threads`, the boxes it came near ([`super::compound::BoxMask`]).
+    pub(crate) boxes: Vec<u32>,
     /// Query buffers: points near a box, and one bit per thread (set: an end is near).
     pub(crate) near_points: Vec<u32>,
     /// See `near_points`.

@@ -156,7 +156,7 @@ fn thread_pass(
     let mut tc = std::mem::take(&mut sc.thread_cache[on.si]);
     let tree = sc.tree.as_ref();
     super::threads::candidates(cm, (on.shape, &on.at), rv.0, (drift_m, tree), &mut tc);
-    let hit = (&tc.cand[..], on.target);
+    let hit = ((&tc.threads[..], &tc.boxes[..]), on.target);
     super::threads::apply(cm, on.b, on.shape, &on.at, rv, sink, sc, hit, records);
     sc.thread_cache[on.si] = tc;
 }

@@ -15,7 +15,7 @@
 //! then runs on the cached ones.
 
 use super::broad::SphereTree;
-use super::compound::{Compound, segment_near as near};
+use super::compound::{ALL_BOXES, BoxMask, Compound, box_bit, segment_near as near};
 use super::hunt_crossley;
 use super::query::pose;
 use super::scratch::{Record, Scratch, ThreadCache};
@@ -56,20 +56,31 @@ fn sphere_beyond(
     })
 }
 
-/// Whether thread `th` (ends `a`, `b` in body axes) comes within the
-/// bounding sphere of one of `shape`'s boxes plus its radius and `margin_m`.
-fn near_a_box(th: &ThreadCapsule, a: &Vec3, b: &Vec3, shape: &Compound, margin_m: f64) -> bool {
+/// The boxes of `shape` whose bounding sphere plus its radius and
+/// `margin_m` thread `th` (ends `a`, `b` in body axes) comes within, as a
+/// [`BoxMask`] (0: none).
+fn boxes_near(th: &ThreadCapsule, a: &Vec3, b: &Vec3, shape: &Compound, margin_m: f64) -> BoxMask {
     let reach = |rad: f64| rad + th.radius_m + margin_m;
-    let mut boxes = shape.boxes.iter().zip(&shape.box_radius_m);
-    boxes.any(|(bx, &rad)| near(a, b, &bx.center_body_m, reach(rad)))
+    let boxes = shape.boxes.iter().zip(&shape.box_radius_m);
+    let near_k = boxes.map(|(bx, &rad)| near(a, b, &bx.center_body_m, reach(rad)));
+    near_k
+        .enumerate()
+        .fold(0, |mask, (k, n)| if n { mask | box_bit(k) } else { mask })
 }
 
-/// This evaluation's candidate threads of `shape` at pose `at` into
-/// `tc.cand`, ascending: those whose segment comes within a box's bounding
-/// sphere plus a margin at the last query (re-queried when the ends'
-/// drift and the boxes' motion ate the margin). A thread left out cannot
-/// touch a box (the per-box test of [`Compound::segment_contacts`] would
-/// reject it), so the contacts are the brute-force ones.
+/// Whether thread `th` comes within a box's bounding sphere (see [`boxes_near`]).
+#[cfg(test)]
+fn near_a_box(th: &ThreadCapsule, a: &Vec3, b: &Vec3, shape: &Compound, margin_m: f64) -> bool {
+    boxes_near(th, a, b, shape, margin_m) != 0
+}
+
+/// This evaluation's candidate threads of `shape` at pose `at` in
+/// `tc.threads`, ascending, each with the boxes to test in `tc.boxes`:
+/// those whose bounding sphere plus a margin the segment came within at
+/// the last query (re-queried when the ends' drift and the boxes' motion
+/// ate the margin). A thread or box left out cannot touch (the per-box
+/// test of [`Compound::segment_contacts`] would reject it), so the
+/// contacts are the brute-force ones.
 pub(super) fn candidates(
     cm: &ContactModel,
     (shape, at): (&Compound, &Pose),
@@ -82,35 +93,37 @@ pub(super) fn candidates(
     let moved = tc.drift_m + shape.box_motion_m((at.r - tc.centre_m).norm(), &(at.c - tc.c_query));
     if !(tc.valid && moved < margin_m * (1.0 - CACHE_MARGIN_SHRINK)) {
         tc.threads.clear();
+        tc.boxes.clear();
         match tree.filter(|_| cm.threads_end_at_points) {
             None => {
                 let all = (0..cm.threads.len() as u32).map(|k| (k, &cm.threads[k as usize]));
-                near_threads(shape, at, r, margin_m, all, &mut tc.threads);
+                near_threads(shape, at, r, margin_m, all, tc);
             }
             Some(t) if all_far(t, shape, at, cm.thickest_thread_m + margin_m) => {}
             Some(t) => from_tree(cm, (shape, at), r, t, margin_m, tc),
         }
         (tc.centre_m, tc.c_query, tc.drift_m, tc.valid) = (at.r, at.c, 0.0, true);
     }
-    tc.cand.clear();
-    tc.cand.extend_from_slice(&tc.threads);
 }
 
-/// Push onto `out` those of `threads` (index, capsule; ascending) that come
-/// within a box's bounding sphere plus their radius and `margin_m`.
+/// Push onto `tc.threads` those of `threads` (index, capsule; ascending)
+/// that come within a box's bounding sphere plus their radius and
+/// `margin_m`, and those boxes onto `tc.boxes`.
 fn near_threads<'a>(
     shape: &Compound,
     at: &Pose,
     r: &[Vec3],
     margin_m: f64,
     threads: impl Iterator<Item = (u32, &'a ThreadCapsule)>,
-    out: &mut Vec<u32>,
+    tc: &mut ThreadCache,
 ) {
     for (k, th) in threads {
         let a = at.c * (r[th.i as usize] - at.r);
         let b = at.c * (r[th.j as usize] - at.r);
-        if near_a_box(th, &a, &b, shape, margin_m) {
-            out.push(k);
+        let mask = boxes_near(th, &a, &b, shape, margin_m);
+        if mask != 0 {
+            tc.threads.push(k);
+            tc.boxes.push(mask);
         }
     }
 }
@@ -152,32 +165,34 @@ fn from_tree(
             }
         }
     }
-    let marked = tc.marks.iter().zip(0u32..).flat_map(|(&word, w)| {
+    let marks = std::mem::take(&mut tc.marks);
+    let marked = marks.iter().zip(0u32..).flat_map(|(&word, w)| {
         let bits = std::iter::successors(Some(word), |&b| Some(b & b.wrapping_sub(1)));
         bits.take_while(|&b| b != 0)
             .map(move |b| 64 * w + b.trailing_zeros())
     });
     let threads = marked.map(|k| (k, &cm.threads[k as usize]));
-    near_threads(shape, at, r, margin_m, threads, &mut tc.threads);
+    near_threads(shape, at, r, margin_m, threads, tc);
+    tc.marks = marks;
 }
 
-/// Every contact of the threads `cand` with `shape` at pose `at`, calling
-/// `out(thread, t, contact)` (`contact` in body axes).
+/// Every contact of the threads `cand` (index, boxes to test) with `shape`
+/// at pose `at`, calling `out(thread, t, contact)` (`contact` in body axes).
 fn each_contact(
     cm: &ContactModel,
     shape: &Compound,
     at: &Pose,
     r: &[Vec3],
-    cand: impl IntoIterator<Item = u32>,
+    cand: impl IntoIterator<Item = (u32, BoxMask)>,
     mut out: impl FnMut(&ThreadCapsule, f64, &super::compound::BodyContact),
 ) {
-    for k in cand {
+    for (k, boxes) in cand {
         let th = &cm.threads[k as usize];
         let (a, b) = (
             at.c * (r[th.i as usize] - at.r),
             at.c * (r[th.j as usize] - at.r),
         );
-        shape.segment_contacts(&a, &b, th.radius_m, |t, c| {
+        shape.segment_contacts(&a, &b, th.radius_m, boxes, |t, c| {
             if t > 0.0 && t < 1.0 {
                 out(th, t, &c);
             }
@@ -195,11 +210,12 @@ pub(super) fn apply(
     (r, v): (&[Vec3], &[Vec3]),
     sink: &mut Sink,
     sc: &mut Scratch,
-    (cand, target): (&[u32], bool),
+    ((threads, boxes), target): ((&[u32], &[BoxMask]), bool),
     records: &mut Vec<Record>,
 ) {
     let ct = at.c.transpose();
-    each_contact(cm, shape, at, r, cand.iter().copied(), |th, t, k| {
+    let cand = threads.iter().copied().zip(boxes.iter().copied());
+    each_contact(cm, shape, at, r, cand, |th, t, k| {
         let (i, j) = (th.i as usize, th.j as usize);
         let arm = at.c * ((1.0 - t) * r[i] + t * r[j] - at.r);
         let n = ct * k.normal_body;
@@ -238,7 +254,7 @@ pub fn elastic_energy(model: &Model, cm: &ContactModel, y: &[f64], r: &[Vec3]) -
             w: w_b,
             c,
         };
-        let all = 0..cm.threads.len() as u32;
+        let all = (0..cm.threads.len() as u32).map(|k| (k, ALL_BOXES));
         each_contact(cm, shape, &at, r, all, |_, _, k| {
             e += hunt_crossley::elastic_energy(k.depth_m, cm.k_c);
         });
@@ -374,23 +390,7 @@ mod tests {
                 radius_m: 0.001 * (1.0 + (k % 3) as f64),
             })
             .collect();
-        let mut cm = crate::model::ContactModel {
-            node_radius_m: 0.01,
-            k_c: 1.0,
-            lambda: 0.0,
-            alpha_s_m: 0.0,
-            mu: 0.0,
-            v_s_m_s: 1e-4,
-            self_contact: false,
-            shapes: vec![],
-            points: (0..2 * N).collect(),
-            threads,
-            threads_end_at_points: false,
-            thickest_thread_m: 0.0,
-            point_thread_start: vec![],
-            point_threads: vec![],
-        };
-        cm.index_threads();
+        let cm = contact_model(threads, 2 * N);
         let mut tree = SphereTree::build(&cm.points, &r);
         let mut moved: f64 = 0.0;
         for p in &mut r {
@@ -400,12 +400,16 @@ mod tests {
         }
         tree.inflate(moved);
         let margin = CACHE_MARGIN_RADII * cm.node_radius_m;
-        let mut brute = vec![];
+        let mut by_force = ThreadCache::default();
         let all = cm.threads.iter().zip(0u32..).map(|(th, k)| (k, th));
-        near_threads(&shape, &at, &r, margin, all, &mut brute);
+        near_threads(&shape, &at, &r, margin, all, &mut by_force);
         let mut tc = ThreadCache::default();
         from_tree(&cm, (&shape, &at), &r, &tree, margin, &mut tc);
-        assert_eq!(tc.threads, brute);
+        assert_eq!(
+            (&tc.threads, &tc.boxes),
+            (&by_force.threads, &by_force.boxes)
+        );
+        let brute = by_force.threads;
         let reach = shape.box_radius_m[0] + cm.thickest_thread_m + margin;
         let beyond = |p: u32| (r[p as usize] - centre).norm() > reach;
         let ends_beyond = brute
@@ -416,5 +420,105 @@ mod tests {
             found > 30 && crossing > 10,
             "{found} near, {crossing} with both ends beyond"
         );
+    }
+
+    /// A contact model of `threads` on points 0..`n_points`, 1 cm knots.
+    fn contact_model(threads: Vec<ThreadCapsule>, n_points: u32) -> ContactModel {
+        let mut cm = ContactModel {
+            node_radius_m: 0.01,
+            k_c: 1.0,
+            lambda: 0.0,
+            alpha_s_m: 0.0,
+            mu: 0.0,
+            v_s_m_s: 1e-4,
+            self_contact: false,
+            shapes: vec![],
+            points: (0..n_points).collect(),
+            threads,
+            threads_end_at_points: false,
+            thickest_thread_m: 0.0,
+            point_thread_start: vec![],
+            point_threads: vec![],
+        };
+        cm.index_threads();
+        cm
+    }
+
+    /// Threads drifting about a turning, moving three-box body, the cache
+    /// asked at every step with the drift bound: every (thread, box) whose
+    /// exact per-box sphere test passes now is among the cached threads with
+    /// that box in its set, while the cache is reused between queries.
+    #[test]
+    fn the_cached_boxes_cover_every_box_a_thread_nears() {
+        let mut rand = rng(11);
+        let plain = |c: Vec3, h: Vec3| OrientedBox {
+            center_body_m: c,
+            c_body_to_box: Mat3::identity(),
+            half_m: h,
+        };
+        let shape = Compound::new(vec![
+            plain(Vec3::zeros(), Vec3::new(1.0, 0.4, 0.4)),
+            plain(Vec3::new(-1.4, 0.0, 0.0), Vec3::new(0.3, 0.1, 0.1)),
+            plain(Vec3::new(-2.5, 0.0, 0.0), Vec3::new(0.6, 0.5, 0.02)),
+        ]);
+        const N: u32 = 200;
+        let mut r = vec![];
+        for _ in 0..N {
+            let p = Vec3::new(4.0 * rand() - 1.0, 2.0 * rand(), 2.0 * rand());
+            let d = Vec3::new(rand(), rand(), rand()) * 0.6;
+            r.extend([p - d, p + d]);
+        }
+        let threads = (0..N).map(|k| ThreadCapsule {
+            i: 2 * k,
+            j: 2 * k + 1,
+            radius_m: 0.002,
+        });
+        let cm = contact_model(threads.collect(), 2 * N);
+        let mut tc = ThreadCache::default();
+        let (mut queries, mut near_pairs) = (0, 0);
+        let v = Vec3::new(rand(), rand(), rand()) * 0.2;
+        for step in 0..400 {
+            let angle = 0.0005 * step as f64;
+            let c = *nalgebra::Rotation3::from_axis_angle(&Vec3::z_axis(), angle).matrix();
+            let at = Pose {
+                r: Vec3::new(0.0002 * step as f64, 0.0, 0.0),
+                v: Vec3::zeros(),
+                w: Vec3::zeros(),
+                c,
+            };
+            let mut moved: f64 = 0.0;
+            for (k, p) in r.iter_mut().enumerate() {
+                let d =
+                    v * (1.0 + (k % 5) as f64) * 0.002 + Vec3::new(rand(), rand(), rand()) * 0.001;
+                *p += d;
+                moved = moved.max(d.norm());
+            }
+            let was_valid = tc.valid && step > 0;
+            let before = tc.centre_m;
+            candidates(&cm, (&shape, &at), &r, (moved, None), &mut tc);
+            queries += usize::from(!was_valid || tc.centre_m != before);
+            for (k, th) in (0u32..).zip(&cm.threads) {
+                let (a, b) = (
+                    at.c * (r[th.i as usize] - at.r),
+                    at.c * (r[th.j as usize] - at.r),
+                );
+                for (j, (bx, &rad)) in shape.boxes.iter().zip(&shape.box_radius_m).enumerate() {
+                    if near(&a, &b, &bx.center_body_m, rad + th.radius_m) {
+                        near_pairs += 1;
+                        let slot = tc.threads.binary_search(&k);
+                        let mask = slot.map(|s| tc.boxes[s]).unwrap_or(0);
+                        assert!(
+                            mask & box_bit(j) != 0,
+                            "step {step}: thread {k} near box {j}, not cached"
+                        );
+                    }
+                }
+            }
+        }
+        assert!(
+            queries > 5 && queries < 200,
+            "{queries} queries in 400 steps"
+        );
+        assert!(near_pairs > 1000, "{near_pairs} (thread, box) pairs near");
     }
 }
