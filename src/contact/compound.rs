@@ -149,6 +149,23 @@ impl Compound {
         d_r_m + turn
     }
 
+    /// A lower bound on the distance from the segment `a_body`-`b_body`
+    /// (body axes) to box `k` \[m\]: the most by which both ends lie beyond
+    /// one face's plane (negative when none), and the largest end
+    /// coordinate in box axes \[m\], for a rounding allowance.
+    pub fn slab_gap_m(&self, k: usize, a_body: &Vec3, b_body: &Vec3) -> (f64, f64) {
+        let b = &self.boxes[k];
+        let qa = b.c_body_to_box * (a_body - b.center_body_m);
+        let qb = b.c_body_to_box * (b_body - b.center_body_m);
+        let (mut gap, mut big) = (f64::NEG_INFINITY, 0.0f64);
+        for i in 0..3 {
+            let (lo, hi) = (qa[i].min(qb[i]), qa[i].max(qb[i]));
+            gap = gap.max(lo - b.half_m[i]).max(-hi - b.half_m[i]);
+            big = big.max(lo.abs()).max(hi.abs());
+        }
+        (gap, big)
+    }
+
     /// Every contact of the capsule from `a_body` to `b_body` (body axes,
     /// from the centre of mass) \[m\] of radius `radius_m` with the boxes in
     /// `boxes`, passed to `out` with its place t along the segment.

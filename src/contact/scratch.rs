@@ -69,6 +69,9 @@ pub(crate) struct ThreadCache {
     pub(crate) valid: bool,
     /// Per thread of `threads`, the boxes it came near ([`super::compound::BoxMask`]).
     pub(crate) boxes: Vec<u32>,
+    /// Largest distance of a cached thread's end from the body's centre
+    /// of mass at the query \[m\].
+    pub(crate) ends_m: f64,
     /// Query buffers: points near a box, and one bit per thread (set: an end is near).
     pub(crate) near_points: Vec<u32>,
     /// See `near_points`.

@@ -29,6 +29,9 @@ const CACHE_MARGIN_RADII: f64 = 2.0;
 /// Relative shrink of the margin: round-off in the drift sum never keeps a stale cache.
 const CACHE_MARGIN_SHRINK: f64 = 1e-9;
 
+/// Relative allowance for round-off in a box's slab gap (far above it).
+const SLAB_ROUND: f64 = 1e-6;
+
 /// Relative growth of the far test's reach against round-off in the body axes.
 const FAR_GROWTH: f64 = 1e-9;
 
@@ -90,10 +93,16 @@ pub(super) fn candidates(
 ) {
     let margin_m = CACHE_MARGIN_RADII * cm.node_radius_m;
     tc.drift_m += drift_m;
-    let moved = tc.drift_m + shape.box_motion_m((at.r - tc.centre_m).norm(), &(at.c - tc.c_query));
+    let (d_r, d_c) = ((at.r - tc.centre_m).norm(), at.c - tc.c_query);
+    let sphere_moved = tc.drift_m + shape.box_motion_m(d_r, &d_c);
+    // a cached end, at most ends_m + drift + d_r from the centre of mass,
+    // moves in a box's axes by at most its drift, d_r and |dC|_F x that
+    let surface_moved = tc.drift_m + d_r + d_c.norm() * (tc.ends_m + tc.drift_m + d_r);
+    let moved = sphere_moved.max(surface_moved);
     if !(tc.valid && moved < margin_m * (1.0 - CACHE_MARGIN_SHRINK)) {
         tc.threads.clear();
         tc.boxes.clear();
+        tc.ends_m = 0.0;
         match tree.filter(|_| cm.threads_end_at_points) {
             None => {
                 let all = (0..cm.threads.len() as u32).map(|k| (k, &cm.threads[k as usize]));
@@ -108,7 +117,9 @@ pub(super) fn candidates(
 
 /// Push onto `tc.threads` those of `threads` (index, capsule; ascending)
 /// that come within a box's bounding sphere plus their radius and
-/// `margin_m`, and those boxes onto `tc.boxes`.
+/// `margin_m`, and onto `tc.boxes` those boxes, less the ones whose slab
+/// gap is beyond the radius and `margin_m` (the segment is that far from
+/// the box itself); `tc.ends_m` takes their ends' distance.
 fn near_threads<'a>(
     shape: &Compound,
     at: &Pose,
@@ -120,8 +131,18 @@ fn near_threads<'a>(
     for (k, th) in threads {
         let a = at.c * (r[th.i as usize] - at.r);
         let b = at.c * (r[th.j as usize] - at.r);
-        let mask = boxes_near(th, &a, &b, shape, margin_m);
+        let near_sphere = boxes_near(th, &a, &b, shape, margin_m);
+        let mut mask = near_sphere;
+        // bit 31 stands for every box from 31 on: only the others are dropped
+        for kb in (0..shape.boxes.len().min(31)).filter(|&kb| near_sphere & box_bit(kb) != 0) {
+            let (gap, big) = shape.slab_gap_m(kb, &a, &b);
+            let reach = th.radius_m + margin_m;
+            if gap > reach + SLAB_ROUND * (reach + big) {
+                mask &= !box_bit(kb);
+            }
+        }
         if mask != 0 {
+            tc.ends_m = tc.ends_m.max(a.norm()).max(b.norm());
             tc.threads.push(k);
             tc.boxes.push(mask);
         }
@@ -444,10 +465,12 @@ mod tests {
         cm
     }
 
-    /// Threads drifting about a turning, moving three-box body, the cache
-    /// asked at every step with the drift bound: every (thread, box) whose
-    /// exact per-box sphere test passes now is among the cached threads with
-    /// that box in its set, while the cache is reused between queries.
+    /// Threads drifting about a turning, moving body of three boxes crossed
+    /// at its centre (so only the surface term bounds the turn), the cache
+    /// asked at every step with the drift bound: every (thread, box) that
+    /// touches now, or that the evaluation's sphere and slab tests leave
+    /// open, is among the cached threads with that box in its set, while the
+    /// cache is reused between queries.
     #[test]
     fn the_cached_boxes_cover_every_box_a_thread_nears() {
         let mut rand = rng(11);
@@ -457,9 +480,13 @@ mod tests {
             half_m: h,
         };
         let shape = Compound::new(vec![
-            plain(Vec3::zeros(), Vec3::new(1.0, 0.4, 0.4)),
-            plain(Vec3::new(-1.4, 0.0, 0.0), Vec3::new(0.3, 0.1, 0.1)),
-            plain(Vec3::new(-2.5, 0.0, 0.0), Vec3::new(0.6, 0.5, 0.02)),
+            plain(Vec3::zeros(), Vec3::new(2.5, 0.15, 0.15)),
+            plain(Vec3::zeros(), Vec3::new(0.1, 1.5, 0.1)),
+            OrientedBox {
+                center_body_m: Vec3::zeros(),
+                c_body_to_box: *nalgebra::Rotation3::from_axis_angle(&Vec3::x_axis(), 0.5).matrix(),
+                half_m: Vec3::new(0.6, 0.5, 0.02),
+            },
         ]);
         const N: u32 = 200;
         let mut r = vec![];
@@ -475,13 +502,13 @@ mod tests {
         });
         let cm = contact_model(threads.collect(), 2 * N);
         let mut tc = ThreadCache::default();
-        let (mut queries, mut near_pairs) = (0, 0);
+        let (mut queries, mut near_pairs, mut touching) = (0, 0, 0);
         let v = Vec3::new(rand(), rand(), rand()) * 0.2;
         for step in 0..400 {
-            let angle = 0.0005 * step as f64;
+            let angle = 0.002 * step as f64;
             let c = *nalgebra::Rotation3::from_axis_angle(&Vec3::z_axis(), angle).matrix();
             let at = Pose {
-                r: Vec3::new(0.0002 * step as f64, 0.0, 0.0),
+                r: Vec3::new(0.0001 * step as f64, 0.0, 0.0),
                 v: Vec3::zeros(),
                 w: Vec3::zeros(),
                 c,
@@ -503,15 +530,24 @@ mod tests {
                     at.c * (r[th.j as usize] - at.r),
                 );
                 for (j, (bx, &rad)) in shape.boxes.iter().zip(&shape.box_radius_m).enumerate() {
-                    if near(&a, &b, &bx.center_body_m, rad + th.radius_m) {
-                        near_pairs += 1;
-                        let slot = tc.threads.binary_search(&k);
-                        let mask = slot.map(|s| tc.boxes[s]).unwrap_or(0);
-                        assert!(
-                            mask & box_bit(j) != 0,
-                            "step {step}: thread {k} near box {j}, not cached"
-                        );
-                    }
+                    // what the evaluation's test does not reject before the closest point
+                    let sphere = near(&a, &b, &bx.center_body_m, rad + th.radius_m);
+                    let open = sphere && shape.slab_gap_m(j, &a, &b).0 <= th.radius_m;
+                    let mut touches = false;
+                    shape.segment_contacts(&a, &b, th.radius_m, box_bit(j), |_, _| touches = true);
+                    let slot = tc.threads.binary_search(&k);
+                    let mask = slot.map(|s| tc.boxes[s]).unwrap_or(0);
+                    let cached = mask & box_bit(j) != 0;
+                    assert!(
+                        cached || !open,
+                        "step {step}: thread {k} open to box {j}, not cached"
+                    );
+                    assert!(
+                        cached || !touches,
+                        "step {step}: thread {k} touches box {j}, not cached"
+                    );
+                    near_pairs += usize::from(open);
+                    touching += usize::from(touches);
                 }
             }
         }
@@ -519,6 +555,9 @@ mod tests {
             queries > 5 && queries < 200,
             "{queries} queries in 400 steps"
         );
-        assert!(near_pairs > 1000, "{near_pairs} (thread, box) pairs near");
+        assert!(
+            near_pairs > 1000 && touching > 1000,
+            "{near_pairs} (thread, box) pairs open, {touching} touching"
+        );
     }
 }
