@@ -53,8 +53,10 @@ pub struct Record {
 
 /// Thread candidate cache of one shape body: the threads within one of its
 /// boxes' bounding spheres + their radius + a margin at the last query,
-/// reused until the points' drift plus the boxes' motion eats the margin (a
-/// segment moves no farther than its ends).
+/// each with those boxes (less those it lies beyond a face plane of by more
+/// than the radius and margin), reused until the points' drift plus the
+/// boxes' motion (and their surfaces' turn at the cached ends) eats the
+/// margin (a segment moves no farther than its ends).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct ThreadCache {
     /// Thread indices, ascending: this evaluation's candidates.

@@ -8,11 +8,12 @@
 //! the shares act at r_i and r_j, whose weighted sum is c.
 //!
 //! Broad phase: per body a cache of the threads whose segment comes within
-//! one of its boxes' bounding spheres plus their radius and a margin,
-//! re-queried by brute force when the ends' drift and the boxes' motion eat
-//! the margin (in O(boxes) while the points' lazy tree says the whole net
-//! is beyond every box: a net in flight); each box's exact sphere test
-//! then runs on the cached ones.
+//! one of its boxes' bounding spheres plus their radius and a margin, each
+//! with those boxes less the ones it lies beyond a face plane of by more
+//! than that; re-queried when the ends' drift and the boxes' motion eat the
+//! margin, from the points' lazy tree (O(boxes) while it says the whole net
+//! is beyond every box: a net in flight) or by brute force without one;
+//! each of its boxes' exact sphere test then runs on the cached ones.
 
 use super::broad::SphereTree;
 use super::compound::{ALL_BOXES, BoxMask, Compound, box_bit, segment_near as near};
