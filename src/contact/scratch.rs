@@ -3,6 +3,7 @@
 //! shape body's candidate cache. Part of the step's workspace.
 
 use super::broad::SphereTree;
+use super::compound::BoxMask;
 use crate::math::{Mat3, Vec3};
 
 /// Candidate cache of one shape body (a Verlet list): the points within
@@ -69,8 +70,8 @@ pub(crate) struct ThreadCache {
     pub(crate) drift_m: f64,
     /// Set by a query.
     pub(crate) valid: bool,
-    /// Per thread of `threads`, the boxes it came near ([`super::compound::BoxMask`]).
-    pub(crate) boxes: Vec<u32>,
+    /// Per thread of `threads`, the boxes to test.
+    pub(crate) boxes: Vec<BoxMask>,
     /// Largest distance of a cached thread's end from the body's centre
     /// of mass at the query \[m\].
     pub(crate) ends_m: f64,

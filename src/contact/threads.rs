@@ -151,10 +151,11 @@ fn near_threads<'a>(
 }
 
 /// The re-query of [`candidates`] from the points' tree: a segment within
-/// reach of a box centre has an end within reach plus half its length, so
-/// the threads at the tree's points that near (a superset, marked one bit
-/// per thread) go through the exact test in ascending order, which gives
-/// the brute-force list.
+/// reach of a box centre has an end within reach plus half its length (the
+/// longest thread's, from one pass over the ends), so the threads at the
+/// tree's points that near (a superset, marked one bit per thread) go
+/// through the exact test in ascending order, which gives the brute-force
+/// list.
 fn from_tree(
     cm: &ContactModel,
     (shape, at): (&Compound, &Pose),
