@@ -5,7 +5,7 @@
 //! function of the configuration, so the ledger closes.
 
 use super::box_point::{BoxContact, sphere_box};
-use super::segment_box::segment_box;
+use super::segment_box::{segment_box, slab_gap};
 use crate::math::{Mat3, Vec3};
 
 /// One box of a compound.
@@ -157,13 +157,10 @@ impl Compound {
         let b = &self.boxes[k];
         let qa = b.c_body_to_box * (a_body - b.center_body_m);
         let qb = b.c_body_to_box * (b_body - b.center_body_m);
-        let (mut gap, mut big) = (f64::NEG_INFINITY, 0.0f64);
-        for i in 0..3 {
-            let (lo, hi) = (qa[i].min(qb[i]), qa[i].max(qb[i]));
-            gap = gap.max(lo - b.half_m[i]).max(-hi - b.half_m[i]);
-            big = big.max(lo.abs()).max(hi.abs());
-        }
-        (gap, big)
+        let axes = (0..3).map(|i| slab_gap(&qa, &qb, &b.half_m, i));
+        axes.fold((f64::NEG_INFINITY, 0.0), |(g, m), (gap, big)| {
+            (g.max(gap), m.max(big))
+        })
     }
 
     /// Every contact of the capsule from `a_body` to `b_body` (body axes,

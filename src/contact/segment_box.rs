@@ -143,10 +143,21 @@ fn deepest(a: &Vec3, d: &Vec3, half_m: &Vec3) -> f64 {
 /// [`closest`] would find at least the radius away.
 fn outside_a_slab(a: &Vec3, b: &Vec3, radius_m: f64, half_m: &Vec3) -> bool {
     (0..3).any(|k| {
-        let (lo, hi) = (a[k].min(b[k]), a[k].max(b[k]));
-        let margin = radius_m + 1e-9 * (radius_m + lo.abs().max(hi.abs()));
-        lo - half_m[k] > margin || -hi - half_m[k] > margin
+        let (gap, big) = slab_gap(a, b, half_m, k);
+        gap > radius_m + 1e-9 * (radius_m + big)
     })
+}
+
+/// On box axis `k`: how far both ends (box frame) lie beyond one of its two
+/// face planes \[m\] (negative when the segment meets the slab), and the
+/// larger end coordinate's magnitude there \[m\] (for a rounding margin).
+#[inline]
+pub fn slab_gap(a: &Vec3, b: &Vec3, half_m: &Vec3, k: usize) -> (f64, f64) {
+    let (lo, hi) = (a[k].min(b[k]), a[k].max(b[k]));
+    (
+        (lo - half_m[k]).max(-hi - half_m[k]),
+        lo.abs().max(hi.abs()),
+    )
 }
 
 /// Contact of the capsule from `a` to `b` \[m\] of radius `radius_m` with the

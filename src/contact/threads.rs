@@ -72,12 +72,6 @@ fn boxes_near(th: &ThreadCapsule, a: &Vec3, b: &Vec3, shape: &Compound, margin_m
         .fold(0, |mask, (k, n)| if n { mask | box_bit(k) } else { mask })
 }
 
-/// Whether thread `th` comes within a box's bounding sphere (see [`boxes_near`]).
-#[cfg(test)]
-fn near_a_box(th: &ThreadCapsule, a: &Vec3, b: &Vec3, shape: &Compound, margin_m: f64) -> bool {
-    boxes_near(th, a, b, shape, margin_m) != 0
-}
-
 /// This evaluation's candidate threads of `shape` at pose `at` in
 /// `tc.threads`, ascending, each with the boxes to test in `tc.boxes`:
 /// those whose bounding sphere plus a margin the segment came within at
@@ -305,7 +299,7 @@ mod tests {
     /// Knots on a sphere joined in a chain, their tree built, then moved and
     /// the tree inflated by the largest move (as the lazy tree is): wherever
     /// its root sphere, or the tightest sphere about the knots, says no
-    /// thread is near, the brute-force test near_a_box finds none; it says
+    /// thread is near, the brute-force test boxes_near finds none; it says
     /// so at the far placements and not at the near ones.
     #[test]
     fn all_far_is_never_wrong_and_answers_when_far() {
@@ -363,7 +357,7 @@ mod tests {
                     at.c * (r[i as usize] - at.r),
                     at.c * (r[i as usize + 1] - at.r),
                 );
-                near_a_box(&th, &a, &b, &shape, margin)
+                boxes_near(&th, &a, &b, &shape, margin) != 0
             });
             assert!(
                 !(far && any_near),
