@@ -10,7 +10,7 @@
 //! setting within 1 mm there against issue 12's 10 ms CPU per simulated
 //! second.
 //!
-//! `cargo run --release --example bench_deploy [-- --csv out/work_precision.csv]`
+//! `cargo run --release --example bench_deploy [-- --csv out/work_precision.csv] [--only verlet]`
 //! Times are this thread's CPU time (robust to a loaded machine); ratios
 //! between rows of one run are the figures to quote.
 
@@ -217,6 +217,14 @@ fn main() {
         "CPU @0.01 s",
         "max err 0-0.4s"
     );
+    // `--only <text>`: the cases whose label contains it
+    if let Some(only) = args
+        .iter()
+        .position(|a| a == "--only")
+        .and_then(|i| args.get(i + 1))
+    {
+        cases.retain(|(label, _)| label.contains(only.as_str()));
+    }
     let mut rows = vec![];
     for (label, ov) in cases {
         match run(&label, ov, &reference, until) {

@@ -11,7 +11,7 @@
 //! threads against one alone, in wall time (threads inside one run did
 //! not pay: docs/design.md).
 //!
-//! `cargo run --release --example bench_envisat [-- --quick]` (--quick:
+//! `cargo run --release --example bench_envisat [-- --quick] [--method rk4]` (--quick:
 //! the growth rows only). Times are this thread's CPU time unless wall.
 
 use tethernet::scene::{self, Overrides};
@@ -127,9 +127,11 @@ fn contact_row(cells: usize, brute: bool) {
 }
 
 fn main() {
-    let quick = std::env::args().any(|a| a == "--quick");
+    let args: Vec<String> = std::env::args().collect();
+    let quick = args.iter().any(|a| a == "--quick");
+    let ov = common::method_overrides(&args);
     if !quick {
-        let mut sim = Simulation::from_source("envisat", None, &Overrides::default()).unwrap();
+        let mut sim = Simulation::from_source("envisat", None, &ov).unwrap();
         let flight = timed(&mut sim, 10.0, "deployment (free flight)");
         while !sim.outputs().contact_impact {
             let t = sim.time();

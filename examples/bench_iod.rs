@@ -13,7 +13,7 @@
 //! broad-phase cost per step for a 3,025-knot net far from the target,
 //! tree against brute force.
 //!
-//! `cargo run --release --example bench_iod [-- --tow 400 --every 20 --no-profile]`
+//! `cargo run --release --example bench_iod [-- --tow 400 --every 20 --no-profile --method rk4]`
 
 use std::time::Instant;
 use tethernet::contact::broad::SphereTree;
@@ -36,7 +36,8 @@ fn main() {
     let tow_s = arg(&args, "--tow").unwrap_or(400.0);
     let every = arg(&args, "--every").unwrap_or(tow_s / 10.0);
     let profile = !args.iter().any(|a| a == "--no-profile");
-    let mut sim = Simulation::from_source("iod", None, &Default::default()).expect("iod preset");
+    let ov = common::method_overrides(&args);
+    let mut sim = Simulation::from_source("iod", None, &ov).expect("iod preset");
     sim.set_stage_profile(profile);
     let m = sim.model();
     println!(

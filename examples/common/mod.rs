@@ -43,6 +43,31 @@ pub fn arg(args: &[String], name: &str) -> Option<f64> {
         .and_then(|s| s.parse().ok())
 }
 
+/// The scheme after `--method <name>` in `args` (default: the scene's),
+/// as overrides; an unknown name stops the benchmark with the list.
+#[allow(dead_code)] // not every benchmark takes it
+pub fn method_overrides(args: &[String]) -> tethernet::scene::Overrides {
+    let Some(name) = args
+        .iter()
+        .position(|a| a == "--method")
+        .and_then(|i| args.get(i + 1))
+    else {
+        return Default::default();
+    };
+    let all = tethernet::scene::Method::ALL;
+    let Some(method) = all.iter().find(|m| m.name() == name.as_str()) else {
+        eprintln!(
+            "--method {name}: expected {}",
+            tethernet::scene::Method::names_listed()
+        );
+        std::process::exit(2);
+    };
+    tethernet::scene::Overrides {
+        method: Some(*method),
+        ..Default::default()
+    }
+}
+
 /// Communication step of the IOD host [s].
 pub const IOD_COMM_S: f64 = 0.05;
 
