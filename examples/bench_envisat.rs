@@ -12,7 +12,8 @@
 //! not pay: docs/design.md).
 //!
 //! `cargo run --release --example bench_envisat [-- --quick] [--method rk4]` (--quick:
-//! the growth rows only). Times are this thread's CPU time unless wall.
+//! the growth rows only; --method: the scheme of the free flight and the
+//! capture, the other rows keep the scene's). Times are this thread's CPU time unless wall.
 
 use tethernet::scene::{self, Overrides};
 use tethernet::sim::Simulation;

@@ -95,9 +95,10 @@ fn main() {
     });
     println!("final state hash {hash:016x}");
     println!(
-        "\ncapture {:.2} s + towing {tow_s} s at {} N (verlet, comm step {IOD_COMM_S} s); impact at {}",
+        "\ncapture {:.2} s + towing {tow_s} s at {} N ({}, comm step {IOD_COMM_S} s); impact at {}",
         law.tow_from_s.unwrap_or(t_end),
         IodHostLaw::THRUST_N,
+        sim.model().integrator.method.name(),
         law.impact_s.map_or("never".into(), |t| format!("{t:.2} s"))
     );
     println!(

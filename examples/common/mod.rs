@@ -45,7 +45,6 @@ pub fn arg(args: &[String], name: &str) -> Option<f64> {
 
 /// The scheme after `--method <name>` in `args` (default: the scene's),
 /// as overrides; an unknown name stops the benchmark with the list.
-#[allow(dead_code)] // not every benchmark takes it
 pub fn method_overrides(args: &[String]) -> tethernet::scene::Overrides {
     let Some(name) = args
         .iter()
