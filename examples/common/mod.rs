@@ -53,16 +53,12 @@ pub fn method_overrides(args: &[String]) -> tethernet::scene::Overrides {
     else {
         return Default::default();
     };
-    let all = tethernet::scene::Method::ALL;
-    let Some(method) = all.iter().find(|m| m.name() == name.as_str()) else {
-        eprintln!(
-            "--method {name}: expected {}",
-            tethernet::scene::Method::names_listed()
-        );
+    let method = tethernet::scene::Method::from_name(name).unwrap_or_else(|e| {
+        eprintln!("--method {name}: {e}");
         std::process::exit(2);
-    };
+    });
     tethernet::scene::Overrides {
-        method: Some(*method),
+        method: Some(method),
         ..Default::default()
     }
 }

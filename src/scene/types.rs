@@ -813,6 +813,14 @@ impl Method {
         }
     }
 
+    /// The scheme a scene file names `name`; the error lists the names.
+    pub fn from_name(name: &str) -> Result<Method, String> {
+        Method::ALL
+            .into_iter()
+            .find(|m| m.name() == name)
+            .ok_or_else(|| format!("expected {}", Method::names_listed()))
+    }
+
     /// One line for users.
     pub fn description(self) -> &'static str {
         match self {

@@ -43,7 +43,7 @@ enum Command {
         #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
         until: f64,
         /// Integrators to time (comma separated); default all.
-        #[arg(long, value_delimiter = ',', value_parser = parse_method)]
+        #[arg(long, value_delimiter = ',', value_parser = Method::from_name)]
         methods: Vec<Method>,
     },
 }
@@ -58,7 +58,7 @@ struct SceneArgs {
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
     /// Integrator: verlet, rk4, dopri5 or implicit (the scene's by default).
-    #[arg(long, value_parser = parse_method)]
+    #[arg(long, value_parser = Method::from_name)]
     method: Option<Method>,
     /// Integrator step, or dopri5's largest step [s].
     #[arg(long, allow_hyphen_values = true)]
@@ -102,13 +102,6 @@ struct RunArgs {
     /// Progress bar on stderr: auto (when stdout and stderr are terminals, runs over a second), always or never.
     #[arg(long, default_value = "auto", value_parser = ["auto", "always", "never"])]
     progress: String,
-}
-
-fn parse_method(s: &str) -> Result<Method, String> {
-    Method::ALL
-        .into_iter()
-        .find(|m| m.name() == s)
-        .ok_or_else(|| format!("expected {}", Method::names_listed()))
 }
 
 fn main() -> ExitCode {
