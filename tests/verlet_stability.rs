@@ -112,6 +112,9 @@ impl System for FixedStep<'_> {
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.dynamics.rhs(t, y, dy)
     }
+    fn rhs_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.dynamics.rhs_kick(t, y, dy)
+    }
     fn stable_step(&mut self, _t: f64, _y: &[f64]) -> f64 {
         self.h_s
     }
@@ -130,6 +133,37 @@ fn bound_at_start(model: &Model, reference: &Reference) -> f64 {
         evals: 0,
     };
     d.stable_step(&model.y0)
+}
+
+/// Verlet's evaluation is `rhs` less the node positions' rates: every
+/// other entry has the same bits, those entries are left as they were.
+#[test]
+fn verlet_evaluation_is_rhs_without_the_node_position_rates() {
+    let (model, reference) = net_model();
+    let inputs = Inputs::default();
+    let mut ws = Workspace::for_model(&model);
+    let mut d = Dynamics {
+        model: &model,
+        rigging: &model.rigging,
+        inputs: &inputs,
+        reference: &reference,
+        ws: &mut ws,
+        evals: 0,
+    };
+    let n = model.y0.len();
+    let (mut full, mut kick) = (vec![0.0; n], vec![f64::NAN; n]);
+    d.rhs(0.0, &model.y0, &mut full);
+    d.rhs_kick(0.0, &model.y0, &mut kick);
+    let lay = model.layout;
+    let node_pos = lay.node_r(0)..lay.node_r(lay.n_nodes);
+    for i in 0..n {
+        if node_pos.contains(&i) {
+            assert!(kick[i].is_nan(), "entry {i} written: {}", kick[i]);
+        } else {
+            assert_eq!(kick[i].to_bits(), full[i].to_bits(), "entry {i}");
+        }
+    }
+    assert!(full[node_pos].iter().any(|&v| v != 0.0), "velocities set");
 }
 
 /// Energy balance (mechanical + dissipated) of `y` [J].

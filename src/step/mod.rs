@@ -51,6 +51,17 @@ pub struct Dynamics<'a> {
 impl Dynamics<'_> {
     /// Evaluate `dy = f(t, y)`.
     pub fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.evaluate(t, y, dy, true);
+    }
+
+    /// `rhs` without the node positions' rates (dy's entries left as
+    /// they were), for a scheme that drifts them with y's own velocities.
+    pub fn rhs_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.evaluate(t, y, dy, false);
+    }
+
+    /// `rhs`, with the node positions' rates when `node_rates`.
+    fn evaluate(&mut self, t: f64, y: &[f64], dy: &mut [f64], node_rates: bool) {
         self.evals += 1;
         let mut lap = Lap::start(self.ws.profile.is_some());
         (self.ws.ref_r, self.ws.ref_v) = self.ws.ref_cache.state_at(self.reference, t);
@@ -76,7 +87,7 @@ impl Dynamics<'_> {
         }
         t_other += lap.lap();
         self.attachments();
-        self.derivatives(y, dy);
+        self.derivatives(y, dy, node_rates);
         if let Some(p) = &mut self.ws.profile {
             p.rhs_calls += 1;
             p.kinematics_s += t_kin;
@@ -207,15 +218,15 @@ impl Dynamics<'_> {
 
     /// Stage 5: Newton for nodes and bodies, Euler and the quaternion
     /// kinematics for bodies, the ledger rates.
-    fn derivatives(&mut self, y: &[f64], dy: &mut [f64]) {
+    fn derivatives(&mut self, y: &[f64], dy: &mut [f64], node_rates: bool) {
         let (m, masses, ws) = (self.model, &self.rigging.masses, &*self.ws);
         let lay = m.layout;
         let n = m.n_nodes();
-        for (d, v) in dy[lay.node_r(0)..lay.node_r(n)]
-            .chunks_exact_mut(3)
-            .zip(&ws.v[..n])
-        {
-            d.copy_from_slice(v.as_slice());
+        if node_rates {
+            let rates = dy[lay.node_r(0)..lay.node_r(n)].chunks_exact_mut(3);
+            for (d, v) in rates.zip(&ws.v[..n]) {
+                d.copy_from_slice(v.as_slice());
+            }
         }
         let acc = dy[lay.node_v(0)..lay.node_v(n)].chunks_exact_mut(3);
         for ((d, f), im) in acc.zip(&ws.f[..n]).zip(&masses.node_inv_kg) {

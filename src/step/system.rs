@@ -20,6 +20,10 @@ impl System for Dynamics<'_> {
         Dynamics::rhs(self, t, y, dy)
     }
 
+    fn rhs_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        Dynamics::rhs_kick(self, t, y, dy)
+    }
+
     fn stable_step(&mut self, t: f64, y: &[f64]) -> f64 {
         (self.ws.ref_r, self.ws.ref_v) = self.ws.ref_cache.state_at(self.reference, t);
         Dynamics::stable_step(self, y)
