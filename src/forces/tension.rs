@@ -41,6 +41,9 @@ pub fn elastic_energy(r_ij: Vec3, l0: f64, k: f64) -> f64 {
 /// tension in `tension`, return the total dissipated power \[W\].
 pub fn apply(seg: &Segments, r: &[Vec3], v: &[Vec3], f: &mut [Vec3], tension: &mut [f64]) -> f64 {
     let mut power = 0.0;
+    // one length for the three point arrays: one bounds check per end, not three
+    let np = r.len();
+    let (v, f) = (&v[..np], &mut f[..np]);
     let ends = seg.i.iter().zip(&seg.j);
     let laws = seg.l0_m.iter().zip(&seg.k_n_m).zip(&seg.c_n_s_m);
     for (((&i, &j), ((&l0, &k), &c)), t_out) in ends.zip(laws).zip(tension.iter_mut()) {
