@@ -112,8 +112,8 @@ impl System for FixedStep<'_> {
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.dynamics.rhs(t, y, dy)
     }
-    fn rhs_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
-        self.dynamics.rhs_kick(t, y, dy)
+    fn rhs_kick(&mut self, t: f64, y: &mut [f64], dy: &mut [f64], c: f64) {
+        self.dynamics.rhs_kick(t, y, dy, c)
     }
     fn stable_step(&mut self, _t: f64, _y: &[f64]) -> f64 {
         self.h_s
@@ -135,10 +135,11 @@ fn bound_at_start(model: &Model, reference: &Reference) -> f64 {
     d.stable_step(&model.y0)
 }
 
-/// Verlet's evaluation is `rhs` less the node positions' rates: every
-/// other entry has the same bits, those entries are left as they were.
+/// Verlet's evaluation and kick is `rhs` less the node positions' rates
+/// (those entries of dy are left as they were, every other has the same
+/// bits) and then `y += c dy` over the velocities and the ledger.
 #[test]
-fn verlet_evaluation_is_rhs_without_the_node_position_rates() {
+fn verlet_evaluation_is_rhs_and_the_kick() {
     let (model, reference) = net_model();
     let inputs = Inputs::default();
     let mut ws = Workspace::for_model(&model);
@@ -150,10 +151,11 @@ fn verlet_evaluation_is_rhs_without_the_node_position_rates() {
         ws: &mut ws,
         evals: 0,
     };
-    let n = model.y0.len();
+    let (n, c) = (model.y0.len(), 3.7e-5);
     let (mut full, mut kick) = (vec![0.0; n], vec![f64::NAN; n]);
+    let mut y = model.y0.clone();
     d.rhs(0.0, &model.y0, &mut full);
-    d.rhs_kick(0.0, &model.y0, &mut kick);
+    d.rhs_kick(0.0, &mut y, &mut kick, c);
     let lay = model.layout;
     let node_pos = lay.node_r(0)..lay.node_r(lay.n_nodes);
     for i in 0..n {
@@ -162,8 +164,16 @@ fn verlet_evaluation_is_rhs_without_the_node_position_rates() {
         } else {
             assert_eq!(kick[i].to_bits(), full[i].to_bits(), "entry {i}");
         }
+        let kicked = lay.vel().contains(&i) || lay.ledger().contains(&i);
+        let expected = if kicked {
+            model.y0[i] + c * full[i]
+        } else {
+            model.y0[i]
+        };
+        assert_eq!(y[i].to_bits(), expected.to_bits(), "y[{i}]");
     }
     assert!(full[node_pos].iter().any(|&v| v != 0.0), "velocities set");
+    assert!(full[lay.vel()].iter().any(|&a| a != 0.0), "loads set");
 }
 
 /// Energy balance (mechanical + dissipated) of `y` [J].

@@ -12,11 +12,16 @@ pub trait System {
     fn layout(&self) -> Layout;
     /// `dy = f(t, y)`.
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]);
-    /// `rhs` for a scheme that drifts positions with `y`'s own velocities
-    /// (verlet): the point positions' rates in `dy` may be left as they
-    /// were. Default: all of `rhs`.
-    fn rhs_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
-        self.rhs(t, y, dy)
+    /// Verlet's evaluation and kick: `rhs` at `(t, y)`, then `y += c dy`
+    /// over the velocities and the ledger. The point positions' rates in
+    /// `dy` may be left as they were (verlet drifts with `y`'s own
+    /// velocities). Default: `rhs`, then the kick.
+    fn rhs_kick(&mut self, t: f64, y: &mut [f64], dy: &mut [f64], c: f64) {
+        self.rhs(t, y, dy);
+        let lay = self.layout();
+        for i in lay.vel().chain(lay.ledger()) {
+            y[i] += c * dy[i];
+        }
     }
     /// Largest stable explicit (leapfrog) step at this state \[s\].
     fn stable_step(&mut self, t: f64, y: &[f64]) -> f64;

@@ -57,7 +57,7 @@ impl Integrator for Verlet {
         slow.kick(sys, t0, y, 0.5);
         let (vel, omega, ledger) = (lay.vel(), lay.omega(), lay.ledger());
         let mut dy = vec![0.0; y.len()];
-        sys.rhs_kick(t0, y, &mut dy);
+        sys.rhs_kick(t0, y, &mut dy, 0.5 * h);
         work.rhs_evals += 1;
         // positions and ledger kicks of consecutive substeps are fused (one
         // full kick between drifts); the body rates keep two half kicks
@@ -74,7 +74,6 @@ impl Integrator for Verlet {
                 *yi += 0.5 * h * di;
             }
         };
-        vel_ledger(y, &dy, 0.5 * h);
         sys.kick_implicit(y, 0.5 * h);
         open_rates(y, &dy);
         for s in 0..steps {
@@ -84,11 +83,10 @@ impl Integrator for Verlet {
             }
             let last = s + 1 == steps;
             let ts = if last { t_end } else { t0 + (s + 1) as f64 * h };
-            sys.rhs_kick(ts, y, &mut dy);
             // where slow intervals meet, the fused kick comes apart so the
             // slow forces see the velocities at ts
             let c = if last || slow.due(s) { 0.5 * h } else { h };
-            vel_ledger(y, &dy, c);
+            sys.rhs_kick(ts, y, &mut dy, c);
             sys.kick_implicit(y, c);
             sys.kick_rates(y, &mut dy, 0.5 * h);
             if slow.due(s) {
