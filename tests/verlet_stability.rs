@@ -112,8 +112,8 @@ impl System for FixedStep<'_> {
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.dynamics.rhs(t, y, dy)
     }
-    fn rhs_kick(&mut self, t: f64, y: &mut [f64], dy: &mut [f64], c: f64) {
-        self.dynamics.rhs_kick(t, y, dy, c)
+    fn rhs_kick(&mut self, t: f64, y: &mut [f64], dy: &mut [f64], drift_s: Option<f64>, c: f64) {
+        self.dynamics.rhs_kick(t, y, dy, drift_s, c)
     }
     fn stable_step(&mut self, _t: f64, _y: &[f64]) -> f64 {
         self.h_s
@@ -135,11 +135,12 @@ fn bound_at_start(model: &Model, reference: &Reference) -> f64 {
     d.stable_step(&model.y0)
 }
 
-/// Verlet's evaluation and kick is `rhs` less the node positions' rates
-/// (those entries of dy are left as they were, every other has the same
-/// bits) and then `y += c dy` over the velocities and the ledger.
+/// Verlet's drift, evaluation and kick is: the node positions drift by
+/// h v, then `rhs` less the node positions' rates (those entries of dy
+/// are left as they were, every other has the same bits), then `y += c dy`
+/// over the velocities and the ledger.
 #[test]
-fn verlet_evaluation_is_rhs_and_the_kick() {
+fn verlet_evaluation_is_the_drift_rhs_and_the_kick() {
     let (model, reference) = net_model();
     let inputs = Inputs::default();
     let mut ws = Workspace::for_model(&model);
@@ -151,13 +152,17 @@ fn verlet_evaluation_is_rhs_and_the_kick() {
         ws: &mut ws,
         evals: 0,
     };
-    let (n, c) = (model.y0.len(), 3.7e-5);
-    let (mut full, mut kick) = (vec![0.0; n], vec![f64::NAN; n]);
-    let mut y = model.y0.clone();
-    d.rhs(0.0, &model.y0, &mut full);
-    d.rhs_kick(0.0, &mut y, &mut kick, c);
     let lay = model.layout;
     let node_pos = lay.node_r(0)..lay.node_r(lay.n_nodes);
+    let (n, h, c) = (model.y0.len(), 2.9e-5, 3.7e-5);
+    let mut drifted = model.y0.clone();
+    for i in node_pos.clone() {
+        drifted[i] += h * model.y0[i + lay.node_v(0)];
+    }
+    let (mut full, mut kick) = (vec![0.0; n], vec![f64::NAN; n]);
+    d.rhs(0.0, &drifted, &mut full);
+    let mut y = model.y0.clone();
+    d.rhs_kick(0.0, &mut y, &mut kick, Some(h), c);
     for i in 0..n {
         if node_pos.contains(&i) {
             assert!(kick[i].is_nan(), "entry {i} written: {}", kick[i]);
@@ -166,9 +171,9 @@ fn verlet_evaluation_is_rhs_and_the_kick() {
         }
         let kicked = lay.vel().contains(&i) || lay.ledger().contains(&i);
         let expected = if kicked {
-            model.y0[i] + c * full[i]
+            drifted[i] + c * full[i]
         } else {
-            model.y0[i]
+            drifted[i]
         };
         assert_eq!(y[i].to_bits(), expected.to_bits(), "y[{i}]");
     }

@@ -51,7 +51,9 @@ pub struct Dynamics<'a> {
 impl Dynamics<'_> {
     /// Evaluate `dy = f(t, y)`.
     pub fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
-        let mut lap = self.loads(t, y);
+        let mut lap = self.start(t);
+        self.kinematics(y);
+        self.loads(t, y, &mut lap);
         let (lay, n) = (self.model.layout, self.model.n_nodes());
         let rates = dy[lay.node_r(0)..lay.node_r(n)].chunks_exact_mut(3);
         for (d, v) in rates.zip(&self.ws.v[..n]) {
@@ -62,12 +64,26 @@ impl Dynamics<'_> {
         self.profile_derivatives(&mut lap);
     }
 
-    /// Verlet's evaluation and kick: `rhs` without the node positions'
-    /// rates (dy's entries left as they were: verlet drifts with y's own
-    /// velocities), then `y += c dy` over the velocities and the ledger,
-    /// the node velocities in the pass that writes their accelerations.
-    pub fn rhs_kick(&mut self, t: f64, y: &mut [f64], dy: &mut [f64], c: f64) {
-        let mut lap = self.loads(t, y);
+    /// Verlet's drift, evaluation and kick: with `drift_s = Some(h)` the
+    /// node positions first drift `x += h v` (in the kinematics' pass);
+    /// then `rhs` without the node positions' rates (dy's entries left as
+    /// they were: verlet drifts with y's own velocities), then `y += c dy`
+    /// over the velocities and the ledger, the node velocities in the pass
+    /// that writes their accelerations.
+    pub fn rhs_kick(
+        &mut self,
+        t: f64,
+        y: &mut [f64],
+        dy: &mut [f64],
+        drift_s: Option<f64>,
+        c: f64,
+    ) {
+        let mut lap = self.start(t);
+        match drift_s {
+            Some(h) => self.drift_kinematics(y, h),
+            None => self.kinematics(y),
+        }
+        self.loads(t, y, &mut lap);
         self.body_and_ledger_rates(y, dy);
         let lay = self.model.layout;
         let n = self.model.n_nodes();
@@ -78,13 +94,17 @@ impl Dynamics<'_> {
         self.profile_derivatives(&mut lap);
     }
 
-    /// Stages 1-4 at `(t, y)`: kinematics, tension, the scene's stages and
-    /// the attachments, into the workspace's loads; profiled when on.
-    fn loads(&mut self, t: f64, y: &[f64]) -> Lap {
+    /// An evaluation begins at `t`: counted, the reference orbit's state
+    /// looked up, the stage clock started.
+    fn start(&mut self, t: f64) -> Lap {
         self.evals += 1;
-        let mut lap = Lap::start(self.ws.profile.is_some());
         (self.ws.ref_r, self.ws.ref_v) = self.ws.ref_cache.state_at(self.reference, t);
-        self.kinematics(y);
+        Lap::start(self.ws.profile.is_some())
+    }
+
+    /// Stages 2-4 at `(t, y)` after the kinematics: tension, the scene's
+    /// stages and the attachments, into the workspace's loads; profiled when on.
+    fn loads(&mut self, t: f64, y: &[f64], lap: &mut Lap) {
         let t_kin = lap.lap();
         self.clear_loads();
         self.tension();
@@ -112,7 +132,6 @@ impl Dynamics<'_> {
             p.tension_s += t_ten;
             p.other_stages_s += t_other;
         }
-        lap
     }
 
     /// The time since `loads` returned, as the derivatives' share.
