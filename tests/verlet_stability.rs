@@ -112,8 +112,8 @@ impl System for FixedStep<'_> {
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.dynamics.rhs(t, y, dy)
     }
-    fn rhs_kick(&mut self, t: f64, y: &mut [f64], dy: &mut [f64], drift_s: Option<f64>, c: f64) {
-        self.dynamics.rhs_kick(t, y, dy, drift_s, c)
+    fn rhs_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.dynamics.rhs_kick(t, y, dy)
     }
     fn stable_step(&mut self, _t: f64, _y: &[f64]) -> f64 {
         self.h_s
@@ -135,12 +135,10 @@ fn bound_at_start(model: &Model, reference: &Reference) -> f64 {
     d.stable_step(&model.y0)
 }
 
-/// Verlet's drift, evaluation and kick is: the node positions drift by
-/// h v, then `rhs` less the node positions' rates (those entries of dy
-/// are left as they were, every other has the same bits), then `y += c dy`
-/// over the velocities and the ledger.
+/// Verlet's evaluation is `rhs` less the node positions' rates: every
+/// other entry has the same bits, those entries are left as they were.
 #[test]
-fn verlet_evaluation_is_the_drift_rhs_and_the_kick() {
+fn verlet_evaluation_is_rhs_without_the_node_position_rates() {
     let (model, reference) = net_model();
     let inputs = Inputs::default();
     let mut ws = Workspace::for_model(&model);
@@ -152,33 +150,20 @@ fn verlet_evaluation_is_the_drift_rhs_and_the_kick() {
         ws: &mut ws,
         evals: 0,
     };
+    let n = model.y0.len();
+    let (mut full, mut kick) = (vec![0.0; n], vec![f64::NAN; n]);
+    d.rhs(0.0, &model.y0, &mut full);
+    d.rhs_kick(0.0, &model.y0, &mut kick);
     let lay = model.layout;
     let node_pos = lay.node_r(0)..lay.node_r(lay.n_nodes);
-    let (n, h, c) = (model.y0.len(), 2.9e-5, 3.7e-5);
-    let mut drifted = model.y0.clone();
-    for i in node_pos.clone() {
-        drifted[i] += h * model.y0[i + lay.node_v(0)];
-    }
-    let (mut full, mut kick) = (vec![0.0; n], vec![f64::NAN; n]);
-    d.rhs(0.0, &drifted, &mut full);
-    let mut y = model.y0.clone();
-    d.rhs_kick(0.0, &mut y, &mut kick, Some(h), c);
     for i in 0..n {
         if node_pos.contains(&i) {
             assert!(kick[i].is_nan(), "entry {i} written: {}", kick[i]);
         } else {
             assert_eq!(kick[i].to_bits(), full[i].to_bits(), "entry {i}");
         }
-        let kicked = lay.vel().contains(&i) || lay.ledger().contains(&i);
-        let expected = if kicked {
-            drifted[i] + c * full[i]
-        } else {
-            drifted[i]
-        };
-        assert_eq!(y[i].to_bits(), expected.to_bits(), "y[{i}]");
     }
     assert!(full[node_pos].iter().any(|&v| v != 0.0), "velocities set");
-    assert!(full[lay.vel()].iter().any(|&a| a != 0.0), "loads set");
 }
 
 /// Energy balance (mechanical + dissipated) of `y` [J].

@@ -12,24 +12,11 @@ pub trait System {
     fn layout(&self) -> Layout;
     /// `dy = f(t, y)`.
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]);
-    /// Verlet's drift, evaluation and kick: with `drift_s = Some(h)` the
-    /// node positions first drift `x += h v` (the bodies' positions are
-    /// the caller's); then `rhs` at `(t, y)` and `y += c dy` over the
-    /// velocities and the ledger. The point positions' rates in `dy` may
-    /// be left as they were (verlet drifts with `y`'s own velocities).
-    /// Default: the drift, `rhs`, the kick, each its own pass.
-    fn rhs_kick(&mut self, t: f64, y: &mut [f64], dy: &mut [f64], drift_s: Option<f64>, c: f64) {
-        let lay = self.layout();
-        if let Some(h) = drift_s {
-            let (x, v) = y.split_at_mut(lay.node_v(0));
-            for (xi, vi) in x[..lay.node_r(lay.n_nodes)].iter_mut().zip(&*v) {
-                *xi += h * vi;
-            }
-        }
-        self.rhs(t, y, dy);
-        for i in lay.vel().chain(lay.ledger()) {
-            y[i] += c * dy[i];
-        }
+    /// `rhs` for a scheme that drifts positions with `y`'s own velocities
+    /// (verlet): the point positions' rates in `dy` may be left as they
+    /// were. Default: all of `rhs`.
+    fn rhs_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.rhs(t, y, dy)
     }
     /// Largest stable explicit (leapfrog) step at this state \[s\].
     fn stable_step(&mut self, t: f64, y: &[f64]) -> f64;

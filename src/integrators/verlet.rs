@@ -57,7 +57,7 @@ impl Integrator for Verlet {
         slow.kick(sys, t0, y, 0.5);
         let (vel, omega, ledger) = (lay.vel(), lay.omega(), lay.ledger());
         let mut dy = vec![0.0; y.len()];
-        sys.rhs_kick(t0, y, &mut dy, None, 0.5 * h);
+        sys.rhs_kick(t0, y, &mut dy);
         work.rhs_evals += 1;
         // positions and ledger kicks of consecutive substeps are fused (one
         // full kick between drifts); the body rates keep two half kicks
@@ -74,20 +74,21 @@ impl Integrator for Verlet {
                 *yi += 0.5 * h * di;
             }
         };
+        vel_ledger(y, &dy, 0.5 * h);
         sys.kick_implicit(y, 0.5 * h);
         open_rates(y, &dy);
         for s in 0..steps {
-            drift_bodies(&lay, y, h);
+            drift(&lay, y, h);
             for i in lay.drifted() {
                 y[i] += h * dy[i];
             }
             let last = s + 1 == steps;
             let ts = if last { t_end } else { t0 + (s + 1) as f64 * h };
+            sys.rhs_kick(ts, y, &mut dy);
             // where slow intervals meet, the fused kick comes apart so the
             // slow forces see the velocities at ts
             let c = if last || slow.due(s) { 0.5 * h } else { h };
-            // the nodes drift in the evaluation's first pass
-            sys.rhs_kick(ts, y, &mut dy, Some(h), c);
+            vel_ledger(y, &dy, c);
             sys.kick_implicit(y, c);
             sys.kick_rates(y, &mut dy, 0.5 * h);
             if slow.due(s) {
@@ -230,14 +231,12 @@ impl SlowKicks {
     }
 }
 
-/// Body positions drift by h v (v at the half step); each body turns
-/// exactly by its half-step rates. (The nodes drift in
-/// [`System::rhs_kick`].)
-fn drift_bodies(lay: &Layout, y: &mut [f64], h: f64) {
+/// Positions drift by h v (v at the half step); each body turns exactly by
+/// its half-step rates.
+fn drift(lay: &Layout, y: &mut [f64], h: f64) {
     let (pos, vel, quat, omega) = (lay.pos(), lay.vel(), lay.quat(), lay.omega());
-    let bodies = lay.node_r(lay.n_nodes)..pos.end;
     let (x, rest) = y.split_at_mut(vel.start);
-    for (xi, vi) in x[bodies.clone()].iter_mut().zip(&rest[bodies]) {
+    for (xi, vi) in x[pos.clone()].iter_mut().zip(&rest[..pos.len()]) {
         *xi += h * vi;
     }
     for b in 0..lay.n_bodies {

@@ -51,60 +51,21 @@ pub struct Dynamics<'a> {
 impl Dynamics<'_> {
     /// Evaluate `dy = f(t, y)`.
     pub fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
-        let mut lap = self.start(t);
-        self.kinematics(y);
-        self.loads(t, y, &mut lap);
-        let (lay, n) = (self.model.layout, self.model.n_nodes());
-        let rates = dy[lay.node_r(0)..lay.node_r(n)].chunks_exact_mut(3);
-        for (d, v) in rates.zip(&self.ws.v[..n]) {
-            d.copy_from_slice(v.as_slice());
-        }
-        self.node_accelerations(dy, None);
-        self.body_and_ledger_rates(y, dy);
-        self.profile_derivatives(&mut lap);
+        self.evaluate(t, y, dy, true);
     }
 
-    /// Verlet's drift, evaluation and kick: with `drift_s = Some(h)` the
-    /// node positions first drift `x += h v` (in the kinematics' pass);
-    /// then `rhs` without the node positions' rates (dy's entries left as
-    /// they were: verlet drifts with y's own velocities), then `y += c dy`
-    /// over the velocities and the ledger, the node velocities in the pass
-    /// that writes their accelerations.
-    pub fn rhs_kick(
-        &mut self,
-        t: f64,
-        y: &mut [f64],
-        dy: &mut [f64],
-        drift_s: Option<f64>,
-        c: f64,
-    ) {
-        let mut lap = self.start(t);
-        match drift_s {
-            Some(h) => self.drift_kinematics(y, h),
-            None => self.kinematics(y),
-        }
-        self.loads(t, y, &mut lap);
-        self.body_and_ledger_rates(y, dy);
-        let lay = self.model.layout;
-        let n = self.model.n_nodes();
-        self.node_accelerations(dy, Some((&mut y[lay.node_v(0)..lay.node_v(n)], c)));
-        for i in (lay.node_v(n)..lay.vel().end).chain(lay.ledger()) {
-            y[i] += c * dy[i];
-        }
-        self.profile_derivatives(&mut lap);
+    /// `rhs` without the node positions' rates (dy's entries left as
+    /// they were), for a scheme that drifts them with y's own velocities.
+    pub fn rhs_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.evaluate(t, y, dy, false);
     }
 
-    /// An evaluation begins at `t`: counted, the reference orbit's state
-    /// looked up, the stage clock started.
-    fn start(&mut self, t: f64) -> Lap {
+    /// `rhs`, with the node positions' rates when `node_rates`.
+    fn evaluate(&mut self, t: f64, y: &[f64], dy: &mut [f64], node_rates: bool) {
         self.evals += 1;
+        let mut lap = Lap::start(self.ws.profile.is_some());
         (self.ws.ref_r, self.ws.ref_v) = self.ws.ref_cache.state_at(self.reference, t);
-        Lap::start(self.ws.profile.is_some())
-    }
-
-    /// Stages 2-4 at `(t, y)` after the kinematics: tension, the scene's
-    /// stages and the attachments, into the workspace's loads; profiled when on.
-    fn loads(&mut self, t: f64, y: &[f64], lap: &mut Lap) {
+        self.kinematics(y);
         let t_kin = lap.lap();
         self.clear_loads();
         self.tension();
@@ -126,17 +87,12 @@ impl Dynamics<'_> {
         }
         t_other += lap.lap();
         self.attachments();
+        self.derivatives(y, dy, node_rates);
         if let Some(p) = &mut self.ws.profile {
             p.rhs_calls += 1;
             p.kinematics_s += t_kin;
             p.tension_s += t_ten;
             p.other_stages_s += t_other;
-        }
-    }
-
-    /// The time since `loads` returned, as the derivatives' share.
-    fn profile_derivatives(&mut self, lap: &mut Lap) {
-        if let Some(p) = &mut self.ws.profile {
             p.derivatives_s += lap.lap();
         }
     }
@@ -260,34 +216,24 @@ impl Dynamics<'_> {
         }
     }
 
-    /// Stage 5 for the nodes: Newton's accelerations into `dy`, and with
-    /// `kick = (v, c)` also `v += c a` over the node velocities `v` in the same pass.
-    fn node_accelerations(&self, dy: &mut [f64], kick: Option<(&mut [f64], f64)>) {
-        let (lay, n) = (self.model.layout, self.model.n_nodes());
-        let acc = dy[lay.node_v(0)..lay.node_v(n)].chunks_exact_mut(3);
-        let loads = self.ws.f[..n].iter().zip(&self.rigging.masses.node_inv_kg);
-        match kick {
-            None => {
-                for (d, (f, im)) in acc.zip(loads) {
-                    d.copy_from_slice(&[f.x * im, f.y * im, f.z * im]);
-                }
-            }
-            Some((v, c)) => {
-                for ((d, v), (f, im)) in acc.zip(v.chunks_exact_mut(3)).zip(loads) {
-                    d.copy_from_slice(&[f.x * im, f.y * im, f.z * im]);
-                    for k in 0..3 {
-                        v[k] += c * d[k];
-                    }
-                }
+    /// Stage 5: Newton for nodes and bodies, Euler and the quaternion
+    /// kinematics for bodies, the ledger rates.
+    fn derivatives(&mut self, y: &[f64], dy: &mut [f64], node_rates: bool) {
+        let (m, masses, ws) = (self.model, &self.rigging.masses, &*self.ws);
+        let lay = m.layout;
+        let n = m.n_nodes();
+        if node_rates {
+            let rates = dy[lay.node_r(0)..lay.node_r(n)].chunks_exact_mut(3);
+            for (d, v) in rates.zip(&ws.v[..n]) {
+                d.copy_from_slice(v.as_slice());
             }
         }
-    }
-
-    /// Stage 5 for the bodies (Newton, Euler, the quaternion kinematics)
-    /// and the ledger rates, into `dy`.
-    fn body_and_ledger_rates(&self, y: &[f64], dy: &mut [f64]) {
-        let (m, ws) = (self.model, &*self.ws);
-        let lay = m.layout;
+        let acc = dy[lay.node_v(0)..lay.node_v(n)].chunks_exact_mut(3);
+        for ((d, f), im) in acc.zip(&ws.f[..n]).zip(&masses.node_inv_kg) {
+            d[0] = f.x * im;
+            d[1] = f.y * im;
+            d[2] = f.z * im;
+        }
         for b in 0..m.bodies.len() {
             let (kg, scale) = ws.body_kg[b];
             let props = m.props_of(b, kg, scale);
