@@ -112,8 +112,8 @@ impl System for FixedStep<'_> {
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.dynamics.rhs(t, y, dy)
     }
-    fn rhs_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
-        self.dynamics.rhs_kick(t, y, dy)
+    fn rhs_for_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.dynamics.rhs_for_kick(t, y, dy)
     }
     fn stable_step(&mut self, _t: f64, _y: &[f64]) -> f64 {
         self.h_s
@@ -151,16 +151,16 @@ fn verlet_evaluation_is_rhs_without_the_node_position_rates() {
         evals: 0,
     };
     let n = model.y0.len();
-    let (mut full, mut kick) = (vec![0.0; n], vec![f64::NAN; n]);
+    let (mut full, mut for_kick) = (vec![0.0; n], vec![f64::NAN; n]);
     d.rhs(0.0, &model.y0, &mut full);
-    d.rhs_kick(0.0, &model.y0, &mut kick);
+    d.rhs_for_kick(0.0, &model.y0, &mut for_kick);
     let lay = model.layout;
     let node_pos = lay.node_r(0)..lay.node_r(lay.n_nodes);
     for i in 0..n {
         if node_pos.contains(&i) {
-            assert!(kick[i].is_nan(), "entry {i} written: {}", kick[i]);
+            assert!(for_kick[i].is_nan(), "entry {i} written: {}", for_kick[i]);
         } else {
-            assert_eq!(kick[i].to_bits(), full[i].to_bits(), "entry {i}");
+            assert_eq!(for_kick[i].to_bits(), full[i].to_bits(), "entry {i}");
         }
     }
     assert!(full[node_pos].iter().any(|&v| v != 0.0), "velocities set");

@@ -12,10 +12,10 @@ pub trait System {
     fn layout(&self) -> Layout;
     /// `dy = f(t, y)`.
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]);
-    /// `rhs` for a scheme that drifts positions with `y`'s own velocities
-    /// (verlet): the point positions' rates in `dy` may be left as they
-    /// were. Default: all of `rhs`.
-    fn rhs_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+    /// The `rhs` a velocity kick needs, for a scheme that drifts positions
+    /// with `y`'s own velocities (verlet): the point positions' rates in
+    /// `dy` may be left as they were. Default: all of `rhs`.
+    fn rhs_for_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.rhs(t, y, dy)
     }
     /// Largest stable explicit (leapfrog) step at this state \[s\].

@@ -57,7 +57,7 @@ impl Integrator for Verlet {
         slow.kick(sys, t0, y, 0.5);
         let (vel, omega, ledger) = (lay.vel(), lay.omega(), lay.ledger());
         let mut dy = vec![0.0; y.len()];
-        sys.rhs_kick(t0, y, &mut dy);
+        sys.rhs_for_kick(t0, y, &mut dy);
         work.rhs_evals += 1;
         // positions and ledger kicks of consecutive substeps are fused (one
         // full kick between drifts); the body rates keep two half kicks
@@ -84,7 +84,7 @@ impl Integrator for Verlet {
             }
             let last = s + 1 == steps;
             let ts = if last { t_end } else { t0 + (s + 1) as f64 * h };
-            sys.rhs_kick(ts, y, &mut dy);
+            sys.rhs_for_kick(ts, y, &mut dy);
             // where slow intervals meet, the fused kick comes apart so the
             // slow forces see the velocities at ts
             let c = if last || slow.due(s) { 0.5 * h } else { h };

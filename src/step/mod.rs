@@ -56,7 +56,7 @@ impl Dynamics<'_> {
 
     /// `rhs` without the node positions' rates (dy's entries left as
     /// they were), for a scheme that drifts them with y's own velocities.
-    pub fn rhs_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+    pub fn rhs_for_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.evaluate(t, y, dy, false);
     }
 

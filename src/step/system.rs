@@ -20,8 +20,8 @@ impl System for Dynamics<'_> {
         Dynamics::rhs(self, t, y, dy)
     }
 
-    fn rhs_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
-        Dynamics::rhs_kick(self, t, y, dy)
+    fn rhs_for_kick(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        Dynamics::rhs_for_kick(self, t, y, dy)
     }
 
     fn stable_step(&mut self, t: f64, y: &[f64]) -> f64 {
