@@ -149,10 +149,7 @@ fn reference_corners() -> Vec<(f64, Vec<Vec3>)> {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let csv = args
-        .iter()
-        .position(|a| a == "--csv")
-        .and_then(|i| args.get(i + 1).cloned());
+    let csv = common::text_arg(&args, "--csv").map(str::to_owned);
     let until = 1.5;
 
     let reference = reference_corners();
@@ -218,12 +215,8 @@ fn main() {
         "max err 0-0.4s"
     );
     // `--only <text>`: the cases whose label contains it
-    if let Some(only) = args
-        .iter()
-        .position(|a| a == "--only")
-        .and_then(|i| args.get(i + 1))
-    {
-        cases.retain(|(label, _)| label.contains(only.as_str()));
+    if let Some(only) = common::text_arg(&args, "--only") {
+        cases.retain(|(label, _)| label.contains(only));
     }
     let mut rows = vec![];
     for (label, ov) in cases {

@@ -129,10 +129,7 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let runs = arg(&args, "--runs").unwrap_or(6.0) as usize;
     let tow_s = arg(&args, "--tow").unwrap_or(10.0);
-    let csv = args
-        .iter()
-        .position(|a| a == "--csv")
-        .and_then(|i| args.get(i + 1).cloned());
+    let csv = common::text_arg(&args, "--csv").map(str::to_owned);
     let cases = settings();
     let jobs: Vec<(usize, usize)> = (0..cases.len())
         .flat_map(|c| (0..runs).map(move |k| (c, k)))

@@ -48,11 +48,7 @@ fn one_run(source: &str, span_s: f64) -> Result<f64, String> {
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let runs = common::arg(&args, "--runs").map_or(5, |r| r.max(1.0) as usize);
-    let only = args
-        .iter()
-        .position(|a| a == "--only")
-        .and_then(|i| args.get(i + 1))
-        .map_or("", String::as_str);
+    let only = common::text_arg(&args, "--only").unwrap_or("");
     println!(
         "{:44} {:>8} {:>12} {:>14}",
         "scene", "span s", "CPU s", "CPU s / sim s"

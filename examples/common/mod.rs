@@ -35,22 +35,23 @@ pub fn stage_rows(p: &tethernet::profile::StageProfile) -> [(&'static str, f64);
     ]
 }
 
-/// The number after flag `name` in `args`, if any.
-pub fn arg(args: &[String], name: &str) -> Option<f64> {
+/// The text after flag `name` in `args`, if any.
+pub fn text_arg<'a>(args: &'a [String], name: &str) -> Option<&'a str> {
     args.iter()
         .position(|a| a == name)
         .and_then(|i| args.get(i + 1))
-        .and_then(|s| s.parse().ok())
+        .map(String::as_str)
+}
+
+/// The number after flag `name` in `args`, if any.
+pub fn arg(args: &[String], name: &str) -> Option<f64> {
+    text_arg(args, name).and_then(|s| s.parse().ok())
 }
 
 /// The scheme after `--method <name>` in `args` (default: the scene's),
 /// as overrides; an unknown name stops the benchmark with the list.
 pub fn method_overrides(args: &[String]) -> tethernet::scene::Overrides {
-    let Some(name) = args
-        .iter()
-        .position(|a| a == "--method")
-        .and_then(|i| args.get(i + 1))
-    else {
+    let Some(name) = text_arg(args, "--method") else {
         return Default::default();
     };
     let method = tethernet::scene::Method::from_name(name).unwrap_or_else(|e| {
