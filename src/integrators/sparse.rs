@@ -112,6 +112,8 @@ pub struct BlockEnvelope {
     /// Offset of each scalar row in `val`; `n + 1` entries.
     start: Vec<usize>,
     val: Vec<f64>,
+    /// 1 / L_ii after a factorization.
+    inv_diag: Vec<f64>,
     /// Permuted right-hand side scratch.
     work: Vec<f64>,
 }
@@ -147,6 +149,7 @@ impl BlockEnvelope {
             first,
             start,
             val: vec![0.0; len],
+            inv_diag: vec![0.0; n],
             work: vec![0.0; n],
         }
     }
@@ -211,30 +214,43 @@ impl BlockEnvelope {
         }
     }
 
-    /// Cholesky in place (row by row, inside the envelope). Err(row) if a
-    /// pivot is not positive (matrix not SPD).
+    /// Cholesky in place, inside the envelope, keeping the reciprocals of
+    /// the diagonal (multiplications instead of divisions in the solves and
+    /// in the rows' dependency chains). The three rows of a block row share
+    /// their first column, so they are done together: each earlier row is
+    /// loaded once for three independent dot products. Err(row) if a pivot
+    /// is not positive (matrix not SPD).
     pub fn factor(&mut self) -> Result<(), usize> {
         let n = self.dim();
-        for i in 0..n {
-            let (fi, si) = (self.first[i], self.start[i]);
-            for j in fi..i {
-                let (fj, sj) = (self.first[j], self.start[j]);
-                let k0 = fi.max(fj);
-                let dot = dot(
-                    &self.val[si + k0 - fi..si + j - fi],
-                    &self.val[sj + k0 - fj..sj + j - fj],
-                );
-                let ljj = self.val[sj + j - fj];
-                self.val[si + j - fi] = (self.val[si + j - fi] - dot) / ljj;
+        self.inv_diag.resize(n, 0.0);
+        for r0 in (0..n).step_by(3) {
+            let f = self.first[r0];
+            let (done, rest) = self.val.split_at_mut(self.start[r0]);
+            let (row0, rest) = rest.split_at_mut(r0 - f + 1);
+            let (row1, rest) = rest.split_at_mut(r0 - f + 2);
+            let row2 = &mut rest[..r0 - f + 3];
+            let mut rows = [row0, row1, row2];
+            for c in (f..r0).step_by(3) {
+                let pattern = (&self.first[..], &self.start[..]);
+                block_entries(pattern, &self.inv_diag, done, &mut rows, f, c);
             }
-            let row = &self.val[si..si + i - fi];
-            let d = self.val[si + i - fi] - dot(row, row);
-            if d.is_nan() || d <= 0.0 {
-                return Err(i);
-            }
-            self.val[si + i - fi] = d.sqrt();
+            let [row0, row1, row2] = rows;
+            // the diagonal block, row by row
+            let m = r0 - f;
+            self.inv_diag[r0] = pivot(row0, m).ok_or(r0)?;
+            row1[m] = (row1[m] - dot(&row1[..m], &row0[..m])) * self.inv_diag[r0];
+            self.inv_diag[r0 + 1] = pivot(row1, m + 1).ok_or(r0 + 1)?;
+            row2[m] = (row2[m] - dot(&row2[..m], &row0[..m])) * self.inv_diag[r0];
+            row2[m + 1] =
+                (row2[m + 1] - dot(&row2[..m + 1], &row1[..m + 1])) * self.inv_diag[r0 + 1];
+            self.inv_diag[r0 + 2] = pivot(row2, m + 2).ok_or(r0 + 2)?;
         }
         Ok(())
+    }
+
+    /// The three stored rows of the block row starting at scalar row `r0`.
+    fn block_row(&self, r0: usize) -> [&[f64]; 3] {
+        [0, 1, 2].map(|k| &self.val[self.start[r0 + k]..self.start[r0 + k + 1]])
     }
 
     /// Solve A x = b with the factor, in place on `b` (original block order).
@@ -243,26 +259,124 @@ impl BlockEnvelope {
         for (a, &pa) in self.new_of.iter().enumerate() {
             self.work[3 * pa..3 * pa + 3].copy_from_slice(&b[3 * a..3 * a + 3]);
         }
-        let x = &mut self.work;
+        let mut x = std::mem::take(&mut self.work);
+        let inv = &self.inv_diag;
+        // by block rows, whose three rows share their first column
         // L z = b
-        for i in 0..n {
-            let (fi, si) = (self.first[i], self.start[i]);
-            let s = x[i] - dot(&self.val[si..si + i - fi], &x[fi..i]);
-            x[i] = s / self.val[si + i - fi];
+        for r0 in (0..n).step_by(3) {
+            let [l0, l1, l2] = self.block_row(r0);
+            let (head, tail) = x.split_at_mut(r0);
+            let m = r0 - self.first[r0];
+            let d = dot3([&l0[..m], &l1[..m], &l2[..m]], &head[r0 - m..]);
+            let x0 = (tail[0] - d[0]) * inv[r0];
+            let x1 = (tail[1] - d[1] - l1[m] * x0) * inv[r0 + 1];
+            let x2 = (tail[2] - d[2] - l2[m] * x0 - l2[m + 1] * x1) * inv[r0 + 2];
+            tail[..3].copy_from_slice(&[x0, x1, x2]);
         }
         // L^T x = z, column sweep
-        for i in (0..n).rev() {
-            let (fi, si) = (self.first[i], self.start[i]);
-            x[i] /= self.val[si + i - fi];
-            let xi = x[i];
-            for (xk, l) in x[fi..i].iter_mut().zip(&self.val[si..si + i - fi]) {
-                *xk -= l * xi;
+        for r0 in (0..n).step_by(3).rev() {
+            let [l0, l1, l2] = self.block_row(r0);
+            let (head, tail) = x.split_at_mut(r0);
+            let m = r0 - self.first[r0];
+            let x2 = tail[2] * inv[r0 + 2];
+            let x1 = (tail[1] - l2[m + 1] * x2) * inv[r0 + 1];
+            let x0 = (tail[0] - l2[m] * x2 - l1[m] * x1) * inv[r0];
+            tail[..3].copy_from_slice(&[x0, x1, x2]);
+            for (k, xk) in head[r0 - m..].iter_mut().enumerate() {
+                *xk -= l0[k] * x0 + l1[k] * x1 + l2[k] * x2;
             }
         }
+        self.work = x;
         for (a, &pa) in self.new_of.iter().enumerate() {
             b[3 * a..3 * a + 3].copy_from_slice(&self.work[3 * pa..3 * pa + 3]);
         }
     }
+}
+
+/// Entries (r0..r0 + 3) x (c..c + 3) of the factor, for the three rows
+/// `rows` starting at column `f` (block columns before `c` done) and
+/// the finished rows `done` before them (pattern `first`, `start` and
+/// the reciprocal diagonal `inv_diag` of [`BlockEnvelope`]): nine dot products over the
+/// columns the rows c..c + 3 share, then the triangle inside the block.
+fn block_entries(
+    (first, start): (&[usize], &[usize]),
+    inv_diag: &[f64],
+    done: &[f64],
+    rows: &mut [&mut [f64]; 3],
+    f: usize,
+    c: usize,
+) {
+    let fc = first[c];
+    let k0 = f.max(fc);
+    let (a, b) = (k0 - f, c - f);
+    let col = |q: usize| {
+        let s = start[c + q];
+        &done[s + k0 - fc..s + c + q + 1 - fc]
+    };
+    let cols = [col(0), col(1), col(2)];
+    let d = dot3x3(
+        [&rows[0][a..b], &rows[1][a..b], &rows[2][a..b]],
+        cols.map(|l| &l[..b - a]),
+    );
+    let inv = &inv_diag[c..c + 3];
+    // the tails of the columns c + 1 and c + 2 inside the block
+    let (l10, l20, l21) = (cols[1][b - a], cols[2][b - a], cols[2][b - a + 1]);
+    for (row, d) in rows.iter_mut().zip(d) {
+        let x0 = (row[b] - d[0]) * inv[0];
+        let x1 = (row[b + 1] - d[1] - x0 * l10) * inv[1];
+        let x2 = (row[b + 2] - d[2] - x0 * l20 - x1 * l21) * inv[2];
+        row[b..b + 3].copy_from_slice(&[x0, x1, x2]);
+    }
+}
+
+/// The diagonal entry `row[k]` of a row whose entries before it are done:
+/// sqrt(a_kk - |row[..k]|^2) in place, its reciprocal returned; None when
+/// not positive.
+fn pivot(row: &mut [f64], k: usize) -> Option<f64> {
+    let d = row[k] - dot(&row[..k], &row[..k]);
+    if d.is_nan() || d <= 0.0 {
+        return None;
+    }
+    row[k] = d.sqrt();
+    Some(1.0 / row[k])
+}
+
+/// Three dot products against the same `b`, two partial sums each.
+#[inline]
+fn dot3(a: [&[f64]; 3], b: &[f64]) -> [f64; 3] {
+    let mut acc = [[0.0; 2]; 3];
+    let n2 = b.len() / 2 * 2;
+    for k in (0..n2).step_by(2) {
+        for (r, row) in a.iter().enumerate() {
+            acc[r][0] += row[k] * b[k];
+            acc[r][1] += row[k + 1] * b[k + 1];
+        }
+    }
+    let mut out = [0.0; 3];
+    for (r, row) in a.iter().enumerate() {
+        out[r] = acc[r][0] + acc[r][1];
+        if n2 < b.len() {
+            out[r] += row[n2] * b[n2];
+        }
+    }
+    out
+}
+
+/// The nine dot products of three rows with three columns (all slices of
+/// one length): each loaded entry serves three products.
+#[inline]
+fn dot3x3(rows: [&[f64]; 3], cols: [&[f64]; 3]) -> [[f64; 3]; 3] {
+    let mut acc = [[0.0; 3]; 3];
+    for k in 0..cols[0].len() {
+        let c = [cols[0][k], cols[1][k], cols[2][k]];
+        for r in 0..3 {
+            let x = rows[r][k];
+            for q in 0..3 {
+                acc[r][q] += x * c[q];
+            }
+        }
+    }
+    acc
 }
 
 /// Dot product with four partial sums (lets the compiler vectorise).
