@@ -102,11 +102,16 @@ fn main() {
         law.impact_s.map_or("never".into(), |t| format!("{t:.2} s"))
     );
     println!(
-        "wall {wall:.2} s, thread CPU {cpu:.2} s, x real time {:.1} (CPU), force evaluations {} ({:.2} us CPU each), substeps {}",
+        "wall {wall:.2} s, thread CPU {cpu:.2} s, x real time {:.1} (CPU), force evaluations {} ({:.2} us CPU each), substeps {}{}",
         t_end / cpu,
         w.rhs_evals,
         1e6 * cpu / w.rhs_evals as f64,
-        w.steps
+        w.steps,
+        if w.factorizations > 0 {
+            format!(", factorizations {}", w.factorizations)
+        } else {
+            String::new()
+        }
     );
     if tow_s == 400.0 {
         println!(

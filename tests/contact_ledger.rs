@@ -158,3 +158,21 @@ fn hertz_stiffness_is_four_thirds_e_star_sqrt_r() {
     let k = tethernet::contact::hunt_crossley::hertz_stiffness(r, e1, n1, e2, n2);
     assert!((k - 4.0 / 3.0 * e_star * r.sqrt()).abs() < 1e-12 * k);
 }
+
+#[test]
+fn implicit_contacts_conserve_linear_momentum() {
+    // the point takes the backward-Euler contact force (normal law and
+    // friction linearised over the step), and its body the same reaction;
+    // with the body left at the explicit one this drop lost 0.017 kg m/s
+    let implicit = "method = \"implicit\"\nstep_s = 1e-3";
+    let mut s = thrown(&scene_text("\"contact\", \"friction\"", 0.4, implicit));
+    let (p0, _) = momentum(s.model(), &s.rigging().masses, &s.state().y);
+    let (rel, _, _) = run(&mut s, 0.5, 50);
+    let (p1, _) = momentum(s.model(), &s.rigging().masses, &s.state().y);
+    // first order: the step's own dissipation is not booked
+    assert!(
+        rel < 0.15,
+        "implicit balance drift {rel} of the kinetic energy"
+    );
+    assert!((p1 - p0).norm() < 1e-9, "linear momentum {p0:?} -> {p1:?}");
+}

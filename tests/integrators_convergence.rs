@@ -208,16 +208,35 @@ fn implicit_is_first_order() {
 }
 
 #[test]
-fn implicit_counts_one_factorization_and_one_force_evaluation_per_step() {
-    // plus one evaluation per call, at its start
+fn implicit_reuses_its_factorization_and_matches_factoring_every_step() {
+    // one call of 50 steps factors at its first step and then solves by
+    // conjugate gradients preconditioned with that factor; 50 calls of one
+    // step factor at each. The same steps, so the same states to the
+    // gradients' tolerance. One force evaluation per step plus one per call.
     let (mut m, reference) = model(0.02);
     m.integrator = settings(Method::Implicit, Some(1e-3), 1e-6, 1e-6);
-    let mut sim = Simulation::from_model(m, reference);
-    sim.advance_to(0.05).expect("advance");
-    let w = sim.state().work;
-    assert_eq!(w.steps, 50);
-    assert_eq!(w.factorizations, 50);
-    assert_eq!(w.rhs_evals, 51);
+    let mut one = Simulation::from_model(m.clone(), reference);
+    one.advance_to(0.05).expect("advance");
+    let w = one.state().work;
+    assert_eq!((w.steps, w.rhs_evals), (50, 51));
+    assert!(
+        (1..10).contains(&w.factorizations),
+        "{} factorizations in 50 steps",
+        w.factorizations
+    );
+    let mut each = Simulation::from_model(m, reference);
+    for k in 1..=50 {
+        each.advance_to(1e-3 * k as f64).expect("advance");
+    }
+    let w = each.state().work;
+    assert_eq!((w.steps, w.rhs_evals, w.factorizations), (50, 100, 50));
+    let lay = one.model().layout;
+    let (a, b) = (&one.state().y, &each.state().y);
+    let worst =
+        |range: std::ops::Range<usize>| range.map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max);
+    let (dr, dv) = (worst(0..3 * lay.n_particles()), worst(lay.vel()));
+    eprintln!("reused against fresh factors: {dr:.2e} m, {dv:.2e} m/s");
+    assert!(dr < 1e-10 && dv < 1e-8, "{dr} m, {dv} m/s");
     let _ = Jacobian::default();
 }
 

@@ -48,18 +48,19 @@ pub fn arg(args: &[String], name: &str) -> Option<f64> {
     text_arg(args, name).and_then(|s| s.parse().ok())
 }
 
-/// The scheme after `--method <name>` in `args` (default: the scene's),
-/// as overrides; an unknown name stops the benchmark with the list.
+/// The scheme after `--method <name>` and the step after `--step <s>` in
+/// `args` (default: the scene's), as overrides; an unknown name stops the
+/// benchmark with the list.
 pub fn method_overrides(args: &[String]) -> tethernet::scene::Overrides {
-    let Some(name) = text_arg(args, "--method") else {
-        return Default::default();
-    };
-    let method = tethernet::scene::Method::from_name(name).unwrap_or_else(|e| {
-        eprintln!("--method {name}: {e}");
-        std::process::exit(2);
+    let method = text_arg(args, "--method").map(|name| {
+        tethernet::scene::Method::from_name(name).unwrap_or_else(|e| {
+            eprintln!("--method {name}: {e}");
+            std::process::exit(2);
+        })
     });
     tethernet::scene::Overrides {
-        method: Some(method),
+        method,
+        step_s: arg(args, "--step"),
         ..Default::default()
     }
 }

@@ -46,18 +46,30 @@ pub fn kick_friction(
             thread_kick(rec, ends, cm, y, c, lay.dissipated())
         };
         // the body's explicit reaction was -c f_t: move it to -impulse
-        let b = rec.body as usize;
-        let props = model.body_props(masses, y, b);
-        let m_b = props.mass_kg;
-        let dj = impulse - rec.f_t_eci * c;
-        let ob = lay.body_v(b);
-        let vb = vec3_at(y, ob) - dj / m_b;
-        y[ob..ob + 3].copy_from_slice(vb.as_slice());
-        let ow = lay.body_w(b);
-        let dw = props.inv_inertia_times(&rec.arm_body_m.cross(&(ws.body_c[b] * (-dj))));
-        let wb = vec3_at(y, ow) + dw;
-        y[ow..ow + 3].copy_from_slice(wb.as_slice());
+        react(model, masses, ws, y, rec, impulse - rec.f_t_eci * c);
     }
+}
+
+/// Give the body of contact `rec` the reaction -`dj_eci` \[N s\] of an extra
+/// impulse its point received, at the contact point (linear and angular).
+pub fn react(
+    model: &Model,
+    masses: &Masses,
+    ws: &Workspace,
+    y: &mut [f64],
+    rec: &Record,
+    dj_eci: Vec3,
+) {
+    let lay = &model.layout;
+    let b = rec.body as usize;
+    let props = model.body_props(masses, y, b);
+    let ob = lay.body_v(b);
+    let vb = vec3_at(y, ob) - dj_eci / props.mass_kg;
+    y[ob..ob + 3].copy_from_slice(vb.as_slice());
+    let ow = lay.body_w(b);
+    let dw = props.inv_inertia_times(&rec.arm_body_m.cross(&(ws.body_c[b] * (-dj_eci))));
+    let wb = vec3_at(y, ow) + dw;
+    y[ow..ow + 3].copy_from_slice(wb.as_slice());
 }
 
 /// The backward-Euler friction impulse of a slip `s0` \[m/s\] at a contact

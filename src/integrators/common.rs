@@ -3,6 +3,7 @@
 //! solver's persistent state are part of the [`crate::state::State`].
 
 use super::jacobian::Jacobian;
+use crate::math::Vec3;
 use crate::model::Layout;
 use crate::state::{SolverState, Work};
 
@@ -29,6 +30,10 @@ pub trait System {
     /// kick of length `c` \[s\] (contact friction, see
     /// [`crate::contact::friction`]); default none.
     fn kick_implicit(&mut self, _y: &mut [f64], _c: f64) {}
+    /// The bodies' reactions to extra impulses \[N s\] that a scheme gave the
+    /// points of the last evaluation's contacts, one per contact record
+    /// (index, impulse on the point); default none.
+    fn react_contacts(&mut self, _y: &mut [f64], _impulses: &[(u32, Vec3)]) {}
     /// Closing half kick of the body rates after `rhs` over `half_h` \[s\]; it
     /// may leave in `dy` the rate derivative at the kicked rates. Default explicit.
     fn kick_rates(&mut self, y: &mut [f64], dy: &mut [f64], half_h: f64) {

@@ -10,7 +10,17 @@
 //!   (M - h D - h^2 K) dv = h (f0 + h K v0),  v1 = v0 + dv,  x1 = x0 + h v1.
 //! M - h D - h^2 K is SPD (every segment block of -K and -D is PSD), solved
 //! by envelope Cholesky in RCM order ([`super::sparse`]); the ordering is
-//! computed once per topology and cached.
+//! computed once per topology and cached. Each call factors at its first
+//! step; later steps solve by conjugate gradients preconditioned with the
+//! last factor ([`super::pcg`]) while they converge within a few
+//! iterations, and factor their own matrix when not (then pause the
+//! gradients for a few steps): a slowly changing matrix (long tethers)
+//! is factored once per call, a snapping net or sliding contacts about
+//! every step. Restarting at each call keeps the result a function of the
+//! state and the span, so a restored state replays.
+//! A contact's force on its point is the linearised end-of-step one; its
+//! body takes the same reaction (the explicit one from `f0` plus the
+//! change, [`System::react_contacts`]), so momentum is conserved.
 //! Rotation and the energy ledger advance explicitly: semi-implicit Euler,
 //! omega1 = omega0 + h omega_dot(t0), the quaternion turned exactly by
 //! omega1 over h ([`crate::math::quat_advance`]); ledger += h rate(x1, v1)
@@ -21,8 +31,9 @@
 
 use super::common::{IntegrationError, Integrator, System, substeps};
 use super::jacobian::Jacobian;
+use super::pcg;
 use super::sparse::BlockEnvelope;
-use crate::math::{Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
+use crate::math::{Mat3, Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
 use crate::model::Layout;
 use crate::state::{SolverState, Work};
 use std::sync::Mutex;
@@ -50,6 +61,13 @@ struct Pattern {
     n_particles: usize,
     pairs: Vec<(u32, u32)>,
     matrix: BlockEnvelope,
+    /// `matrix` holds the factor of an earlier step's A of this advance.
+    factored: bool,
+    /// Steps left that factor without trying the conjugate gradients, and
+    /// the length of the last such pause (4 at a first failure, doubled
+    /// at each one after it up to [`CG_MAX_PAUSE`]).
+    pause: u32,
+    backoff: u32,
 }
 
 impl Pattern {
@@ -63,10 +81,139 @@ impl Pattern {
             n_particles: jac.mass_kg.len(),
             pairs: jac.pairs.clone(),
             matrix: BlockEnvelope::new(jac.mass_kg.len(), &edges),
+            factored: false,
+            pause: 0,
+            backoff: 0,
         }
+    }
+
+    /// Forget the factor and the pauses (at the start of a call).
+    fn restart(&mut self) {
+        self.factored = false;
+        self.pause = 0;
+        self.backoff = 0;
     }
     fn fits(&self, jac: &Jacobian) -> bool {
         self.n_particles == jac.mass_kg.len() && self.pairs == jac.pairs
+    }
+}
+
+/// When the conjugate gradients give up and the step factors its own
+/// matrix: the tolerance (relative, in the preconditioner's norm of the
+/// residual) is near a direct solve's own round-off for these condition
+/// numbers; an iteration (a product and a pair of triangular solves) costs
+/// about a sixth of a factorization on the IOD net.
+const CG_STOP: pcg::Stop = pcg::Stop {
+    tol: 1e-10,
+    max_iter: 5,
+    stall: 1e-2,
+};
+/// Longest pause of the conjugate gradients after failures [steps].
+const CG_MAX_PAUSE: u32 = 64;
+
+/// A = M - h D - h^2 K of one step as blocks: applied matrix-free by the
+/// conjugate gradients, assembled into the envelope for a factorization.
+#[derive(Default)]
+struct Operator {
+    mass_kg: Vec<f64>,
+    /// h^2 K + h D of each tensed pair (the blocks enter with A's signs:
+    /// + on both diagonals, - off them).
+    pairs: Vec<(usize, usize, Mat3)>,
+    /// h^2 K + h D of each contact, on its particle's diagonal.
+    contacts: Vec<(usize, Mat3)>,
+}
+
+impl Operator {
+    fn build(&mut self, jac: &Jacobian, h: f64) {
+        self.mass_kg.clone_from(&jac.mass_kg);
+        self.pairs.clear();
+        for (e, &(pa, pb)) in jac.pairs.iter().enumerate() {
+            let blk = h * h * jac.stiffness[e] + h * jac.damping[e];
+            // slack pairs carry zero blocks: nothing to add
+            if pa != pb && blk != Mat3::zeros() {
+                self.pairs.push((pa as usize, pb as usize, blk));
+            }
+        }
+        self.contacts.clear();
+        for c in &jac.contacts {
+            let blk = h * h * c.stiffness + h * c.damping;
+            self.contacts.push((c.particle as usize, blk));
+        }
+    }
+
+    fn assemble(&self, a: &mut BlockEnvelope) {
+        a.clear();
+        for (p, &m) in self.mass_kg.iter().enumerate() {
+            a.add_diagonal(p, m);
+        }
+        for (pa, pb, blk) in &self.pairs {
+            a.add_diagonal_block(*pa, blk);
+            a.add_diagonal_block(*pb, blk);
+            a.add_off_diagonal_block(*pa, *pb, &(-blk));
+        }
+        for (p, blk) in &self.contacts {
+            a.add_diagonal_block(*p, blk);
+        }
+    }
+
+    fn apply(&self, x: &[f64], out: &mut [f64]) {
+        let at = |v: &[f64], p: usize| Vec3::new(v[3 * p], v[3 * p + 1], v[3 * p + 2]);
+        for (p, &m) in self.mass_kg.iter().enumerate() {
+            for k in 0..3 {
+                out[3 * p + k] = m * x[3 * p + k];
+            }
+        }
+        for (pa, pb, blk) in &self.pairs {
+            let f = blk * (at(x, *pa) - at(x, *pb));
+            for k in 0..3 {
+                out[3 * pa + k] += f[k];
+                out[3 * pb + k] -= f[k];
+            }
+        }
+        for (p, blk) in &self.contacts {
+            let f = blk * at(x, *p);
+            for k in 0..3 {
+                out[3 * p + k] += f[k];
+            }
+        }
+    }
+}
+
+/// b = h (f0 + h K v0) into `b`.
+fn rhs_vector(b: &mut [f64], jac: &Jacobian, lay: &Layout, y: &[f64], dy: &[f64], h: f64) {
+    let vel = lay.vel();
+    let v0 = |p: usize| {
+        Vec3::new(
+            y[vel.start + 3 * p],
+            y[vel.start + 3 * p + 1],
+            y[vel.start + 3 * p + 2],
+        )
+    };
+    for p in 0..lay.n_particles() {
+        let m = jac.mass_kg[p];
+        for k in 0..3 {
+            b[3 * p + k] = h * m * dy[vel.start + 3 * p + k];
+        }
+    }
+    for (e, &(pa, pb)) in jac.pairs.iter().enumerate() {
+        let (pa, pb) = (pa as usize, pb as usize);
+        if pa == pb {
+            continue;
+        }
+        // (K v0)_a = S (v_b - v_a), (K v0)_b = -that
+        let kv = jac.stiffness[e] * (v0(pb) - v0(pa)) * (h * h);
+        for k in 0..3 {
+            b[3 * pa + k] += kv[k];
+            b[3 * pb + k] -= kv[k];
+        }
+    }
+    // contacts: -K v0 is -S v_rel on the particle alone
+    for c in &jac.contacts {
+        let p = c.particle as usize;
+        let kv = c.stiffness * c.v_rel_m_s * (h * h);
+        for k in 0..3 {
+            b[3 * p + k] -= kv[k];
+        }
     }
 }
 
@@ -85,31 +232,35 @@ impl Integrator for Implicit {
         let steps = substeps(t_end - t0, self.step_s);
         let h = (t_end - t0) / steps as f64;
         let mut dy = vec![0.0; y.len()];
-        let mut jac = Jacobian::default();
-        let mut dv = vec![0.0; 3 * lay.n_particles()];
+        let mut step = StepScratch::new(3 * lay.n_particles());
         let mut guard = self.pattern.lock().unwrap_or_else(|e| e.into_inner());
+        // each call factors afresh at its first step: the result depends
+        // on the state and the span alone, so a restored state replays
+        if let Some(p) = guard.as_mut() {
+            p.restart();
+        }
         sys.rhs(t0, y, &mut dy);
         work.rhs_evals += 1;
         for s in 0..steps {
             let ts = t0 + s as f64 * h;
-            if !sys.jacobian(ts, y, &mut jac) {
+            if !sys.jacobian(ts, y, &mut step.jac) {
                 return Err(IntegrationError {
                     t_s: ts,
                     message: "implicit: this system offers no Jacobian".into(),
                 });
             }
-            if !guard.as_ref().is_some_and(|p| p.fits(&jac)) {
-                *guard = Some(Pattern::for_jacobian(&jac));
+            if !guard.as_ref().is_some_and(|p| p.fits(&step.jac)) {
+                *guard = Some(Pattern::for_jacobian(&step.jac));
             }
-            let a = &mut guard.as_mut().expect("pattern just set").matrix;
-            assemble(a, &mut dv, &jac, &lay, y, &dy, h);
-            a.factor().map_err(|row| IntegrationError {
+            let pat = guard.as_mut().expect("pattern just set");
+            let factored = step.solve(pat, &lay, y, &dy, h).map_err(|row| IntegrationError {
                 t_s: ts,
                 message: format!("implicit: system matrix not positive definite at row {row} (non-finite state or zero mass?)"),
             })?;
-            work.factorizations += 1;
-            a.solve(&mut dv);
-            advance_explicit_parts(&lay, y, &dy, &dv, h);
+            work.factorizations += u64::from(factored);
+            advance_velocities(&lay, y, &dy, &step.dv, h);
+            step.react_contacts(sys, y, h);
+            advance_positions(&lay, y, h);
             for i in lay.drifted() {
                 y[i] += h * dy[i];
             }
@@ -133,70 +284,112 @@ impl Integrator for Implicit {
     }
 }
 
-/// A = M - h D - h^2 K into `a`, b = h (f0 + h K v0) into `b`.
-fn assemble(
-    a: &mut BlockEnvelope,
-    b: &mut [f64],
-    jac: &Jacobian,
-    lay: &Layout,
-    y: &[f64],
-    dy: &[f64],
-    h: f64,
-) {
-    let vel = lay.vel();
-    a.clear();
-    let v0 = |p: usize| {
-        Vec3::new(
-            y[vel.start + 3 * p],
-            y[vel.start + 3 * p + 1],
-            y[vel.start + 3 * p + 2],
-        )
-    };
-    for p in 0..lay.n_particles() {
-        let m = jac.mass_kg[p];
-        a.add_diagonal(p, m);
-        for k in 0..3 {
-            b[3 * p + k] = h * m * dy[vel.start + 3 * p + k];
+/// The buffers of one step's linear solve, kept across the steps of a call.
+struct StepScratch {
+    jac: Jacobian,
+    op: Operator,
+    b: Vec<f64>,
+    dv: Vec<f64>,
+    cg: pcg::Scratch,
+    impulses: Vec<(u32, Vec3)>,
+}
+
+impl StepScratch {
+    fn new(n: usize) -> Self {
+        Self {
+            jac: Jacobian::default(),
+            op: Operator::default(),
+            b: vec![0.0; n],
+            dv: vec![0.0; n],
+            cg: pcg::Scratch::default(),
+            impulses: Vec::new(),
         }
     }
-    for (e, &(pa, pb)) in jac.pairs.iter().enumerate() {
-        let (pa, pb) = (pa as usize, pb as usize);
-        if pa == pb {
-            continue;
+
+    /// dv from A dv = b: conjugate gradients preconditioned by the factor
+    /// of an earlier step while they converge fast, else a factorization
+    /// of this step's A. Ok(true) when it factored; Err(row) when A is not
+    /// positive definite.
+    fn solve(
+        &mut self,
+        pat: &mut Pattern,
+        lay: &Layout,
+        y: &[f64],
+        dy: &[f64],
+        h: f64,
+    ) -> Result<bool, usize> {
+        self.op.build(&self.jac, h);
+        rhs_vector(&mut self.b, &self.jac, lay, y, dy, h);
+        let op = &self.op;
+        if pat.factored && pat.pause == 0 {
+            let matrix = &mut pat.matrix;
+            let it = pcg::solve(
+                |x, out| op.apply(x, out),
+                |v| matrix.solve(v),
+                &self.b,
+                &mut self.dv,
+                CG_STOP,
+                &mut self.cg,
+            );
+            if it.is_some() {
+                pat.backoff = 0;
+                return Ok(false);
+            }
+            // the matrix moves fast (snapping threads, sliding contacts):
+            // factor for a while before trying again
+            pat.backoff = (2 * pat.backoff).clamp(4, CG_MAX_PAUSE);
+            pat.pause = pat.backoff;
         }
-        let blk = h * h * jac.stiffness[e] + h * jac.damping[e];
-        a.add_diagonal_block(pa, &blk);
-        a.add_diagonal_block(pb, &blk);
-        a.add_off_diagonal_block(pa, pb, &(-blk));
-        // (K v0)_a = S (v_b - v_a), (K v0)_b = -that
-        let kv = jac.stiffness[e] * (v0(pb) - v0(pa)) * (h * h);
-        for k in 0..3 {
-            b[3 * pa + k] += kv[k];
-            b[3 * pb + k] -= kv[k];
-        }
+        pat.pause = pat.pause.saturating_sub(1);
+        pat.factored = false;
+        op.assemble(&mut pat.matrix);
+        pat.matrix.factor()?;
+        pat.factored = true;
+        self.dv.copy_from_slice(&self.b);
+        pat.matrix.solve(&mut self.dv);
+        Ok(true)
     }
-    // contacts: -K v0 is -S v_rel on the particle alone
-    for c in &jac.contacts {
-        let p = c.particle as usize;
-        a.add_diagonal_block(p, &(h * h * c.stiffness + h * c.damping));
-        let kv = c.stiffness * c.v_rel_m_s * (h * h);
-        for k in 0..3 {
-            b[3 * p + k] -= kv[k];
+}
+
+impl StepScratch {
+    /// The bodies' reactions to what the solve added to the contact forces
+    /// on their points: the linearised change over the step,
+    /// -(h^2 S v_rel + (h^2 S + h D) dv) per block, against the explicit
+    /// reaction already in `dy`; momentum is then conserved.
+    fn react_contacts(&mut self, sys: &mut dyn System, y: &mut [f64], h: f64) {
+        self.impulses.clear();
+        for (c, (p, blk)) in self.jac.contacts.iter().zip(&self.op.contacts) {
+            let dv = Vec3::new(self.dv[3 * p], self.dv[3 * p + 1], self.dv[3 * p + 2]);
+            let dj = -(c.stiffness * c.v_rel_m_s * (h * h) + blk * dv);
+            match self.impulses.last_mut() {
+                Some((r, sum)) if *r == c.record => *sum += dj,
+                _ => self.impulses.push((c.record, dj)),
+            }
+        }
+        if !self.impulses.is_empty() {
+            sys.react_contacts(y, &self.impulses);
         }
     }
 }
 
-/// Translation from the solved `dv` (v1 = v0 + dv, x1 = x0 + h v1), then
-/// rotation by semi-implicit Euler (rates from `dy` at the step's start,
-/// the quaternion turned exactly by the new rates).
-fn advance_explicit_parts(lay: &Layout, y: &mut [f64], dy: &[f64], dv: &[f64], h: f64) {
+/// Velocities from the solved `dv` (v1 = v0 + dv) and body rates by
+/// semi-implicit Euler (omega1 = omega0 + h omega_dot from `dy` at the
+/// step's start).
+fn advance_velocities(lay: &Layout, y: &mut [f64], dy: &[f64], dv: &[f64], h: f64) {
     let vel = lay.vel();
     for i in 0..3 * lay.n_particles() {
         y[vel.start + i] += dv[i];
-        y[i] += h * y[vel.start + i];
     }
     for i in lay.omega() {
         y[i] += h * dy[i];
+    }
+}
+
+/// Positions x1 = x0 + h v1 and each quaternion turned exactly by omega1.
+fn advance_positions(lay: &Layout, y: &mut [f64], h: f64) {
+    let vel = lay.vel();
+    for i in 0..3 * lay.n_particles() {
+        y[i] += h * y[vel.start + i];
     }
     for b in 0..lay.n_bodies {
         let o = lay.body_q(b);

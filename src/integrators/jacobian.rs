@@ -33,6 +33,9 @@ pub struct Jacobian {
 pub struct ContactBlock {
     /// Layout particle (node, then body) the contact acts on.
     pub particle: u32,
+    /// The contact's record in the evaluation (see
+    /// [`super::System::react_contacts`]).
+    pub record: u32,
     /// [N/m]
     pub stiffness: Mat3,
     /// [N s/m]

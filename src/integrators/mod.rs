@@ -9,6 +9,7 @@ mod common;
 mod dopri5;
 mod implicit;
 mod jacobian;
+mod pcg;
 mod rk4;
 mod sparse;
 mod verlet;

@@ -90,7 +90,7 @@ impl Dynamics<'_> {
         let (m, ws) = (self.model, &*self.ws);
         jac.contacts.clear();
         if let Some(cm) = &m.contact {
-            for rec in &ws.contact.records {
+            for (r, rec) in ws.contact.records.iter().enumerate() {
                 if rec.f_n <= 0.0 {
                     continue;
                 }
@@ -108,6 +108,7 @@ impl Dynamics<'_> {
                 for &(e, s) in &ends[..if w == 0.0 { 1 } else { 2 }] {
                     jac.contacts.push(ContactBlock {
                         particle: m.particle_of(e) as u32,
+                        record: r as u32,
                         stiffness: stiffness * s,
                         damping: damping * s,
                         v_rel_m_s: v_rel,

@@ -48,6 +48,14 @@ impl System for Dynamics<'_> {
         Dynamics::slow_rhs(self, t, y, dy)
     }
 
+    fn react_contacts(&mut self, y: &mut [f64], impulses: &[(u32, Vec3)]) {
+        let records = &self.ws.contact.records;
+        let masses = &self.rigging.masses;
+        for &(r, dj) in impulses {
+            crate::contact::kick::react(self.model, masses, self.ws, y, &records[r as usize], dj);
+        }
+    }
+
     fn kick_implicit(&mut self, y: &mut [f64], c: f64) {
         if let Some(cm) = &self.model.contact {
             let mut lap = Lap::start(self.ws.profile.is_some());
