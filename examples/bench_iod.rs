@@ -13,7 +13,9 @@
 //! broad-phase cost per step for a 3,025-knot net far from the target,
 //! tree against brute force.
 //!
-//! `cargo run --release --example bench_iod [-- --tow 400 --every 20 --no-profile --method rk4]`
+//! `cargo run --release --example bench_iod [-- --tow 400 --every 20 --no-profile --method rk4 --step 1e-5]`;
+//! `--tow-method implicit --tow-step 3e-3` switches the integrator when the
+//! tow begins (the speed goal's setting: verlet through the capture).
 
 use std::time::Instant;
 use tethernet::contact::broad::SphereTree;
@@ -37,8 +39,10 @@ fn main() {
     let every = arg(&args, "--every").unwrap_or(tow_s / 10.0);
     let profile = !args.iter().any(|a| a == "--no-profile");
     let ov = common::method_overrides(&args);
+    let tow_integrator = common::tow_integrator(&args);
     let mut sim = Simulation::from_source("iod", None, &ov).expect("iod preset");
     sim.set_stage_profile(profile);
+    let capture_method = sim.model().integrator.method.name();
     let m = sim.model();
     println!(
         "scene {}: {} free nodes, {} points, {} segments, {} bodies, contact with {} shape bodies",
@@ -61,6 +65,9 @@ fn main() {
         };
         if !towing && law.tow_from_s.is_some() {
             next_print = t + every;
+            if let Some((method, step_s)) = tow_integrator {
+                sim.set_integrator(method, step_s).expect("tow integrator");
+            }
         }
         assert!(law.impact_s.is_some() || t < 10.0, "no impact in 10 s");
         sim.set_inputs(inputs).expect("inputs");
@@ -98,7 +105,14 @@ fn main() {
         "\ncapture {:.2} s + towing {tow_s} s at {} N ({}, comm step {IOD_COMM_S} s); impact at {}",
         law.tow_from_s.unwrap_or(t_end),
         IodHostLaw::THRUST_N,
-        sim.model().integrator.method.name(),
+        match tow_integrator {
+            Some((m, h)) => format!(
+                "{capture_method}, the tow {}{}",
+                m.name(),
+                h.map_or(String::new(), |h| format!(" at {h} s steps"))
+            ),
+            None => capture_method.to_string(),
+        },
         law.impact_s.map_or("never".into(), |t| format!("{t:.2} s"))
     );
     println!(

@@ -13,7 +13,8 @@
 //! Runs go to two worker threads (the machine's two cores); each run's CPU
 //! time is its own thread's.
 //!
-//! `cargo run --release --example bench_iod_precision [-- --runs 6 --tow 10 --dopri5 --csv out/iod_precision.csv]`
+//! `cargo run --release --example bench_iod_precision [-- --runs 6 --tow 10 --dopri5 --csv out/iod_precision.csv --only implicit]`
+//! (`--only`: the reference and the settings whose name contains the text)
 //! (the defaults: 3.5 minutes on both cores; `--dopri5` adds dopri5 at
 //! rtol 1e-6, 3.5 s CPU per simulated second through the impact and far
 //! more in the tow: 8 runs of a 20 s tow did not end in 20 minutes).
@@ -37,16 +38,24 @@ struct Run {
     failed: bool,
 }
 
+/// A setting: its name, the integrator overrides and the integrator the
+/// host switches to when the tow begins (if any).
+type Case = (String, Overrides, Option<(Method, Option<f64>)>);
+
 /// The settings compared; the first is the reference.
-fn settings() -> Vec<(String, Overrides)> {
+fn settings() -> Vec<Case> {
     let verlet = |s: f64| Overrides {
         method: Some(Method::Verlet),
         safety: Some(s),
         ..Default::default()
     };
-    let mut out = vec![("verlet safety 0.25 (reference)".to_string(), verlet(0.25))];
+    let mut out = vec![(
+        "verlet safety 0.25 (reference)".to_string(),
+        verlet(0.25),
+        None,
+    )];
     for s in [0.9, 0.5] {
-        out.push((format!("verlet safety {s}"), verlet(s)));
+        out.push((format!("verlet safety {s}"), verlet(s), None));
     }
     out.push((
         "rk4 step 2.5e-5 s".into(),
@@ -55,6 +64,7 @@ fn settings() -> Vec<(String, Overrides)> {
             step_s: Some(2.5e-5),
             ..Default::default()
         },
+        None,
     ));
     if std::env::args().any(|a| a == "--dopri5") {
         out.push((
@@ -65,22 +75,34 @@ fn settings() -> Vec<(String, Overrides)> {
                 atol_m: Some(1e-8),
                 ..Default::default()
             },
+            None,
         ));
     }
-    out.push((
-        "implicit step 1e-4 s".into(),
-        Overrides {
-            method: Some(Method::Implicit),
-            step_s: Some(1e-4),
-            ..Default::default()
-        },
-    ));
+    for step_s in [1e-4, 1e-3, 3e-3] {
+        out.push((
+            format!("implicit step {step_s:e} s"),
+            Overrides {
+                method: Some(Method::Implicit),
+                step_s: Some(step_s),
+                ..Default::default()
+            },
+            None,
+        ));
+    }
+    for step_s in [3e-3, 4e-3] {
+        out.push((
+            format!("verlet 0.9 + tow implicit {step_s:e} s"),
+            verlet(0.9),
+            Some((Method::Implicit, Some(step_s))),
+        ));
+    }
     out
 }
 
 /// Capture and tow with every free knot's initial position moved by
 /// `offset_m` along x: the deployment, chaotic past 0.45 s, and all after it differ.
-fn run(ov: &Overrides, offset_m: f64, tow_s: f64) -> Run {
+fn run(case: &Case, offset_m: f64, tow_s: f64) -> Run {
+    let (_, ov, tow_integrator) = case;
     let mut sim = Simulation::from_source("iod", None, ov).expect("iod preset");
     let mut state = sim.state().clone();
     let m = sim.model();
@@ -92,6 +114,12 @@ fn run(ov: &Overrides, offset_m: f64, tow_s: f64) -> Run {
     let (c0, mut peak, mut k) = (cpu_seconds(), 0.0f64, 0u64);
     let mut failed = false;
     while let Some(inputs) = law.inputs_at(&mut sim, k as f64 * IOD_COMM_S) {
+        if let (Some((method, step_s)), Some(_)) = (tow_integrator, law.tow_from_s)
+            && sim.model().integrator.method != *method
+        {
+            sim.set_integrator(*method, *step_s)
+                .expect("tow integrator");
+        }
         sim.set_inputs(inputs).expect("inputs");
         k += 1;
         if sim.advance_to(k as f64 * IOD_COMM_S).is_err() || k as f64 * IOD_COMM_S > 30.0 + tow_s {
@@ -130,7 +158,14 @@ fn main() {
     let runs = arg(&args, "--runs").unwrap_or(6.0) as usize;
     let tow_s = arg(&args, "--tow").unwrap_or(10.0);
     let csv = common::text_arg(&args, "--csv").map(str::to_owned);
-    let cases = settings();
+    // --only: the reference and the settings whose name contains the text
+    let only = common::text_arg(&args, "--only").unwrap_or("");
+    let cases: Vec<Case> = settings()
+        .into_iter()
+        .enumerate()
+        .filter(|(i, c)| *i == 0 || c.0.contains(only))
+        .map(|(_, c)| c)
+        .collect();
     let jobs: Vec<(usize, usize)> = (0..cases.len())
         .flat_map(|c| (0..runs).map(move |k| (c, k)))
         .collect();
@@ -143,7 +178,7 @@ fn main() {
                     let Some((c, k)) = queue.lock().unwrap().next() else {
                         break;
                     };
-                    let r = run(&cases[c].1, 1e-9 * (k + 1) as f64, tow_s);
+                    let r = run(&cases[c], 1e-9 * (k + 1) as f64, tow_s);
                     eprintln!(
                         "{} run {k}: |h| {:.4} N m s, peak {:.2} N, {:.1} s CPU{}",
                         cases[c].0,
@@ -165,7 +200,7 @@ fn main() {
 }
 
 /// The table: per setting, CPU per simulated second, the two measures and their t against the reference.
-fn report(cases: &[(String, Overrides)], results: &[Vec<Run>], runs: usize, tow_s: f64) {
+fn report(cases: &[Case], results: &[Vec<Run>], runs: usize, tow_s: f64) {
     println!(
         "IOD capture + {tow_s} s tow, {runs} runs per setting (knots shot 1e-9 k m along x); reference: {}\n",
         cases[0].0
@@ -181,7 +216,7 @@ fn report(cases: &[(String, Overrides)], results: &[Vec<Run>], runs: usize, tow_
         pick(&results[0], |r| r.h_end_n_m_s),
         pick(&results[0], |r| r.peak_tension_n),
     );
-    for ((label, _), rs) in cases.iter().zip(results) {
+    for ((label, _, _), rs) in cases.iter().zip(results) {
         let (h, p) = (pick(rs, |r| r.h_end_n_m_s), pick(rs, |r| r.peak_tension_n));
         let cpu = rs.iter().map(|r| r.cpu_s).sum::<f64>() / rs.iter().map(|r| r.sim_s).sum::<f64>();
         let failed = rs.iter().filter(|r| r.failed).count();
@@ -198,10 +233,10 @@ fn report(cases: &[(String, Overrides)], results: &[Vec<Run>], runs: usize, tow_
 }
 
 /// One row per run.
-fn write_csv(path: &str, cases: &[(String, Overrides)], results: &[Vec<Run>]) {
+fn write_csv(path: &str, cases: &[Case], results: &[Vec<Run>]) {
     let mut text =
         String::from("case,run,h_end_n_m_s,peak_tension_n,impact_s,cpu_s,sim_s,failed\n");
-    for ((label, _), rs) in cases.iter().zip(results) {
+    for ((label, _, _), rs) in cases.iter().zip(results) {
         for (k, r) in rs.iter().enumerate() {
             text += &format!(
                 "{label},{k},{},{},{},{},{},{}\n",

@@ -132,6 +132,35 @@ impl Simulation {
         std::mem::take(&mut self.warnings)
     }
 
+    /// Change the scheme (and its step, `None`: the scheme's default) from
+    /// the next [`Simulation::advance_to`] on, the other settings kept: a
+    /// host's phase change, such as verlet through a capture and the
+    /// implicit scheme for the long tow after it. Dopri5's step memory
+    /// restarts. Err names the step when it is outside [1e-9, 1000] s.
+    pub fn set_integrator(
+        &mut self,
+        method: scene::Method,
+        step_s: Option<f64>,
+    ) -> Result<(), SimError> {
+        let (lo, hi) = scene::STEP_RANGE_S;
+        if let Some(h) = step_s
+            && !(lo..=hi).contains(&h)
+        {
+            return Err(SimError {
+                t_s: self.time(),
+                message: format!("integrator step {h} s: expected a step in [{lo:e}, {hi}] s"),
+            });
+        }
+        let settings = &mut self.model.integrator;
+        settings.method = method;
+        settings.step_s = step_s;
+        settings.fixed_step =
+            method == scene::Method::Dopri5 && settings.fixed_step && step_s.is_some();
+        self.integrator = integrators::for_settings(settings);
+        self.live.state.solver = Default::default();
+        Ok(())
+    }
+
     /// Set the inputs held over the next steps; non-finite values are refused.
     /// Winch commands are reached at the end of the next communication
     /// step, reeling at constant speed through it ([`crate::winch`]); a

@@ -280,3 +280,98 @@ fn implicit_tracks_verlet_on_the_deploy_net_at_thirty_times_its_substep() {
         "implicit created energy: {e0} J -> {e} J"
     );
 }
+
+#[test]
+fn a_host_switches_the_integrator_between_steps() {
+    // verlet, then the implicit scheme from t = 0.02 s: the same bits as a
+    // simulation built for the implicit scheme and set to that state
+    let (mut m, reference) = model(0.02);
+    m.integrator = settings(Method::Verlet, None, 1e-6, 1e-6);
+    let mut sim = Simulation::from_model(m.clone(), reference);
+    sim.advance_to(0.02).expect("advance");
+    let mid = sim.state().clone();
+    sim.set_integrator(Method::Implicit, Some(1e-3))
+        .expect("implicit at 1 ms");
+    sim.advance_to(0.05).expect("advance");
+    m.integrator = settings(Method::Implicit, Some(1e-3), 1e-6, 1e-6);
+    let mut fresh = Simulation::from_model(m, reference);
+    fresh.set_state(mid).expect("state");
+    fresh.advance_to(0.05).expect("advance");
+    assert_eq!(sim.state().y, fresh.state().y);
+    assert_eq!(sim.model().integrator.method, Method::Implicit);
+    // a step out of range names itself and changes nothing
+    let e = sim.set_integrator(Method::Rk4, Some(0.0)).unwrap_err();
+    assert!(
+        e.message.contains("integrator step 0 s") && e.message.contains("[1e-9, 1000] s"),
+        "{e}"
+    );
+    assert_eq!(sim.model().integrator.method, Method::Implicit);
+}
+
+/// Two 100 kg bodies on a one-segment tether 1 cm slack, flying apart at
+/// `speed` m/s, with no gravity: the tether snaps taut within the first
+/// step of the implicit scheme at `step_s`.
+fn snapping_tether(speed: f64, step_s: f64) -> Simulation {
+    let text = format!(
+        r#"
+name = "snap"
+effects = []
+[chaser]
+mass_kg = 100.0
+inertia_kg_m2 = [10.0, 10.0, 10.0]
+size_m = [0.5, 0.5, 0.5]
+[chaser.initial]
+frame = "eci"
+r_m = [0.0, 0.0, 10.0]
+v_m_s = [0.0, 0.0, {v}]
+[target]
+mass_kg = 100.0
+inertia_kg_m2 = [10.0, 10.0, 10.0]
+size_m = [0.5, 0.5, 0.5]
+[target.initial]
+frame = "eci"
+v_m_s = [0.0, 0.0, {mv}]
+[tether]
+length_m = 10.01
+segments = 1
+diameter_m = 0.003
+youngs_modulus_pa = 1e11
+density_kg_m3 = 1000.0
+damping_n_s_m = 0.0
+[integrator]
+method = "implicit"
+step_s = {step_s}
+"#,
+        v = 0.5 * speed,
+        mv = -0.5 * speed
+    );
+    Simulation::new(&scene::parse(&text, "snap").expect("scene parses")).expect("scene builds")
+}
+
+#[test]
+fn implicit_threads_snapping_taut_within_a_step_do_not_overshoot() {
+    // the undamped spring's peak is v sqrt(k mu); linearised at the step's
+    // start alone, the slack tether is force-free through the 0.5 s step
+    // (h omega ~ 19) and its ends overshoot by h v: a tension of k h v,
+    // 18 times that. Backward Euler at the tether's own stiffness dissipates,
+    // so its peak stays below the undamped one.
+    let (speed, h) = (1.0, 0.5);
+    let mut sim = snapping_tether(speed, h);
+    let seg = &sim.model().rigging.segments;
+    let k = seg.k_n_m[0];
+    let mu = 0.5 * sim.rigging().masses.body_kg[0];
+    let peak = speed * (k * mu).sqrt();
+    let mut worst = 0.0f64;
+    for n in 1..=20 {
+        sim.advance_to(h * n as f64).expect("advance");
+        worst = worst.max(sim.outputs().tether_tension_max_n);
+    }
+    eprintln!(
+        "snap: peak {worst:.1} N against undamped {peak:.1} N (k h v = {:.0} N)",
+        k * h * speed
+    );
+    assert!(
+        worst > 0.0 && worst < peak,
+        "peak tension {worst} N vs {peak} N"
+    );
+}

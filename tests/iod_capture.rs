@@ -140,7 +140,12 @@ struct Capture {
 
 /// Shoot, wait for impact, close after a delay, tow for `tow_s`.
 fn capture(preset: &str, reel_m: f64, tow_s: f64) -> Capture {
-    // exploration only: IOD_METHOD=implicit|rk4|dopri5, IOD_STEP_S
+    capture_with(preset, reel_m, tow_s, method_from_env(), None)
+}
+
+/// The scene's integrator, or for exploration IOD_METHOD=implicit|rk4|dopri5
+/// and IOD_STEP_S.
+fn method_from_env() -> tethernet::scene::Overrides {
     let mut ov = tethernet::scene::Overrides::default();
     if let Ok(m) = std::env::var("IOD_METHOD") {
         ov.method = Some(match m.as_str() {
@@ -153,6 +158,21 @@ fn capture(preset: &str, reel_m: f64, tow_s: f64) -> Capture {
             .ok()
             .and_then(|v| v.parse().ok());
     }
+    ov
+}
+
+/// The integrator a host switches to when the tow begins, and its step.
+type TowIntegrator = Option<(tethernet::scene::Method, Option<f64>)>;
+
+/// [`capture`] under the integrator overrides `ov`, switching to `tow` (if
+/// any) when the tow begins.
+fn capture_with(
+    preset: &str,
+    reel_m: f64,
+    tow_s: f64,
+    ov: tethernet::scene::Overrides,
+    tow: TowIntegrator,
+) -> Capture {
     let mut s = Simulation::from_source(preset, None, &ov).unwrap();
     let spans = s.model().closing.as_ref().map_or(0, |r| r.spans.len());
     let mut log = vec![sample(&mut s)];
@@ -183,6 +203,9 @@ fn capture(preset: &str, reel_m: f64, tow_s: f64) -> Capture {
                 let closed = winches.iter().all(|&w| w >= reel_m);
                 if closed || t >= ti + delay + CLOSE_MAX_S {
                     t_tow = Some(t - H_S);
+                    if let Some((method, step_s)) = tow {
+                        s.set_integrator(method, step_s).unwrap();
+                    }
                 }
             }
             if let Some(tt) = t_tow {
@@ -255,6 +278,7 @@ fn explore_iod() {
 fn assert_ledger_closes_against_the_thrust_work(c: &Capture) {
     let end = c.log.last().unwrap();
     let drift = (end.balance_j - c.log[0].balance_j).abs();
+    eprintln!("ledger drift {drift:.3} J, work {:.4e} J", end.external_j);
     assert!(
         drift < 1e-6 * end.external_j.abs(),
         "ledger drift {drift} J vs work {} J",
@@ -360,7 +384,21 @@ fn iod_fixed_point_tow_shows_tail_wagging() {
 #[test]
 fn iod_closed_net_holds_the_cube_and_friction_damps_its_tumble() {
     let tow = tow_s();
-    let c = capture("iod", REEL_M, tow);
+    assert_closed_net_holds_and_friction_damps(&capture("iod", REEL_M, tow), tow);
+}
+
+/// The same result when the host switches to the linearly implicit scheme
+/// at 4 ms steps (115 times verlet's) for the tow, the speed goal's setting:
+/// the same assertions, ledger included.
+#[test]
+fn iod_result_holds_with_the_tow_under_the_implicit_scheme_at_4_ms_steps() {
+    let tow = tow_s();
+    let implicit = Some((tethernet::scene::Method::Implicit, Some(4e-3)));
+    let c = capture_with("iod", REEL_M, tow, Default::default(), implicit);
+    assert_closed_net_holds_and_friction_damps(&c, tow);
+}
+
+fn assert_closed_net_holds_and_friction_damps(c: &Capture, tow: f64) {
     assert!(all_finite(&c.log));
     assert!(
         c.reeled_m.iter().all(|&r| r == REEL_M),
@@ -429,5 +467,5 @@ fn iod_closed_net_holds_the_cube_and_friction_damps_its_tumble() {
         "across the tow line: {cross_end} vs peak {cross_peak}"
     );
     assert!(h_end < 0.3 * h_peak, "|h| {h_end} vs peak {h_peak}");
-    assert_ledger_closes_against_the_thrust_work(&c);
+    assert_ledger_closes_against_the_thrust_work(c);
 }

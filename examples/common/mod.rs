@@ -65,6 +65,17 @@ pub fn method_overrides(args: &[String]) -> tethernet::scene::Overrides {
     }
 }
 
+/// The scheme after `--tow-method <name>` and its step after
+/// `--tow-step <s>`: what the IOD host switches to when the tow begins.
+pub fn tow_integrator(args: &[String]) -> Option<(tethernet::scene::Method, Option<f64>)> {
+    let name = text_arg(args, "--tow-method")?;
+    let method = tethernet::scene::Method::from_name(name).unwrap_or_else(|e| {
+        eprintln!("--tow-method {name}: {e}");
+        std::process::exit(2);
+    });
+    Some((method, arg(args, "--tow-step")))
+}
+
 /// Communication step of the IOD host [s].
 pub const IOD_COMM_S: f64 = 0.05;
 

@@ -30,6 +30,20 @@ pub trait System {
     /// kick of length `c` \[s\] (contact friction, see
     /// [`crate::contact::friction`]); default none.
     fn kick_implicit(&mut self, _y: &mut [f64], _c: f64) {}
+    /// Newton for the threads that snap taut within a linearly implicit
+    /// step of `h` \[s\] whose solution was `dv`: see
+    /// [`crate::step::Dynamics::relinearise_snapped`]; returns how many
+    /// were newly flagged in `snapped`. Default: none.
+    fn relinearise_snapped(
+        &mut self,
+        _dv: &[f64],
+        _h: f64,
+        _jac: &mut Jacobian,
+        _b: &mut [f64],
+        _snapped: &mut Vec<bool>,
+    ) -> usize {
+        0
+    }
     /// The bodies' reactions to extra impulses \[N s\] that a scheme gave the
     /// points of the last evaluation's contacts, one per contact record
     /// (index, impulse on the point); default none.

@@ -26,7 +26,8 @@
 //! omega1 over h ([`crate::math::quat_advance`]); ledger += h rate(x1, v1)
 //! (dissipation at the end-of-step velocities, where backward Euler takes
 //! the damping force; rates at the start over-count a thread snapping taut
-//! within a large step). One force evaluation per step plus one per call.
+//! within a large step), the work of the inputs and the environment by the
+//! trapezoidal rule. One force evaluation per step plus one per call.
 //! The step is the largest <= `step_s` that divides the span.
 
 use super::common::{IntegrationError, Integrator, System, substeps};
@@ -108,6 +109,8 @@ const CG_STOP: pcg::Stop = pcg::Stop {
     max_iter: 5,
     stall: 1e-2,
 };
+/// Newton passes for threads snapping taut within a step, at most.
+const SNAP_PASSES: usize = 1;
 /// Longest pause of the conjugate gradients after failures [steps].
 const CG_MAX_PAUSE: u32 = 64;
 
@@ -258,6 +261,10 @@ impl Integrator for Implicit {
                 message: format!("implicit: system matrix not positive definite at row {row} (non-finite state or zero mass?)"),
             })?;
             work.factorizations += u64::from(factored);
+            work.factorizations += step.correct_snaps(sys, pat, h).map_err(|row| IntegrationError {
+                t_s: ts,
+                message: format!("implicit: system matrix not positive definite at row {row} after a thread snapped taut"),
+            })?;
             advance_velocities(&lay, y, &dy, &step.dv, h);
             step.react_contacts(sys, y, h);
             advance_positions(&lay, y, h);
@@ -271,10 +278,18 @@ impl Integrator for Implicit {
             } else {
                 t0 + (s + 1) as f64 * h
             };
+            let work_rates_0 = work_rates(&lay, &dy);
             sys.rhs(t1, y, &mut dy);
             work.rhs_evals += 1;
             for i in lay.ledger() {
                 y[i] += h * dy[i];
+            }
+            // the work of the inputs and the environment by the trapezoidal
+            // rule: its rate holds the reference orbit's velocity, which
+            // turns by h a_ref over a step (the end point alone was off by
+            // h/2 F . dv_ref: 100 J in the IOD tow at 3 ms steps)
+            for (i, w0) in work_rates_0.into_iter().flatten() {
+                y[i] += 0.5 * h * (w0 - dy[i]);
             }
             work.steps += 1;
             *t = t1;
@@ -292,6 +307,9 @@ struct StepScratch {
     dv: Vec<f64>,
     cg: pcg::Scratch,
     impulses: Vec<(u32, Vec3)>,
+    /// Threads linearised at the predicted end of the step.
+    snapped: Vec<bool>,
+    b_snap: Vec<f64>,
 }
 
 impl StepScratch {
@@ -303,6 +321,8 @@ impl StepScratch {
             dv: vec![0.0; n],
             cg: pcg::Scratch::default(),
             impulses: Vec::new(),
+            snapped: Vec::new(),
+            b_snap: Vec::new(),
         }
     }
 
@@ -352,6 +372,38 @@ impl StepScratch {
 }
 
 impl StepScratch {
+    /// Newton passes for the threads that snap taut within the step: a
+    /// thread slack at the step's start but taut at its predicted end is
+    /// linearised there and the step solved again, up to
+    /// [`SNAP_PASSES`] times (a linearisation at the start alone leaves it
+    /// force-free for the whole step, and it overshoots into a tension
+    /// spike). Returns the factorizations.
+    fn correct_snaps(
+        &mut self,
+        sys: &mut dyn System,
+        pat: &mut Pattern,
+        h: f64,
+    ) -> Result<u64, usize> {
+        self.snapped.clear();
+        let mut factorizations = 0;
+        for _ in 0..SNAP_PASSES {
+            self.b_snap.clone_from(&self.b);
+            let jac = &mut self.jac;
+            if sys.relinearise_snapped(&self.dv, h, jac, &mut self.b_snap, &mut self.snapped) == 0 {
+                break;
+            }
+            self.op.build(&self.jac, h);
+            pat.factored = false;
+            self.op.assemble(&mut pat.matrix);
+            pat.matrix.factor()?;
+            pat.factored = true;
+            factorizations += 1;
+            self.dv.copy_from_slice(&self.b_snap);
+            pat.matrix.solve(&mut self.dv);
+        }
+        Ok(factorizations)
+    }
+
     /// The bodies' reactions to what the solve added to the contact forces
     /// on their points: the linearised change over the step,
     /// -(h^2 S v_rel + (h^2 S + h D) dv) per block, against the explicit
@@ -370,6 +422,11 @@ impl StepScratch {
             sys.react_contacts(y, &self.impulses);
         }
     }
+}
+
+/// The external and environment work rates in `dy`, with their indices.
+fn work_rates(lay: &Layout, dy: &[f64]) -> [Option<(usize, f64)>; 2] {
+    [Some(lay.external_work()), lay.environment_work()].map(|e| e.map(|i| (i, dy[i])))
 }
 
 /// Velocities from the solved `dv` (v1 = v0 + dv) and body rates by

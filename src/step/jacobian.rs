@@ -45,6 +45,12 @@ pub fn segment_blocks(r_ij: Vec3, v_ij: Vec3, l0: f64, k: f64, c: f64) -> Option
     Some((stiffness, c * uu))
 }
 
+/// The predicted tension, as a fraction of the largest thread tension at
+/// the step's start, above which a thread snapping taut within a linearly
+/// implicit step is linearised at the step's end
+/// ([`Dynamics::relinearise_snapped`]).
+pub const SNAP_TENSION_FRACTION: f64 = 0.1;
+
 impl Dynamics<'_> {
     /// Fill `jac` at (t, y); always available for a model.
     pub fn jacobian(&mut self, _t: f64, y: &[f64], jac: &mut Jacobian) -> bool {
@@ -83,6 +89,60 @@ impl Dynamics<'_> {
             jac.stiffness.push(ks);
             jac.damping.push(cs);
         }
+    }
+
+    /// Newton for the threads that snap taut within a step: each segment
+    /// slack in `jac` but taut at the step's predicted end (ends moved by
+    /// h (v + dv), velocities v + dv, `dv` per particle), with a tension
+    /// there above [`SNAP_TENSION_FRACTION`] of the largest in the last
+    /// evaluation, is flagged in `snapped`, and every flagged one is linearised at that prediction:
+    /// its blocks into `jac`, and h f_p - (h^2 S_p + h C_p) (dv_b - dv_a)
+    /// into `b` (f_p its force on end a there). Returns how many were newly
+    /// flagged. Needs the kinematics of the step's start (the last
+    /// [`Dynamics::jacobian`]).
+    pub fn relinearise_snapped(
+        &self,
+        dv: &[f64],
+        h: f64,
+        jac: &mut Jacobian,
+        b: &mut [f64],
+        snapped: &mut [bool],
+    ) -> usize {
+        let (m, seg, ws) = (self.model, &self.rigging.segments, &*self.ws);
+        let at = |v: &[f64], p: usize| Vec3::new(v[3 * p], v[3 * p + 1], v[3 * p + 2]);
+        // a thread creeping taut builds little tension within a step; one
+        // snapping taut at speed overshoots: only those are corrected
+        let largest_n = ws.tension.iter().fold(0.0f64, |a, &t| a.max(t));
+        let floor_n = SNAP_TENSION_FRACTION * largest_n;
+        let mut new = 0;
+        for (s, flagged) in snapped.iter_mut().enumerate() {
+            let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
+            let (pa, pb) = (m.particle_of(i), m.particle_of(j));
+            let ddv = at(dv, pb) - at(dv, pa);
+            let v_ij = ws.v[j] - ws.v[i] + ddv;
+            let r_ij = ws.r[j] - ws.r[i] + h * v_ij;
+            let (l0, k, c) = (seg.l0_m[s], seg.k_n_m[s], seg.c_n_s_m[s]);
+            if !*flagged {
+                let slack = jac.stiffness[s] == Mat3::zeros();
+                let t_pred = tension::kelvin_voigt(r_ij, v_ij, l0, k, c).0;
+                if !slack || pa == pb || t_pred <= floor_n.max(0.0) || t_pred == 0.0 {
+                    continue;
+                }
+                *flagged = true;
+                new += 1;
+            }
+            let (t, u, _) = tension::kelvin_voigt(r_ij, v_ij, l0, k, c);
+            let (ks, cs) =
+                segment_blocks(r_ij, v_ij, l0, k, c).unwrap_or((Mat3::zeros(), Mat3::zeros()));
+            jac.stiffness[s] = ks;
+            jac.damping[s] = cs;
+            let f = h * t * u - (h * h * ks + h * cs) * ddv;
+            for k in 0..3 {
+                b[3 * pa + k] += f[k];
+                b[3 * pb + k] -= f[k];
+            }
+        }
+        new
     }
 
     /// The contacts of the last evaluation, on their particles' diagonals.

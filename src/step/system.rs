@@ -48,6 +48,18 @@ impl System for Dynamics<'_> {
         Dynamics::slow_rhs(self, t, y, dy)
     }
 
+    fn relinearise_snapped(
+        &mut self,
+        dv: &[f64],
+        h: f64,
+        jac: &mut Jacobian,
+        b: &mut [f64],
+        snapped: &mut Vec<bool>,
+    ) -> usize {
+        snapped.resize(self.rigging.segments.len(), false);
+        Dynamics::relinearise_snapped(self, dv, h, jac, b, snapped)
+    }
+
     fn react_contacts(&mut self, y: &mut [f64], impulses: &[(u32, Vec3)]) {
         let records = &self.ws.contact.records;
         let masses = &self.rigging.masses;
