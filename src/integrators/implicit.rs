@@ -111,7 +111,7 @@ const CG_STOP: pcg::Stop = pcg::Stop {
 };
 /// Newton passes for threads snapping taut within a step, at most.
 const SNAP_PASSES: usize = 1;
-/// Longest pause of the conjugate gradients after failures [steps].
+/// Longest pause of the conjugate gradients after failures \[steps\].
 const CG_MAX_PAUSE: u32 = 64;
 
 /// A = M - h D - h^2 K of one step as blocks: applied matrix-free by the
