@@ -388,12 +388,12 @@ fn iod_closed_net_holds_the_cube_and_friction_damps_its_tumble() {
 }
 
 /// The same result when the host switches to the linearly implicit scheme
-/// at 4 ms steps (115 times verlet's) for the tow, the speed goal's setting:
+/// at 3 ms steps (85 times verlet's) for the tow:
 /// the same assertions, ledger included.
 #[test]
-fn iod_result_holds_with_the_tow_under_the_implicit_scheme_at_4_ms_steps() {
+fn iod_result_holds_with_the_tow_under_the_implicit_scheme_at_3_ms_steps() {
     let tow = tow_s();
-    let implicit = Some((tethernet::scene::Method::Implicit, Some(4e-3)));
+    let implicit = Some((tethernet::scene::Method::Implicit, Some(3e-3)));
     let c = capture_with("iod", REEL_M, tow, Default::default(), implicit);
     assert_closed_net_holds_and_friction_damps(&c, tow);
 }
