@@ -95,11 +95,11 @@ impl Dynamics<'_> {
     /// slack in `jac` but taut at the step's predicted end (ends moved by
     /// h (v + dv), velocities v + dv, `dv` per particle), with a tension
     /// there above [`SNAP_TENSION_FRACTION`] of the largest in the last
-    /// evaluation, is flagged in `snapped`, and every flagged one is linearised at that prediction:
-    /// its blocks into `jac`, and h f_p - (h^2 S_p + h C_p) (dv_b - dv_a)
-    /// into `b` (f_p its force on end a there). Returns how many were newly
-    /// flagged. Needs the kinematics of the step's start (the last
-    /// [`Dynamics::jacobian`]).
+    /// evaluation, is flagged in `snapped`; every flagged one is
+    /// linearised at that prediction: its blocks into `jac`, and
+    /// h f_p - (h^2 S_p + h C_p) (dv_b - dv_a) into `b` (f_p its force on
+    /// end a there). Returns how many were newly flagged. Needs the
+    /// kinematics of the step's start (the last [`Dynamics::jacobian`]).
     pub fn relinearise_snapped(
         &self,
         dv: &[f64],
@@ -122,16 +122,15 @@ impl Dynamics<'_> {
             let v_ij = ws.v[j] - ws.v[i] + ddv;
             let r_ij = ws.r[j] - ws.r[i] + h * v_ij;
             let (l0, k, c) = (seg.l0_m[s], seg.k_n_m[s], seg.c_n_s_m[s]);
+            let (t, u, _) = tension::kelvin_voigt(r_ij, v_ij, l0, k, c);
             if !*flagged {
                 let slack = jac.stiffness[s] == Mat3::zeros();
-                let t_pred = tension::kelvin_voigt(r_ij, v_ij, l0, k, c).0;
-                if !slack || pa == pb || t_pred <= floor_n.max(0.0) || t_pred == 0.0 {
+                if !slack || pa == pb || t <= floor_n {
                     continue;
                 }
                 *flagged = true;
                 new += 1;
             }
-            let (t, u, _) = tension::kelvin_voigt(r_ij, v_ij, l0, k, c);
             let (ks, cs) =
                 segment_blocks(r_ij, v_ij, l0, k, c).unwrap_or((Mat3::zeros(), Mat3::zeros()));
             jac.stiffness[s] = ks;
