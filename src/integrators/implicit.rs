@@ -20,7 +20,11 @@
 //! state and the span, so a restored state replays.
 //! A contact's force on its point is the linearised end-of-step one; its
 //! body takes the same reaction (the explicit one from `f0` plus the
-//! change, [`System::react_contacts`]), so momentum is conserved.
+//! change, [`System::react_contacts`]), so momentum is conserved. A thread
+//! slack at the start but snapping taut within the step (and not merely
+//! creeping taut) gets one Newton pass: linearised at the step's predicted
+//! end and the step solved again ([`System::relinearise_snapped`]), else
+//! it would be force-free through the step and overshoot.
 //! Rotation and the energy ledger advance explicitly: semi-implicit Euler,
 //! omega1 = omega0 + h omega_dot(t0), the quaternion turned exactly by
 //! omega1 over h ([`crate::math::quat_advance`]); ledger += h rate(x1, v1)
