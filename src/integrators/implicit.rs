@@ -101,6 +101,18 @@ impl Pattern {
     fn fits(&self, jac: &Jacobian) -> bool {
         self.n_particles == jac.mass_kg.len() && self.pairs == jac.pairs
     }
+
+    /// Factor `op` into the envelope and solve A dv = `b`; Err(row) when A
+    /// is not positive definite (the factor is then marked invalid).
+    fn factor_and_solve(&mut self, op: &Operator, b: &[f64], dv: &mut [f64]) -> Result<(), usize> {
+        self.factored = false;
+        op.assemble(&mut self.matrix);
+        self.matrix.factor()?;
+        self.factored = true;
+        dv.copy_from_slice(b);
+        self.matrix.solve(dv);
+        Ok(())
+    }
 }
 
 /// When the conjugate gradients give up and the step factors its own
@@ -365,17 +377,10 @@ impl StepScratch {
             pat.pause = pat.backoff;
         }
         pat.pause = pat.pause.saturating_sub(1);
-        pat.factored = false;
-        op.assemble(&mut pat.matrix);
-        pat.matrix.factor()?;
-        pat.factored = true;
-        self.dv.copy_from_slice(&self.b);
-        pat.matrix.solve(&mut self.dv);
+        pat.factor_and_solve(op, &self.b, &mut self.dv)?;
         Ok(true)
     }
-}
 
-impl StepScratch {
     /// Newton passes for the threads that snap taut within the step: a
     /// thread slack at the step's start but taut at its predicted end is
     /// linearised there and the step solved again, up to
@@ -397,13 +402,8 @@ impl StepScratch {
                 break;
             }
             self.op.build(&self.jac, h);
-            pat.factored = false;
-            self.op.assemble(&mut pat.matrix);
-            pat.matrix.factor()?;
-            pat.factored = true;
+            pat.factor_and_solve(&self.op, &self.b_snap, &mut self.dv)?;
             factorizations += 1;
-            self.dv.copy_from_slice(&self.b_snap);
-            pat.matrix.solve(&mut self.dv);
         }
         Ok(factorizations)
     }

@@ -116,6 +116,10 @@ impl Dynamics<'_> {
         let floor_n = SNAP_TENSION_FRACTION * largest_n;
         let mut new = 0;
         for (s, flagged) in snapped.iter_mut().enumerate() {
+            // a thread taut at the start is linearised already
+            if !*flagged && jac.stiffness[s] != Mat3::zeros() {
+                continue;
+            }
             let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
             let (pa, pb) = (m.particle_of(i), m.particle_of(j));
             let ddv = at(dv, pb) - at(dv, pa);
@@ -124,8 +128,7 @@ impl Dynamics<'_> {
             let (l0, k, c) = (seg.l0_m[s], seg.k_n_m[s], seg.c_n_s_m[s]);
             let (t, u, _) = tension::kelvin_voigt(r_ij, v_ij, l0, k, c);
             if !*flagged {
-                let slack = jac.stiffness[s] == Mat3::zeros();
-                if !slack || pa == pb || t <= floor_n {
+                if pa == pb || t <= floor_n {
                     continue;
                 }
                 *flagged = true;
