@@ -24,7 +24,12 @@
 //! slack at the start but snapping taut within the step (and not merely
 //! creeping taut) gets one Newton pass: linearised at the step's predicted
 //! end and the step solved again ([`System::relinearise_snapped`]), else
-//! it would be force-free through the step and overshoot.
+//! it would be force-free through the step and overshoot; a few such
+//! threads are added to the step's factor by a low-rank update
+//! ([`super::lowrank`]) instead of a second factorization. A thread slack
+//! by a hair takes the taut blocks already in the first linearisation
+//! ([`crate::step::jacobian`]), else a lightly loaded one snaps taut and
+//! slack again every other step.
 //! Rotation and the energy ledger advance explicitly: semi-implicit Euler,
 //! omega1 = omega0 + h omega_dot(t0), the quaternion turned exactly by
 //! omega1 over h ([`crate::math::quat_advance`]); ledger += h rate(x1, v1)
@@ -36,6 +41,7 @@
 
 use super::common::{IntegrationError, Integrator, System, substeps};
 use super::jacobian::Jacobian;
+use super::lowrank::LowRank;
 use super::pcg;
 use super::sparse::BlockEnvelope;
 use crate::math::{Mat3, Vec3, quat_advance, quat_from_xyzw, quat_to_xyzw};
@@ -127,6 +133,10 @@ const CG_STOP: pcg::Stop = pcg::Stop {
 };
 /// Newton passes for threads snapping taut within a step, at most.
 const SNAP_PASSES: usize = 1;
+/// Threads snapping taut in a step that its pass adds to the step's factor
+/// by a low-rank update ([`super::lowrank`]), at most; more factor anew
+/// (the update's forward solves then cost about a factorization).
+const LOW_RANK_MAX_PAIRS: usize = 5;
 /// Longest pause of the conjugate gradients after failures \[steps\].
 const CG_MAX_PAUSE: u32 = 64;
 
@@ -277,7 +287,7 @@ impl Integrator for Implicit {
                 message: format!("implicit: system matrix not positive definite at row {row} (non-finite state or zero mass?)"),
             })?;
             work.factorizations += u64::from(factored);
-            work.factorizations += step.correct_snaps(sys, pat, h).map_err(|row| IntegrationError {
+            work.factorizations += step.correct_snaps(sys, pat, factored, h).map_err(|row| IntegrationError {
                 t_s: ts,
                 message: format!("implicit: system matrix not positive definite at row {row} after a thread snapped taut"),
             })?;
@@ -326,6 +336,9 @@ struct StepScratch {
     /// Threads linearised at the predicted end of the step.
     snapped: Vec<bool>,
     b_snap: Vec<f64>,
+    /// The snapped threads' blocks (particles, h^2 K + h D) and their solve.
+    snap_pairs: Vec<(usize, usize, Mat3)>,
+    low_rank: LowRank,
 }
 
 impl StepScratch {
@@ -339,6 +352,8 @@ impl StepScratch {
             impulses: Vec::new(),
             snapped: Vec::new(),
             b_snap: Vec::new(),
+            snap_pairs: Vec::new(),
+            low_rank: LowRank::default(),
         }
     }
 
@@ -386,11 +401,15 @@ impl StepScratch {
     /// linearised there and the step solved again, up to
     /// [`SNAP_PASSES`] times (a linearisation at the start alone leaves it
     /// force-free for the whole step, and it overshoots into a tension
-    /// spike). Returns the factorizations.
+    /// spike). When the step `factored` its own matrix, in which those
+    /// threads had zero blocks, a few are added to that factor by a
+    /// low-rank update; else the matrix is factored anew. Returns the
+    /// factorizations.
     fn correct_snaps(
         &mut self,
         sys: &mut dyn System,
         pat: &mut Pattern,
+        mut factored: bool,
         h: f64,
     ) -> Result<u64, usize> {
         self.snapped.clear();
@@ -401,11 +420,33 @@ impl StepScratch {
             if sys.relinearise_snapped(&self.dv, h, jac, &mut self.b_snap, &mut self.snapped) == 0 {
                 break;
             }
+            if factored && self.solve_snap_update(pat, h) {
+                continue;
+            }
             self.op.build(&self.jac, h);
             pat.factor_and_solve(&self.op, &self.b_snap, &mut self.dv)?;
             factorizations += 1;
+            // the factor now holds the snapped blocks: no update on top
+            factored = false;
         }
         Ok(factorizations)
+    }
+
+    /// dv from the step's factor updated by the blocks of the snapped
+    /// threads; false when they are too many (or the update is singular).
+    fn solve_snap_update(&mut self, pat: &Pattern, h: f64) -> bool {
+        self.snap_pairs.clear();
+        for (s, _) in self.snapped.iter().enumerate().filter(|(_, f)| **f) {
+            let (pa, pb) = self.jac.pairs[s];
+            let blk = h * h * self.jac.stiffness[s] + h * self.jac.damping[s];
+            self.snap_pairs.push((pa as usize, pb as usize, blk));
+        }
+        if self.snap_pairs.len() > LOW_RANK_MAX_PAIRS {
+            return false;
+        }
+        self.dv.copy_from_slice(&self.b_snap);
+        self.low_rank
+            .solve(&pat.matrix, &self.snap_pairs, &mut self.dv)
     }
 
     /// The bodies' reactions to what the solve added to the contact forces

@@ -9,6 +9,7 @@ mod common;
 mod dopri5;
 mod implicit;
 mod jacobian;
+mod lowrank;
 mod pcg;
 mod rk4;
 mod sparse;

@@ -255,15 +255,39 @@ impl BlockEnvelope {
 
     /// Solve A x = b with the factor, in place on `b` (original block order).
     pub fn solve(&mut self, b: &mut [f64]) {
-        let n = self.dim();
-        for (a, &pa) in self.new_of.iter().enumerate() {
-            self.work[3 * pa..3 * pa + 3].copy_from_slice(&b[3 * a..3 * a + 3]);
-        }
         let mut x = std::mem::take(&mut self.work);
-        let inv = &self.inv_diag;
+        self.permute(b, &mut x);
+        self.forward(&mut x, 0);
+        self.backward(&mut x);
+        self.permute_back(&x, b);
+        self.work = x;
+    }
+
+    /// Block `a`'s block row in the factor's order.
+    pub fn factor_block(&self, a: usize) -> usize {
+        self.new_of[a]
+    }
+
+    /// `b` (original block order) permuted into the factor's order, `x`.
+    pub fn permute(&self, b: &[f64], x: &mut [f64]) {
+        for (a, &pa) in self.new_of.iter().enumerate() {
+            x[3 * pa..3 * pa + 3].copy_from_slice(&b[3 * a..3 * a + 3]);
+        }
+    }
+
+    /// `x` (factor order) permuted back into the original order, `b`.
+    pub fn permute_back(&self, x: &[f64], b: &mut [f64]) {
+        for (a, &pa) in self.new_of.iter().enumerate() {
+            b[3 * a..3 * a + 3].copy_from_slice(&x[3 * pa..3 * pa + 3]);
+        }
+    }
+
+    /// L z = x in place (factor order), for an `x` zero before the block
+    /// row `from` (the rows before it stay zero and are skipped).
+    pub fn forward(&self, x: &mut [f64], from: usize) {
+        let (n, inv) = (self.dim(), &self.inv_diag);
         // by block rows, whose three rows share their first column
-        // L z = b
-        for r0 in (0..n).step_by(3) {
+        for r0 in (3 * from..n).step_by(3) {
             let [l0, l1, l2] = self.block_row(r0);
             let (head, tail) = x.split_at_mut(r0);
             let m = r0 - self.first[r0];
@@ -273,7 +297,32 @@ impl BlockEnvelope {
             let x2 = (tail[2] - d[2] - l2[m] * x0 - l2[m + 1] * x1) * inv[r0 + 2];
             tail[..3].copy_from_slice(&[x0, x1, x2]);
         }
-        // L^T x = z, column sweep
+    }
+
+    /// L Z = X in place for three columns at once (factor order), stored
+    /// by rows (`x[3 i + q]` is row i of column q), zero before the block
+    /// row `from`: each loaded entry of L serves the three columns.
+    pub fn forward3(&self, x: &mut [f64], from: usize) {
+        let (n, inv) = (self.dim(), &self.inv_diag);
+        for r0 in (3 * from..n).step_by(3) {
+            let [l0, l1, l2] = self.block_row(r0);
+            let (head, tail) = x.split_at_mut(3 * r0);
+            let m = r0 - self.first[r0];
+            let d = dot3x3_rows([&l0[..m], &l1[..m], &l2[..m]], &head[3 * (r0 - m)..]);
+            for q in 0..3 {
+                let x0 = (tail[q] - d[0][q]) * inv[r0];
+                let x1 = (tail[3 + q] - d[1][q] - l1[m] * x0) * inv[r0 + 1];
+                let x2 = (tail[6 + q] - d[2][q] - l2[m] * x0 - l2[m + 1] * x1) * inv[r0 + 2];
+                tail[q] = x0;
+                tail[3 + q] = x1;
+                tail[6 + q] = x2;
+            }
+        }
+    }
+
+    /// L^T x = z in place (factor order), by a column sweep.
+    pub fn backward(&self, x: &mut [f64]) {
+        let (n, inv) = (self.dim(), &self.inv_diag);
         for r0 in (0..n).step_by(3).rev() {
             let [l0, l1, l2] = self.block_row(r0);
             let (head, tail) = x.split_at_mut(r0);
@@ -285,10 +334,6 @@ impl BlockEnvelope {
             for (k, xk) in head[r0 - m..].iter_mut().enumerate() {
                 *xk -= l0[k] * x0 + l1[k] * x1 + l2[k] * x2;
             }
-        }
-        self.work = x;
-        for (a, &pa) in self.new_of.iter().enumerate() {
-            b[3 * a..3 * a + 3].copy_from_slice(&self.work[3 * pa..3 * pa + 3]);
         }
     }
 }
@@ -373,6 +418,22 @@ fn dot3x3(rows: [&[f64]; 3], cols: [&[f64]; 3]) -> [[f64; 3]; 3] {
             let x = rows[r][k];
             for q in 0..3 {
                 acc[r][q] += x * c[q];
+            }
+        }
+    }
+    acc
+}
+
+/// The nine dot products of three rows with the three columns of `x`
+/// stored by rows (`x[3 k + q]`, at least three times the rows' length).
+#[inline]
+fn dot3x3_rows(rows: [&[f64]; 3], x: &[f64]) -> [[f64; 3]; 3] {
+    let mut acc = [[0.0; 3]; 3];
+    for (k, c) in x.chunks_exact(3).take(rows[0].len()).enumerate() {
+        for r in 0..3 {
+            let l = rows[r][k];
+            for q in 0..3 {
+                acc[r][q] += l * c[q];
             }
         }
     }

@@ -45,6 +45,24 @@ pub fn segment_blocks(r_ij: Vec3, v_ij: Vec3, l0: f64, k: f64, c: f64) -> Option
     Some((stiffness, c * uu))
 }
 
+/// The axial blocks (k u u^T, c u u^T) of a segment whose tension is zero
+/// but whose stretch to taut, k (l0 - l), is below `near_taut_n` \[N\].
+fn near_taut_blocks(r_ij: Vec3, l0: f64, k: f64, c: f64, near_taut_n: f64) -> Option<(Mat3, Mat3)> {
+    let l = r_ij.norm();
+    if l == 0.0 || k * (l0 - l) >= near_taut_n {
+        return None;
+    }
+    let u = r_ij / l;
+    let uu = u * u.transpose();
+    Some((k * uu, c * uu))
+}
+
+/// The tension a thread slack by its gap g would carry stretched by g,
+/// k g, as a fraction of the largest thread tension of the last
+/// evaluation, below which the slack thread takes the taut blocks
+/// (k u u^T, c u u^T) in the Jacobian ([`Dynamics::jacobian`]).
+pub const NEAR_TAUT_TENSION_FRACTION: f64 = 0.01;
+
 /// The predicted tension, as a fraction of the largest thread tension at
 /// the step's start, above which a thread snapping taut within a linearly
 /// implicit step is linearised at the step's end
@@ -66,7 +84,15 @@ impl Dynamics<'_> {
         true
     }
 
-    /// One pair of blocks per segment (zero when slack), in segment order.
+    /// One pair of blocks per segment in segment order: zero when slack,
+    /// the taut ones when slack by less than the gap whose stretch would
+    /// carry [`NEAR_TAUT_TENSION_FRACTION`] of the largest tension of the
+    /// last evaluation. Why: under a light load a thread rests at the edge
+    /// of taut; with zero blocks it flies free for a step, snaps taut (a
+    /// Newton pass, [`Dynamics::relinearise_snapped`]) and ends a hair
+    /// slack again, every other step. Any Jacobian keeps the linearly
+    /// implicit step consistent (the force at the start is exact); this
+    /// one errs by at most that fraction of the tension.
     fn segment_jacobian(&self, jac: &mut Jacobian) {
         let m = self.model;
         let seg = &self.rigging.segments;
@@ -74,17 +100,15 @@ impl Dynamics<'_> {
         jac.stiffness.clear();
         jac.damping.clear();
         let ws = &*self.ws;
+        let largest_n = ws.tension.iter().fold(0.0f64, |a, &t| a.max(t));
+        let near_taut_n = NEAR_TAUT_TENSION_FRACTION * largest_n;
         for s in 0..seg.len() {
             let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
             jac.pairs
                 .push((m.particle_of(i) as u32, m.particle_of(j) as u32));
-            let blocks = segment_blocks(
-                ws.r[j] - ws.r[i],
-                ws.v[j] - ws.v[i],
-                seg.l0_m[s],
-                seg.k_n_m[s],
-                seg.c_n_s_m[s],
-            );
+            let (r_ij, l0, k, c) = (ws.r[j] - ws.r[i], seg.l0_m[s], seg.k_n_m[s], seg.c_n_s_m[s]);
+            let blocks = segment_blocks(r_ij, ws.v[j] - ws.v[i], l0, k, c)
+                .or_else(|| near_taut_blocks(r_ij, l0, k, c, near_taut_n));
             let (ks, cs) = blocks.unwrap_or((Mat3::zeros(), Mat3::zeros()));
             jac.stiffness.push(ks);
             jac.damping.push(cs);
@@ -337,6 +361,21 @@ mod tests {
         // tangent directions carry no normal-law terms
         let t = n.cross(&Vec3::y()).normalize();
         assert!((k * t).norm() < 1e-9 * fd_k && (d * t).norm() < 1e-9 * fd_d);
+    }
+
+    #[test]
+    fn a_thread_at_the_edge_of_taut_takes_the_axial_blocks() {
+        let (l0, k, c) = (1.0, 1000.0, 2.0);
+        // slack by 1 mm: k g = 1 N, under a 1.5 N allowance, over a 0.5 N one
+        let r = Vec3::new(0.0, 0.6, 0.8) * (l0 - 1e-3);
+        let (ks, cs) = near_taut_blocks(r, l0, k, c, 1.5).expect("near taut");
+        let u = Vec3::new(0.0, 0.6, 0.8);
+        assert!((ks - k * u * u.transpose()).norm() < 1e-9);
+        assert!((cs - c * u * u.transpose()).norm() < 1e-12);
+        assert!(near_taut_blocks(r, l0, k, c, 0.5).is_none());
+        // no allowance, or coincident ends: nothing
+        assert!(near_taut_blocks(r, l0, k, c, 0.0).is_none());
+        assert!(near_taut_blocks(Vec3::zeros(), l0, k, c, 1e9).is_none());
     }
 
     #[test]
