@@ -7,7 +7,8 @@ VPY := $(VENV)/bin/python
 REQS := tests/python/requirements.txt
 STAMP := $(VENV)/.installed
 FMU := target/fmu/tethernet.fmu
-# towing time of the demo [s]: the paper's 400 s (about 2 min wall on one core)
+# towing time of the demo [s]: the paper's 400 s (the capture and tow about 25 s wall on one
+# core, the tow under the implicit scheme; the animation about 45 s more)
 DEMO_TOW_S ?= 400
 
 .PHONY: venv fmu demo demo-deorbit campaign fuzz test rust-test python-test examples clean-out bench bench-contact

@@ -9,7 +9,12 @@ then reel `winch[1..4].reeled` at winch_m_s = 0.4 m/s while
 `net.closing_tension_max` is below stall_n = 2 N (event-driven closing,
 paper 4.2; the winches ramp through each step), and once every winch has
 reeled reel_m = 1.6 m set `thrust` = 15 N for TOW_S (Table 1: 400 s). The
-same law as tests/iod_capture.rs; examples/campaign.py runs it too.
+same law as tests/iod_capture.rs; examples/campaign.py runs it too. When
+the tow begins the host switches the `iod` run to the implicit integrator
+at 3 ms steps (`solver.method` = 5, `solver.step` = 3e-3, tunable between
+steps; tests/iod_capture.rs holds the result to the same assertions that
+way): the capture needs verlet's 20 us substeps, the tow does not.
+`--verlet-tow` keeps verlet throughout (about 8x the wall time).
 
 Plots like the paper's Figs. 8-10 go to out/: max tensions, contact force and
 torque, target angular momentum (total, along and across the tow line) and
@@ -17,7 +22,7 @@ body rates, and the comparison with `iod_fixed_point`. The `iod` run writes
 its ParaView series to out/iod_series/ (a frame per 0.1 s), and
 examples/animate.py draws out/iod_capture.gif from it (out/iod_capture.mp4
 too where ffmpeg exists) and a still, out/iod_capture_still.png. Usage:
-python examples/iod_capture.py [TOW_S] (default 400). Ends with assertions:
+python examples/iod_capture.py [TOW_S] [--verlet-tow] (default 400). Ends with assertions:
 all finite, impact latched, the ring closed, friction damps the angular
 momentum across the tow line in the net capture (last 20 s below 10% of its
 peak after capture), tail wagging in the fixed-point case (rates do not
@@ -41,7 +46,7 @@ from fmpy import extract, read_model_description  # noqa: E402
 from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
 import animate  # noqa: E402
-from campaign_lib.law import CaptureHost, CaptureLaw  # noqa: E402
+from campaign_lib.law import IMPLICIT_TOW, CaptureHost, CaptureLaw  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FMU = os.environ.get("TETHERNET_FMU", str(ROOT / "target" / "fmu" / "tethernet.fmu"))
@@ -59,7 +64,7 @@ SERIES += [f"target.h_body[{i}]" for i in (1, 2, 3)] + [f"target.omega_body[{i}]
 SERIES += ["target.h_tow_axial", "target.h_tow_cross"]
 
 
-def run(scene, tow_s, unzip, md, strings=None, reals=None):
+def run(scene, tow_s, unzip, md, strings=None, reals=None, tow_solver=None):
     vr = {v.name: v.valueReference for v in md.modelVariables}
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=scene)
     fmu.instantiate()
@@ -71,7 +76,7 @@ def run(scene, tow_s, unzip, md, strings=None, reals=None):
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    host = CaptureHost(fmu, vr, replace(LAW, tow_s=tow_s), winches=scene == "iod", name=scene)
+    host = CaptureHost(fmu, vr, replace(LAW, tow_s=tow_s), winches=scene == "iod", name=scene, tow_solver=tow_solver)
     reals = [vr[n] for n in SERIES]
     log = []
     t = 0.0
@@ -110,7 +115,9 @@ def hnorm(r):
 
 
 def main():
-    tow_s = float(sys.argv[1]) if len(sys.argv) > 1 else 400.0
+    args = [a for a in sys.argv[1:] if a != "--verlet-tow"]
+    tow_s = float(args[0]) if args else 400.0
+    tow_solver = None if "--verlet-tow" in sys.argv else IMPLICIT_TOW
     md = read_model_description(FMU)
     unzip = tempfile.mkdtemp()
     extract(FMU, unzip)
@@ -120,7 +127,7 @@ def main():
         if SERIES_DIR.exists():
             shutil.rmtree(SERIES_DIR)
         vtk = {"strings": {"output.vtk_dir": str(SERIES_DIR)}, "reals": {"output.vtk_interval": VTK_INTERVAL_S}}
-        iod, t_imp, t_tow, reeled = run("iod", tow_s, unzip, md, **vtk)
+        iod, t_imp, t_tow, reeled = run("iod", tow_s, unzip, md, tow_solver=tow_solver, **vtk)
         wall_iod = time.time() - t0
         t0 = time.time()
         fix, _, f_tow, _ = run("iod_fixed_point", tow_s, unzip, md)
@@ -184,7 +191,8 @@ def main():
     h_ratio = h_iod[tail].mean() / h_iod[early].max()
     ratio_fix = h_fix[fix["time"] > fix["time"][-1] - 20.0].mean() / h_fix[0]
     print(
-        f"iod: impact {t_imp:.2f} s, tow {t_tow:.2f}..{t[-1]:.2f} s, wall {wall_iod:.0f} s; "
+        f"iod: impact {t_imp:.2f} s, tow {t_tow:.2f}..{t[-1]:.2f} s "
+        f"({'implicit at %g s steps' % tow_solver['solver.step'] if tow_solver else 'verlet'}), wall {wall_iod:.0f} s; "
         f"|h| last 20 s / peak after capture = {h_ratio:.3f}; across the tow line {cross_ratio:.4f}; "
         f"along it {iod['target.h_tow_axial'][towing][0]:+.3f} -> {iod['target.h_tow_axial'][tail].mean():+.3f} N m s"
     )

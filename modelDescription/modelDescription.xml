@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{f1016c39-e005-1467-27e5-ca7434a9f404}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tethernet" guid="{679dada7-9543-6b31-8eeb-a17e966df602}" description="Tethered-net capture of space debris (Benvenuto, Lavagna &amp; Salvi 2016) as an FMI 2.0 Co-Simulation FMU" version="0.1.0" generationTool="tethernet 0.1.0 (examples/gen_model_description.rs)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="tethernet" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -71,7 +71,7 @@
     <ScalarVariable name="output.vtk_interval" valueReference="13" description="time between ParaView frames: a frame at the first communication point at or after each multiple; 0 = every communication point" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.method" valueReference="2" description="integrator (1 = the scene&apos;s own)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="2" description="integrator (1 = the scene&apos;s own); tunable: set between steps, the integrator switches from the current state" causality="parameter" variability="tunable" initial="exact">
       <Enumeration declaredType="SolverMethod" min="1" max="5" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="solver.rtol" valueReference="3" description="dopri5 relative tolerance: 0 (the scene&apos;s) or in [1e-14, 1)" causality="parameter" variability="fixed" initial="exact">
@@ -80,7 +80,7 @@
     <ScalarVariable name="solver.atol" valueReference="4" description="dopri5 absolute tolerance: 0 (the scene&apos;s) or in [1e-15, 1e6]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="1000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.step" valueReference="5" description="integrator step or step bound: 0 (the scene&apos;s or automatic) or in [1e-9, 1000]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="5" description="integrator step or step bound: 0 (the scene&apos;s or automatic) or in [1e-9, 1000]; tunable, as solver.method" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s" min="0" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="tether.youngs_modulus" valueReference="6" description="tether Young&apos;s modulus (0 = the scene&apos;s)" causality="parameter" variability="fixed" initial="exact">

@@ -186,10 +186,20 @@ fn xml_follows_the_fmi2_schema_order_and_the_table() {
                 "{}",
                 v.name
             ),
+            // the integrator's choice is tunable (a host switches it for a
+            // long tow), the scene's physics fixed
             "parameter" => assert!(
-                sv.attrs["variability"] == "fixed"
+                sv.attrs["variability"]
+                    == if ["solver.method", "solver.step"].contains(&v.name) {
+                        "tunable"
+                    } else {
+                        "fixed"
+                    }
                     && sv.attrs["initial"] == "exact"
-                    && ty.attrs.contains_key("start")
+                    && ty.attrs.contains_key("start"),
+                "{}: variability {}",
+                v.name,
+                sv.attrs["variability"]
             ),
             "output" => assert!(
                 sv.attrs["initial"] == "calculated" && !ty.attrs.contains_key("start"),

@@ -6,6 +6,11 @@ shoot at t = 0; when `contact.impact` latches, wait `close_delay_s`; reel
 `stall_n` (event-driven closing, paper 4.2), to `reel_m` of each span; once
 every winch has reeled `reel_m` (or `close_max_s` after the closing started)
 set `thrust` = `thrust_n` for `tow_s`. The same law as tests/iod_capture.rs.
+
+A host may also switch the integrator when the tow begins (`tow_solver`:
+`solver.method` and `solver.step`, tunable between steps): the capture
+needs verlet's small steps, the tow does not (tests/iod_capture.rs shows
+the result holding with the tow under the implicit scheme at 3 ms).
 """
 
 from dataclasses import dataclass, fields
@@ -40,12 +45,22 @@ class CaptureLaw:
         return [f.name for f in fields(cls)]
 
 
+# the integrator the demo switches to for the tow: implicit (solver.method 5) at 3 ms steps
+IMPLICIT_TOW = {"solver.method": 5, "solver.step": 3e-3}
+
+
 class CaptureHost:
     """The law's state on one FMU2Slave: call `command(t)` before each
-    doStep from t; it returns False once the tow is over."""
+    doStep from t; it returns False once the tow is over. `tow_solver`
+    (`solver.method`, `solver.step` -> value, e.g. IMPLICIT_TOW) is set
+    when the tow begins; None keeps the scene's integrator throughout."""
 
-    def __init__(self, fmu, vr, law, winches=True, name="iod", n_winches=4):
+    def __init__(self, fmu, vr, law, winches=True, name="iod", n_winches=4, tow_solver=None):
         self.fmu, self.vr, self.law, self.name = fmu, vr, law, name
+        self.tow_solver = dict(tow_solver or {})
+        unknown = set(self.tow_solver) - {"solver.method", "solver.step"}
+        if unknown:
+            raise ValueError(f"tow_solver: {sorted(unknown)}: expected solver.method and solver.step")
         self.winches = [vr[f"winch[{k}].reeled"] for k in range(1, n_winches + 1)] if winches else []
         self.t_impact = None if winches else 0.0  # without a ring, tow at once
         self.t_tow = None
@@ -62,10 +77,20 @@ class CaptureHost:
             if self.t_tow is not None:
                 if t - self.t_tow >= law.tow_s - 1e-9:
                     return False
+                self._switch_solver()
                 f.setReal([vr["thrust"]], [law.thrust_n])
         if self.t_impact is None and t >= law.impact_timeout_s:
             raise CaptureFailed(f"{self.name}: no impact in {law.impact_timeout_s:g} s")
         return True
+
+    def _switch_solver(self):
+        """The tow's integrator, once; the step first, so that the method
+        starts at it."""
+        if "solver.step" in self.tow_solver:
+            self.fmu.setReal([self.vr["solver.step"]], [self.tow_solver["solver.step"]])
+        if "solver.method" in self.tow_solver:
+            self.fmu.setInteger([self.vr["solver.method"]], [self.tow_solver["solver.method"]])
+        self.tow_solver = {}
 
     def towing(self):
         return self.t_tow is not None

@@ -425,6 +425,48 @@ impl Plant {
         true
     }
 
+    /// `solver.method` or `solver.step` changed with the simulation built:
+    /// it switches integrator from its current state (1 and 0 meaning the
+    /// scene's own); on failure `undo` restores the parameter.
+    fn retune(&mut self, undo: impl FnOnce(&mut Params)) -> FmiResult {
+        let resolved = self.solver_choice();
+        let sim = self.sim.as_mut().expect("retune with the simulation built");
+        match resolved.and_then(|(m, h)| sim.set_integrator(m, h).map_err(|e| error(e.message))) {
+            Ok(()) => Ok(fmi2Status::OK),
+            Err(e) => {
+                undo(&mut self.params);
+                Err(e)
+            }
+        }
+    }
+
+    /// The integrator and step `solver.method` and `solver.step` select:
+    /// the scene's (with `scene.set`) where they keep it.
+    fn solver_choice(&self) -> Result<(crate::scene::Method, Option<f64>), FmiError> {
+        let p = &self.params;
+        let method = variables::method_of(p.method).ok_or_else(|| {
+            error(format!(
+                "solver.method = {}: {}",
+                p.method,
+                variables::methods_expected()
+            ))
+        })?;
+        let step_s = (p.step_s != 0.0).then_some(p.step_s);
+        if let (Some(m), Some(h)) = (method, step_s) {
+            return Ok((m, Some(h)));
+        }
+        let own = crate::scene::parse_assignments(&p.scene_set)
+            .and_then(|sets| crate::scene::load_with(&p.scene, self.resource_dir.as_deref(), &sets))
+            .map_err(|e| {
+                error(format!(
+                    "scene = \"{}\": cannot read its integrator: {e}",
+                    p.scene
+                ))
+            })?
+            .integrator;
+        Ok((method.unwrap_or(own.method), step_s.or(own.step_s)))
+    }
+
     /// A parameter changed: the simulation is rebuilt when next needed.
     fn invalidate(&mut self) {
         self.sim = None;
@@ -524,7 +566,10 @@ impl fmi2::Model for Plant {
     fn set_real(&mut self, v: &Var, x: f64, log: &Logger) -> FmiResult {
         match v.slot {
             Slot::Param(p) => {
-                *self.params.real_mut(p).expect("real parameter") = x;
+                let old = std::mem::replace(self.params.real_mut(p).expect("real parameter"), x);
+                if p == Param::Step && self.sim.is_some() {
+                    return self.retune(|q| q.step_s = old);
+                }
                 self.invalidate();
                 Ok(fmi2Status::OK)
             }
@@ -582,7 +627,10 @@ impl fmi2::Model for Plant {
                 variables::methods_expected()
             )));
         }
-        *self.params.int_mut(p).expect("integer parameter") = x;
+        let old = std::mem::replace(self.params.int_mut(p).expect("integer parameter"), x);
+        if p == Param::Method && self.sim.is_some() {
+            return self.retune(|q| q.method = old);
+        }
         self.invalidate();
         Ok(fmi2Status::OK)
     }

@@ -8,7 +8,8 @@
 
 pub use fmi2::variables::{Causality, Enumeration, Initial, Start, VarType, Variability};
 
-/// Parameters (causality parameter, variability fixed).
+/// Parameters (causality parameter; variability fixed, `solver.method`
+/// and `solver.step` tunable).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Param {
     /// `scene`.
@@ -283,10 +284,10 @@ pub static VARIABLES: &[Var] = &[
     param("scene.set", 11, Str, Start::String(""), "", "assignments to any scene key, applied before the scene is checked: `key.path=VALUE` items separated by ; or new lines, VALUE in TOML (net.mesh_m=0.25; bullet[0].speed_m_s=2.5; target.initial.omega_body_deg_s=[0,5,0]), array entries 0-based; empty = none", P::SceneSet),
     param("output.vtk_dir", 12, Str, Start::String(""), "", "directory of a ParaView time series (tethernet.pvd, and net_, bodies_ and contacts_ .vtu files per frame; positions relative to the chaser, LVLH axes), written at the communication points; created if absent, an earlier series there replaced; empty = none. A write failure is a warning and stops the series", P::VtkDir),
     param("output.vtk_interval", 13, Real, Start::Real(0.0), "s", "time between ParaView frames: a frame at the first communication point at or after each multiple; 0 = every communication point", P::VtkInterval).range(Some(0.0), None),
-    param("solver.method", 2, Enum, Start::Integer(1), "", "integrator (1 = the scene's own)", P::Method).range(Some(1.0), Some(5.0)),
+    param("solver.method", 2, Enum, Start::Integer(1), "", "integrator (1 = the scene's own); tunable: set between steps, the integrator switches from the current state", P::Method).range(Some(1.0), Some(5.0)).tunable(),
     param("solver.rtol", 3, Real, Start::Real(0.0), "", "dopri5 relative tolerance: 0 (the scene's) or in [1e-14, 1)", P::Rtol).range(Some(0.0), Some(RTOL_RANGE.1)),
     param("solver.atol", 4, Real, Start::Real(0.0), "m", "dopri5 absolute tolerance: 0 (the scene's) or in [1e-15, 1e6]", P::Atol).range(Some(0.0), Some(ATOL_RANGE_M.1)),
-    param("solver.step", 5, Real, Start::Real(0.0), "s", "integrator step or step bound: 0 (the scene's or automatic) or in [1e-9, 1000]", P::Step).range(Some(0.0), Some(STEP_RANGE_S.1)),
+    param("solver.step", 5, Real, Start::Real(0.0), "s", "integrator step or step bound: 0 (the scene's or automatic) or in [1e-9, 1000]; tunable, as solver.method", P::Step).range(Some(0.0), Some(STEP_RANGE_S.1)).tunable(),
     param("tether.youngs_modulus", 6, Real, Start::Real(0.0), "Pa", "tether Young's modulus (0 = the scene's)", P::TetherYoungs).range(Some(0.0), None),
     param("tether.damping_ratio", 7, Real, Start::Real(-1.0), "", "damping ratio of the tether's first axial mode: -1 (the scene's damping) or >= 0", P::TetherDamping).range(Some(-1.0), None),
     param("tether.segments", 8, Integer, Start::Integer(0), "", "tether segment count (0 = the scene's)", P::TetherSegments).range(Some(0.0), Some(100000.0)),

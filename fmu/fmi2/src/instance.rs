@@ -12,7 +12,7 @@ use crate::model::{FmiError, FmiResult, Model, Step, StepError, error};
 use crate::modes::Mode;
 use crate::state::FmuState;
 use crate::types::fmi2Status;
-use crate::variables::{Causality, Var, VarType};
+use crate::variables::{Causality, Var, VarType, Variability};
 use std::ffi::CStr;
 use std::path::PathBuf;
 
@@ -168,18 +168,19 @@ impl<M: Model> Instance<M> {
         self.model.get_string(v)
     }
 
-    /// Parameters only before the model runs; outputs never.
+    /// Fixed parameters only before the model runs, tunable ones also
+    /// between steps (the mode table allows no set in other modes);
+    /// outputs never.
     fn check_settable(&self, v: &Var<M::Slot>) -> Result<(), FmiError> {
-        match v.causality {
-            Causality::Output => Err(error(format!("{} is an output: it cannot be set", v.name))),
-            Causality::Parameter
-                if !matches!(self.mode, Mode::Instantiated | Mode::InitializationMode) =>
-            {
-                Err(error(format!(
-                    "{} is a fixed parameter: it can be set only before fmi2ExitInitializationMode, the instance is in mode {:?}",
-                    v.name, self.mode
-                )))
+        let before_run = matches!(self.mode, Mode::Instantiated | Mode::InitializationMode);
+        match (v.causality, v.variability) {
+            (Causality::Output, _) => {
+                Err(error(format!("{} is an output: it cannot be set", v.name)))
             }
+            (Causality::Parameter, Variability::Fixed) if !before_run => Err(error(format!(
+                "{} is a fixed parameter: it can be set only before fmi2ExitInitializationMode, the instance is in mode {:?}",
+                v.name, self.mode
+            ))),
             _ => Ok(()),
         }
     }

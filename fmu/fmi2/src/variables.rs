@@ -34,6 +34,8 @@ pub enum Causality {
 pub enum Variability {
     /// Fixed after initialization.
     Fixed,
+    /// A parameter the host may also set between communication steps.
+    Tunable,
     /// Changes only at communication points (Integer and Boolean outputs).
     Discrete,
     /// A continuous-time quantity.
@@ -181,6 +183,14 @@ impl<S: Copy> Var<S> {
             description,
             range: (None, None),
             slot,
+        }
+    }
+
+    /// The same parameter, settable between communication steps too.
+    pub const fn tunable(self) -> Self {
+        Var {
+            variability: Variability::Tunable,
+            ..self
         }
     }
 

@@ -85,6 +85,7 @@ fn causality(c: Causality) -> &'static str {
 pub(crate) fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
         Variability::Discrete => "discrete",
         Variability::Continuous => "continuous",
     }
