@@ -136,6 +136,8 @@ struct Capture {
     /// Reeled length of every span when the tow started [m].
     reeled_m: Vec<f64>,
     log: Vec<Sample>,
+    /// Factorizations of the implicit scheme over the run.
+    factorizations: u64,
 }
 
 /// Shoot, wait for impact, close after a delay, tow for `tow_s`.
@@ -232,6 +234,7 @@ fn capture_with(
         t_tow_s: t_tow.unwrap(),
         reeled_m: s.state().closing_reeled_m.clone(),
         log,
+        factorizations: s.state().work.factorizations,
     }
 }
 
@@ -393,9 +396,16 @@ fn iod_closed_net_holds_the_cube_and_friction_damps_its_tumble() {
 #[test]
 fn iod_result_holds_with_the_tow_under_the_implicit_scheme_at_3_ms_steps() {
     let tow = tow_s();
-    let implicit = Some((tethernet::scene::Method::Implicit, Some(3e-3)));
+    let step_s = 3e-3;
+    let implicit = Some((tethernet::scene::Method::Implicit, Some(step_s)));
     let c = capture_with("iod", REEL_M, tow, Default::default(), implicit);
     assert_closed_net_holds_and_friction_damps(&c, tow);
+    // about one factorization a step (1.02): lightly loaded threads of the
+    // wrap do not snap taut and slack every other step (1.45 when they do,
+    // without the near-taut blocks of src/step/jacobian.rs)
+    let per_step = c.factorizations as f64 / (tow / step_s);
+    println!("factorizations per tow step {per_step:.3}");
+    assert!(per_step < 1.3, "{per_step} factorizations per tow step");
 }
 
 fn assert_closed_net_holds_and_friction_damps(c: &Capture, tow: f64) {
