@@ -50,7 +50,7 @@ demo-deorbit: fmu venv
 	$(VPY) examples/deorbit_link.py
 
 # the IOD capture envelope on a Dask LocalCluster of 2 workers (36 runs,
-# about 3.5 min): Parquet results and heat maps in out/
+# about 1.5 min): Parquet results and heat maps in out/
 campaign: fmu venv
 	$(VPY) examples/campaign.py examples/campaigns/iod_envelope.toml
 

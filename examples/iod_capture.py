@@ -65,6 +65,8 @@ SERIES += ["target.h_tow_axial", "target.h_tow_cross"]
 
 
 def run(scene, tow_s, unzip, md, strings=None, reals=None, tow_solver=None):
+    """One run under the law with a tow of `tow_s`; `tow_solver` (e.g.
+    IMPLICIT_TOW) switches the integrator when the tow begins."""
     vr = {v.name: v.valueReference for v in md.modelVariables}
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=scene)
     fmu.instantiate()
@@ -76,7 +78,7 @@ def run(scene, tow_s, unzip, md, strings=None, reals=None, tow_solver=None):
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    host = CaptureHost(fmu, vr, replace(LAW, tow_s=tow_s), winches=scene == "iod", name=scene, tow_solver=tow_solver)
+    host = CaptureHost(fmu, vr, replace(LAW, tow_s=tow_s, **(tow_solver or {})), winches=scene == "iod", name=scene)
     reals = [vr[n] for n in SERIES]
     log = []
     t = 0.0
@@ -192,7 +194,7 @@ def main():
     ratio_fix = h_fix[fix["time"] > fix["time"][-1] - 20.0].mean() / h_fix[0]
     print(
         f"iod: impact {t_imp:.2f} s, tow {t_tow:.2f}..{t[-1]:.2f} s "
-        f"({'implicit at %g s steps' % tow_solver['solver.step'] if tow_solver else 'verlet'}), wall {wall_iod:.0f} s; "
+        f"({'implicit at %g s steps' % tow_solver['tow_step_s'] if tow_solver else 'verlet'}), wall {wall_iod:.0f} s; "
         f"|h| last 20 s / peak after capture = {h_ratio:.3f}; across the tow line {cross_ratio:.4f}; "
         f"along it {iod['target.h_tow_axial'][towing][0]:+.3f} -> {iod['target.h_tow_axial'][tail].mean():+.3f} N m s"
     )

@@ -7,10 +7,12 @@ shoot at t = 0; when `contact.impact` latches, wait `close_delay_s`; reel
 every winch has reeled `reel_m` (or `close_max_s` after the closing started)
 set `thrust` = `thrust_n` for `tow_s`. The same law as tests/iod_capture.rs.
 
-A host may also switch the integrator when the tow begins (`tow_solver`:
-`solver.method` and `solver.step`, tunable between steps): the capture
-needs verlet's small steps, the tow does not (tests/iod_capture.rs shows
-the result holding with the tow under the implicit scheme at 3 ms).
+The host may also switch the integrator when the tow begins
+(`tow_method`, `tow_step_s`: the tunable `solver.method` and `solver.step`;
+IMPLICIT_TOW, the demo's, is the implicit scheme at 3 ms): the capture
+needs verlet's small steps, the tow does not (tests/iod_capture.rs holds
+the result to the same assertions that way). A campaign varies them as
+any host setting.
 """
 
 from dataclasses import dataclass, fields
@@ -31,36 +33,35 @@ class CaptureLaw:
     thrust_n: float = 15.0  # Table 1
     tow_s: float = 400.0  # Table 1
     impact_timeout_s: float = 10.0  # give up if the net has not hit by then
+    tow_method: int = 0  # solver.method from the tow on: 0 keeps the integrator, 1 the scene's, 2-5 verlet .. implicit
+    tow_step_s: float = 0.0  # solver.step from the tow on (with tow_method; 0: the scene's or automatic)
 
     def __post_init__(self):
         for name in ("h_s", "winch_m_s", "reel_m", "impact_timeout_s"):
             if not getattr(self, name) > 0.0:
                 raise ValueError(f"host.{name} must be > 0, got {getattr(self, name)!r}")
-        for name in ("close_delay_s", "close_max_s", "tow_s", "stall_n"):
+        for name in ("close_delay_s", "close_max_s", "tow_s", "stall_n", "tow_step_s"):
             if not getattr(self, name) >= 0.0:
                 raise ValueError(f"host.{name} must be >= 0, got {getattr(self, name)!r}")
+        if self.tow_method not in range(0, 6) or self.tow_method != int(self.tow_method):
+            raise ValueError(f"host.tow_method must be 0 (keep) or a solver.method 1-5, got {self.tow_method!r}")
 
     @classmethod
     def names(cls):
         return [f.name for f in fields(cls)]
 
 
-# the integrator the demo switches to for the tow: implicit (solver.method 5) at 3 ms steps
-IMPLICIT_TOW = {"solver.method": 5, "solver.step": 3e-3}
+# the demo's tow integrator (replace(law, **IMPLICIT_TOW)): implicit (solver.method 5) at 3 ms steps
+IMPLICIT_TOW = {"tow_method": 5, "tow_step_s": 3e-3}
 
 
 class CaptureHost:
     """The law's state on one FMU2Slave: call `command(t)` before each
-    doStep from t; it returns False once the tow is over. `tow_solver`
-    (`solver.method`, `solver.step` -> value, e.g. IMPLICIT_TOW) is set
-    when the tow begins; None keeps the scene's integrator throughout."""
+    doStep from t; it returns False once the tow is over."""
 
-    def __init__(self, fmu, vr, law, winches=True, name="iod", n_winches=4, tow_solver=None):
+    def __init__(self, fmu, vr, law, winches=True, name="iod", n_winches=4):
         self.fmu, self.vr, self.law, self.name = fmu, vr, law, name
-        self.tow_solver = dict(tow_solver or {})
-        unknown = set(self.tow_solver) - {"solver.method", "solver.step"}
-        if unknown:
-            raise ValueError(f"tow_solver: {sorted(unknown)}: expected solver.method and solver.step")
+        self.switched = law.tow_method == 0
         self.winches = [vr[f"winch[{k}].reeled"] for k in range(1, n_winches + 1)] if winches else []
         self.t_impact = None if winches else 0.0  # without a ring, tow at once
         self.t_tow = None
@@ -86,11 +87,10 @@ class CaptureHost:
     def _switch_solver(self):
         """The tow's integrator, once; the step first, so that the method
         starts at it."""
-        if "solver.step" in self.tow_solver:
-            self.fmu.setReal([self.vr["solver.step"]], [self.tow_solver["solver.step"]])
-        if "solver.method" in self.tow_solver:
-            self.fmu.setInteger([self.vr["solver.method"]], [self.tow_solver["solver.method"]])
-        self.tow_solver = {}
+        if not self.switched:
+            self.fmu.setReal([self.vr["solver.step"]], [self.law.tow_step_s])
+            self.fmu.setInteger([self.vr["solver.method"]], [int(self.law.tow_method)])
+            self.switched = True
 
     def towing(self):
         return self.t_tow is not None

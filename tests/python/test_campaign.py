@@ -149,6 +149,17 @@ def test_a_wrong_variation_is_refused_naming_it(tmp_path, body, says):
     assert "vary.bad" in str(e.value)
 
 
+def test_the_tow_integrator_settings_are_checked():
+    from campaign_lib.law import IMPLICIT_TOW, CaptureLaw
+
+    assert CaptureLaw(**IMPLICIT_TOW).tow_method == 5
+    for bad, says in [({"tow_method": 9}, "tow_method"), ({"tow_method": 2.5}, "tow_method"), ({"tow_step_s": -1e-3}, "tow_step_s")]:
+        with pytest.raises(ValueError, match=says):
+            CaptureLaw(**bad)
+    # the smoke campaign's runs switch to it (their table is the same on the cluster)
+    assert next(spec.load(SMOKE).runs()).host["tow_method"] == 5
+
+
 def test_the_demo_campaign_loads_with_two_heat_map_studies():
     c = spec.load(DEMO)
     assert [len(s.grids()) for s in c.studies] == [2, 2]
