@@ -45,22 +45,35 @@ pub fn segment_blocks(r_ij: Vec3, v_ij: Vec3, l0: f64, k: f64, c: f64) -> Option
     Some((stiffness, c * uu))
 }
 
-/// The axial blocks (k u u^T, c u u^T) of a segment whose tension is zero
-/// but whose stretch to taut, k (l0 - l), is below `near_taut_n` \[N\].
-fn near_taut_blocks(r_ij: Vec3, l0: f64, k: f64, c: f64, near_taut_n: f64) -> Option<(Mat3, Mat3)> {
+/// The axial blocks (k u u^T, c u u^T) of a segment carrying no tension
+/// whose unclamped Kelvin-Voigt force, k (l - l0) + c l_dot \[N\] (negative
+/// when slack or shortening), lies within `near_taut_n` of zero: the force
+/// those blocks add over a step is that law's linear change from zero, so
+/// it errs from the law (exact once taut) by at most `near_taut_n`.
+fn near_taut_blocks(
+    r_ij: Vec3,
+    v_ij: Vec3,
+    l0: f64,
+    (k, c): (f64, f64),
+    near_taut_n: f64,
+) -> Option<(Mat3, Mat3)> {
     let l = r_ij.norm();
-    if l == 0.0 || k * (l0 - l) >= near_taut_n {
+    if l == 0.0 {
         return None;
     }
     let u = r_ij / l;
+    let unclamped_n = k * (l - l0) + c * v_ij.dot(&u);
+    if unclamped_n.abs() >= near_taut_n {
+        return None;
+    }
     let uu = u * u.transpose();
     Some((k * uu, c * uu))
 }
 
-/// The tension a thread slack by its gap g would carry stretched by g,
-/// k g, as a fraction of the largest thread tension of the last
-/// evaluation, below which the slack thread takes the taut blocks
-/// (k u u^T, c u u^T) in the Jacobian ([`Dynamics::jacobian`]).
+/// The allowance of [`near_taut_blocks`] as a fraction of the largest
+/// thread tension of the last evaluation: a thread without tension whose
+/// unclamped law is within it takes the taut blocks in the Jacobian
+/// ([`Dynamics::jacobian`]).
 pub const NEAR_TAUT_TENSION_FRACTION: f64 = 0.01;
 
 /// The predicted tension, as a fraction of the largest thread tension at
@@ -84,15 +97,15 @@ impl Dynamics<'_> {
         true
     }
 
-    /// One pair of blocks per segment in segment order: zero when slack,
-    /// the taut ones when slack by less than the gap whose stretch would
-    /// carry [`NEAR_TAUT_TENSION_FRACTION`] of the largest tension of the
-    /// last evaluation. Why: under a light load a thread rests at the edge
-    /// of taut; with zero blocks it flies free for a step, snaps taut (a
-    /// Newton pass, [`Dynamics::relinearise_snapped`]) and ends a hair
-    /// slack again, every other step. Any Jacobian keeps the linearly
-    /// implicit step consistent (the force at the start is exact); this
-    /// one errs by at most that fraction of the tension.
+    /// One pair of blocks per segment in segment order: zero without
+    /// tension, the taut axial ones when its unclamped law is within
+    /// [`NEAR_TAUT_TENSION_FRACTION`] of the largest tension of the last
+    /// evaluation ([`near_taut_blocks`]). Why: under a light load a thread
+    /// rests at the edge of taut; with zero blocks it flies free for a
+    /// step, snaps taut (a Newton pass, [`Dynamics::relinearise_snapped`])
+    /// and ends a hair slack again, every other step. Any Jacobian keeps
+    /// the linearly implicit step consistent (the force at the start is
+    /// exact); this one errs by at most that fraction of the tension.
     fn segment_jacobian(&self, jac: &mut Jacobian) {
         let m = self.model;
         let seg = &self.rigging.segments;
@@ -107,8 +120,9 @@ impl Dynamics<'_> {
             jac.pairs
                 .push((m.particle_of(i) as u32, m.particle_of(j) as u32));
             let (r_ij, l0, k, c) = (ws.r[j] - ws.r[i], seg.l0_m[s], seg.k_n_m[s], seg.c_n_s_m[s]);
-            let blocks = segment_blocks(r_ij, ws.v[j] - ws.v[i], l0, k, c)
-                .or_else(|| near_taut_blocks(r_ij, l0, k, c, near_taut_n));
+            let v_ij = ws.v[j] - ws.v[i];
+            let blocks = segment_blocks(r_ij, v_ij, l0, k, c)
+                .or_else(|| near_taut_blocks(r_ij, v_ij, l0, (k, c), near_taut_n));
             let (ks, cs) = blocks.unwrap_or((Mat3::zeros(), Mat3::zeros()));
             jac.stiffness.push(ks);
             jac.damping.push(cs);
@@ -366,16 +380,20 @@ mod tests {
     #[test]
     fn a_thread_at_the_edge_of_taut_takes_the_axial_blocks() {
         let (l0, k, c) = (1.0, 1000.0, 2.0);
-        // slack by 1 mm: k g = 1 N, under a 1.5 N allowance, over a 0.5 N one
-        let r = Vec3::new(0.0, 0.6, 0.8) * (l0 - 1e-3);
-        let (ks, cs) = near_taut_blocks(r, l0, k, c, 1.5).expect("near taut");
         let u = Vec3::new(0.0, 0.6, 0.8);
+        // slack by 1 mm, at rest: k g = 1 N, under a 1.5 N allowance, over a 0.5 N one
+        let r = u * (l0 - 1e-3);
+        let (ks, cs) = near_taut_blocks(r, Vec3::zeros(), l0, (k, c), 1.5).expect("near taut");
         assert!((ks - k * u * u.transpose()).norm() < 1e-9);
         assert!((cs - c * u * u.transpose()).norm() < 1e-12);
-        assert!(near_taut_blocks(r, l0, k, c, 0.5).is_none());
+        assert!(near_taut_blocks(r, Vec3::zeros(), l0, (k, c), 0.5).is_none());
+        // the same gap closing at 0.5 m/s: the unclamped law is -2 N, over 1.5 N
+        assert!(near_taut_blocks(r, -0.5 * u, l0, (k, c), 1.5).is_none());
+        // stretched 1 mm but shortening at 0.6 m/s (clamped to zero): -0.2 N
+        assert!(near_taut_blocks(u * (l0 + 1e-3), -0.6 * u, l0, (k, c), 0.5).is_some());
         // no allowance, or coincident ends: nothing
-        assert!(near_taut_blocks(r, l0, k, c, 0.0).is_none());
-        assert!(near_taut_blocks(Vec3::zeros(), l0, k, c, 1e9).is_none());
+        assert!(near_taut_blocks(r, Vec3::zeros(), l0, (k, c), 0.0).is_none());
+        assert!(near_taut_blocks(Vec3::zeros(), Vec3::zeros(), l0, (k, c), 1e9).is_none());
     }
 
     #[test]
