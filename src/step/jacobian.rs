@@ -70,10 +70,10 @@ fn near_taut_blocks(
     Some((k * uu, c * uu))
 }
 
-/// The allowance of [`near_taut_blocks`] as a fraction of the largest
-/// thread tension of the last evaluation: a thread without tension whose
-/// unclamped law is within it takes the taut blocks in the Jacobian
-/// ([`Dynamics::jacobian`]).
+/// A thread without tension whose unclamped Kelvin-Voigt force,
+/// k (l - l0) + c l_dot, is within this fraction of the largest thread
+/// tension of the last evaluation takes the taut axial blocks in the
+/// Jacobian ([`Dynamics::jacobian`]).
 pub const NEAR_TAUT_TENSION_FRACTION: f64 = 0.01;
 
 /// The predicted tension, as a fraction of the largest thread tension at
