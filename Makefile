@@ -7,7 +7,7 @@ VPY := $(VENV)/bin/python
 REQS := tests/python/requirements.txt
 STAMP := $(VENV)/.installed
 FMU := target/fmu/tethernet.fmu
-# towing time of the demo [s]: the paper's 400 s (the capture and tow about 25 s wall on one
+# towing time of the demo [s]: the paper's 400 s (the capture and tow about half a minute wall on one
 # core, the tow under the implicit scheme; the animation about 45 s more)
 DEMO_TOW_S ?= 400
 
