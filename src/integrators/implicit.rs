@@ -291,6 +291,7 @@ impl Integrator for Implicit {
                 t_s: ts,
                 message: format!("implicit: system matrix not positive definite at row {row} after a thread snapped taut"),
             })?;
+            step.remember_snaps();
             advance_velocities(&lay, y, &dy, &step.dv, h);
             step.react_contacts(sys, y, h);
             advance_positions(&lay, y, h);
@@ -430,6 +431,15 @@ impl StepScratch {
             factored = false;
         }
         Ok(factorizations)
+    }
+
+    /// Mark this step's snapped threads for the Jacobians of the call's
+    /// later steps ([`Jacobian::snapped_before`]).
+    fn remember_snaps(&mut self) {
+        let before = &mut self.jac.snapped_before;
+        for (b, &s) in before.iter_mut().zip(&self.snapped) {
+            *b |= s;
+        }
     }
 
     /// dv from the step's factor updated by the blocks of the snapped

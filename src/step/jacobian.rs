@@ -70,11 +70,44 @@ fn near_taut_blocks(
     Some((k * uu, c * uu))
 }
 
+/// A segment's blocks in the first linearisation: the taut ones, else the
+/// near-taut ones within `allowances_n` (`(near_taut_n, snapped_n)` \[N\]:
+/// the second for a thread that `snapped` taut earlier in the call); a
+/// snapped thread gone slack beyond its allowance has left the edge of
+/// taut and loses the mark.
+fn thread_blocks(
+    r_ij: Vec3,
+    v_ij: Vec3,
+    l0: f64,
+    (k, c): (f64, f64),
+    (near_taut_n, snapped_n): (f64, f64),
+    snapped: &mut bool,
+) -> Option<(Mat3, Mat3)> {
+    let allowance_n = if *snapped { snapped_n } else { near_taut_n };
+    let blocks = segment_blocks(r_ij, v_ij, l0, k, c)
+        .or_else(|| near_taut_blocks(r_ij, v_ij, l0, (k, c), allowance_n));
+    *snapped &= blocks.is_some();
+    blocks
+}
+
 /// A thread without tension whose unclamped Kelvin-Voigt force,
 /// k (l - l0) + c l_dot, is within this fraction of the largest thread
 /// tension of the last evaluation takes the taut axial blocks in the
 /// Jacobian ([`Dynamics::jacobian`]).
 pub const NEAR_TAUT_TENSION_FRACTION: f64 = 0.01;
+
+/// The allowance of [`NEAR_TAUT_TENSION_FRACTION`] for a thread that
+/// snapped taut in an earlier step of the same call
+/// ([`Jacobian::snapped_before`]). Why: a thread resting at the edge of
+/// taut under no load, slack by a few micrometres (1-3% of the largest
+/// tension in the IOD tow), flies free in the first solve, snaps, and the
+/// pass leaves it a hair slack again, every other step, each time at the
+/// cost of an update of the factor; what the pass gives it is the taut
+/// blocks' solution anyway. A thread that never snapped keeps the tighter
+/// allowance: taut blocks on a slack thread resist its ends' parting too,
+/// and over the whole wrap that damps (at 5% for every thread the IOD
+/// ensemble's |h| fell by 3.3 standard errors).
+pub const SNAPPED_TENSION_FRACTION: f64 = 0.05;
 
 /// The predicted tension, as a fraction of the largest thread tension at
 /// the step's start, above which a thread snapping taut within a linearly
@@ -115,14 +148,17 @@ impl Dynamics<'_> {
         let ws = &*self.ws;
         let largest_n = ws.tension.iter().fold(0.0f64, |a, &t| a.max(t));
         let near_taut_n = NEAR_TAUT_TENSION_FRACTION * largest_n;
+        let snapped_n = SNAPPED_TENSION_FRACTION * largest_n;
+        jac.snapped_before.resize(seg.len(), false);
         for s in 0..seg.len() {
             let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
             jac.pairs
                 .push((m.particle_of(i) as u32, m.particle_of(j) as u32));
             let (r_ij, l0, k, c) = (ws.r[j] - ws.r[i], seg.l0_m[s], seg.k_n_m[s], seg.c_n_s_m[s]);
             let v_ij = ws.v[j] - ws.v[i];
-            let blocks = segment_blocks(r_ij, v_ij, l0, k, c)
-                .or_else(|| near_taut_blocks(r_ij, v_ij, l0, (k, c), near_taut_n));
+            let allowances_n = (near_taut_n, snapped_n);
+            let snapped = &mut jac.snapped_before[s];
+            let blocks = thread_blocks(r_ij, v_ij, l0, (k, c), allowances_n, snapped);
             let (ks, cs) = blocks.unwrap_or((Mat3::zeros(), Mat3::zeros()));
             jac.stiffness.push(ks);
             jac.damping.push(cs);
@@ -394,6 +430,45 @@ mod tests {
         // no allowance, or coincident ends: nothing
         assert!(near_taut_blocks(r, Vec3::zeros(), l0, (k, c), 0.0).is_none());
         assert!(near_taut_blocks(Vec3::zeros(), Vec3::zeros(), l0, (k, c), 1e9).is_none());
+    }
+
+    #[test]
+    fn a_thread_that_snapped_keeps_the_taut_blocks_within_the_wider_allowance() {
+        let (l0, k, c) = (1.0, 1000.0, 2.0);
+        let u = Vec3::new(0.6, 0.0, -0.8);
+        let allowances_n = (1.0, 5.0);
+        // slack by 3 mm at rest: the unclamped law is -3 N
+        let r = u * (l0 - 3e-3);
+        let mut snapped = false;
+        assert!(thread_blocks(r, Vec3::zeros(), l0, (k, c), allowances_n, &mut snapped).is_none());
+        assert!(!snapped, "a thread that never snapped stays unmarked");
+        snapped = true;
+        let (ks, _) = thread_blocks(r, Vec3::zeros(), l0, (k, c), allowances_n, &mut snapped)
+            .expect("within 5 N: taut blocks");
+        assert!((ks - k * u * u.transpose()).norm() < 1e-9);
+        assert!(snapped, "still at the edge: the mark stays");
+        // taut (1 mm stretched, 1 N): the taut blocks, the mark kept
+        let taut = thread_blocks(
+            u * (l0 + 1e-3),
+            Vec3::zeros(),
+            l0,
+            (k, c),
+            allowances_n,
+            &mut snapped,
+        );
+        assert!(taut.is_some() && snapped);
+        // slack by 6 mm (-6 N): beyond either allowance, and the mark goes
+        let far = thread_blocks(
+            u * (l0 - 6e-3),
+            Vec3::zeros(),
+            l0,
+            (k, c),
+            allowances_n,
+            &mut snapped,
+        );
+        assert!(far.is_none() && !snapped);
+        // unmarked again: 3 mm slack has no blocks
+        assert!(thread_blocks(r, Vec3::zeros(), l0, (k, c), allowances_n, &mut snapped).is_none());
     }
 
     #[test]
