@@ -241,6 +241,7 @@ impl Params {
 struct Snapshot {
     outputs: Outputs,
     rhs_evals: u64,
+    factorizations: u64,
 }
 
 /// Closing winches in the model (one per bullet when the scene has a closing
@@ -344,6 +345,7 @@ impl Plant {
             self.cache = Some(Snapshot {
                 outputs,
                 rhs_evals: sim.state().work.rhs_evals,
+                factorizations: sim.state().work.factorizations,
             });
         }
     }
@@ -539,6 +541,9 @@ impl fmi2::Model for Plant {
             Slot::Output(Output::ContactCount) => self.snapshot(log)?.outputs.contact_count,
             Slot::Output(Output::RhsEvals) => {
                 self.snapshot(log)?.rhs_evals.min(i32::MAX as u64) as i32
+            }
+            Slot::Output(Output::Factorizations) => {
+                self.snapshot(log)?.factorizations.min(i32::MAX as u64) as i32
             }
             s => unreachable!("integer slot {s:?}"),
         })
@@ -879,6 +884,7 @@ fn output_real(o: &Outputs, slot: Output) -> f64 {
         Output::ContactCount
         | Output::ContactImpact
         | Output::RhsEvals
+        | Output::Factorizations
         | Output::WinchStalled(_) => {
             unreachable!("not a Real output")
         }

@@ -119,6 +119,8 @@ pub enum Output {
     Energy(EnergyTerm),
     /// `work.rhs_evals`.
     RhsEvals,
+    /// `work.factorizations`.
+    Factorizations,
     /// `chaser.mass`.
     ChaserMass,
     /// `chaser.propellant_used`.
@@ -382,6 +384,7 @@ pub static VARIABLES: &[Var] = &[
     output("energy.dissipated", 268, "J", "energy dissipated since t = 0 (thread damping, contact hysteresis, friction)", O::Energy(E::Dissipated)),
     output("energy.external_work", 269, "J", "work done by the host inputs since t = 0 (with propulsion, less the energy its exhaust carries away)", O::Energy(E::ExternalWork)),
     output_discrete("work.rhs_evals", 270, Integer, "force (right-hand-side) evaluations so far", O::RhsEvals),
+    output_discrete("work.factorizations", 302, Integer, "system matrix factorizations of the implicit scheme so far (about one a step when threads do not snap taut and slack)", O::Factorizations),
     output("target.h_tow_axial", 272, "N.m.s", "target angular momentum along the tow line (target to chaser centre of mass); no tether or net torque acts about it", O::TargetHTowAxial),
     output("target.h_tow_cross", 273, "N.m.s", "magnitude of the target angular momentum across the tow line (tumble, tail wagging)", O::TargetHTowCross),
     output("energy.environment_work", 274, "J", "work done by drag and solar pressure since t = 0 (0 without them)", O::Energy(E::EnvironmentWork)),

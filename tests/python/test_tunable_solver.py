@@ -125,3 +125,24 @@ def test_after_terminate_the_solver_is_no_longer_tunable(new_slave, vr):
     s2, log2 = new_slave("f")
     start(s2, vr, reals=THRUST)
     expect_error(log2, lambda: s2.setReal([vr["solver.rtol"]], [1e-8]), "solver.rtol is a fixed parameter")
+
+
+def test_work_factorizations_counts_the_implicit_schemes_factorizations(new_slave, vr):
+    """`work.factorizations` stays 0 under verlet; after the switch each
+    communication step factors afresh at its first implicit step, and the
+    later steps reuse that factor while the conjugate gradients converge,
+    so the count lies between one per communication step and one per
+    implicit step (the tug's tether does not snap)."""
+    s, _ = new_slave("counted")
+    counter = [vr["work.factorizations"]]
+    start(s, vr, reals=THRUST)
+    run(s, [vr["rel.distance"]], 0.0, 20)
+    assert s.getInteger(counter) == [0]
+    step = 1e-3
+    s.setReal([vr["solver.step"]], [step])
+    s.setInteger([vr["solver.method"]], [IMPLICIT])
+    n = 30
+    run(s, [vr["rel.distance"]], 20 * H, n)
+    count = s.getInteger(counter)[0]
+    print(count)
+    assert n <= count <= n * round(H / step), count
