@@ -44,6 +44,10 @@ pub trait System {
     ) -> usize {
         0
     }
+    /// Mark in `marks` the threads `snapped` in a step of `h` \[s\] whose
+    /// solution `dv` still leaves them at the edge of taut: see
+    /// [`crate::step::Dynamics::mark_snapped_to_edge`]. Default: none.
+    fn mark_snapped_to_edge(&self, _dv: &[f64], _h: f64, _snapped: &[bool], _marks: &mut [bool]) {}
     /// The bodies' reactions to extra impulses \[N s\] that a scheme gave the
     /// points of the last evaluation's contacts, one per contact record
     /// (index, impulse on the point); default none.

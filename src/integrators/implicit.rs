@@ -291,7 +291,7 @@ impl Integrator for Implicit {
                 t_s: ts,
                 message: format!("implicit: system matrix not positive definite at row {row} after a thread snapped taut"),
             })?;
-            step.remember_snaps();
+            step.remember_snaps(sys, h);
             advance_velocities(&lay, y, &dy, &step.dv, h);
             step.react_contacts(sys, y, h);
             advance_positions(&lay, y, h);
@@ -433,12 +433,12 @@ impl StepScratch {
         Ok(factorizations)
     }
 
-    /// Mark this step's snapped threads for the Jacobians of the call's
-    /// later steps ([`Jacobian::snapped_before`]).
-    fn remember_snaps(&mut self) {
-        let before = &mut self.jac.snapped_before;
-        for (b, &s) in before.iter_mut().zip(&self.snapped) {
-            *b |= s;
+    /// Mark this step's snapped threads that its solution leaves at the
+    /// edge of taut, for the Jacobians of the call's later steps
+    /// ([`Jacobian::snapped_to_edge`]).
+    fn remember_snaps(&mut self, sys: &dyn System, h: f64) {
+        if self.snapped.contains(&true) {
+            sys.mark_snapped_to_edge(&self.dv, h, &self.snapped, &mut self.jac.snapped_to_edge);
         }
     }
 

@@ -20,11 +20,13 @@ pub struct Jacobian {
     pub stiffness: Vec<Mat3>,
     /// Symmetric PSD damping block of each pair [N s/m].
     pub damping: Vec<Mat3>,
-    /// Segments that snapped taut in an earlier step of the same call
-    /// (set by the integrator, kept across its steps, read by the system):
-    /// while slack they keep the taut blocks within a wider allowance (see
+    /// Segments that snapped taut in an earlier step of the same call and
+    /// ended it at the edge of taut (marked by the integrator through
+    /// [`super::System::mark_snapped_to_edge`], kept across its steps,
+    /// read by the system): while slack they keep the taut blocks within a
+    /// wider allowance (see
     /// [`crate::step::jacobian::SNAPPED_TENSION_FRACTION`]). Empty: none.
-    pub snapped_before: Vec<bool>,
+    pub snapped_to_edge: Vec<bool>,
     /// Point-body contacts: blocks on the particle's diagonal only (the
     /// body, heavy and rigid, moves explicitly), changing every step
     /// without touching the matrix pattern.

@@ -72,9 +72,9 @@ fn near_taut_blocks(
 
 /// A segment's blocks in the first linearisation: the taut ones, else the
 /// near-taut ones within `allowances_n` (`(near_taut_n, snapped_n)` \[N\]:
-/// the second for a thread that `snapped` taut earlier in the call); a
-/// snapped thread gone slack beyond its allowance has left the edge of
-/// taut and loses the mark.
+/// the second for a thread `snapped` to the edge of taut earlier in the
+/// call); a marked thread gone slack beyond its allowance has left the
+/// edge and loses the mark.
 fn thread_blocks(
     r_ij: Vec3,
     v_ij: Vec3,
@@ -97,16 +97,18 @@ fn thread_blocks(
 pub const NEAR_TAUT_TENSION_FRACTION: f64 = 0.01;
 
 /// The allowance of [`NEAR_TAUT_TENSION_FRACTION`] for a thread that
-/// snapped taut in an earlier step of the same call
-/// ([`Jacobian::snapped_before`]). Why: a thread resting at the edge of
+/// snapped taut in an earlier step of the same call and whose law at that
+/// step's end was within this fraction of zero
+/// ([`Jacobian::snapped_to_edge`]). Why: a thread resting at the edge of
 /// taut under no load, slack by a few micrometres (1-3% of the largest
 /// tension in the IOD tow), flies free in the first solve, snaps, and the
 /// pass leaves it a hair slack again, every other step, each time at the
 /// cost of an update of the factor; what the pass gives it is the taut
-/// blocks' solution anyway. A thread that never snapped keeps the tighter
-/// allowance: taut blocks on a slack thread resist its ends' parting too,
-/// and over the whole wrap that damps (at 5% for every thread the IOD
-/// ensemble's |h| fell by 3.3 standard errors).
+/// blocks' solution anyway. Other threads keep the tighter allowance:
+/// taut blocks on a slack thread resist its ends' parting too (at 5% for
+/// every thread the IOD tow's ensemble |h| fell by 3.3 standard errors;
+/// for every snapped one, the peak tension of a capture under the
+/// implicit scheme by 1.7).
 pub const SNAPPED_TENSION_FRACTION: f64 = 0.05;
 
 /// The predicted tension, as a fraction of the largest thread tension at
@@ -149,7 +151,7 @@ impl Dynamics<'_> {
         let largest_n = ws.tension.iter().fold(0.0f64, |a, &t| a.max(t));
         let near_taut_n = NEAR_TAUT_TENSION_FRACTION * largest_n;
         let snapped_n = SNAPPED_TENSION_FRACTION * largest_n;
-        jac.snapped_before.resize(seg.len(), false);
+        jac.snapped_to_edge.resize(seg.len(), false);
         for s in 0..seg.len() {
             let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
             jac.pairs
@@ -157,7 +159,7 @@ impl Dynamics<'_> {
             let (r_ij, l0, k, c) = (ws.r[j] - ws.r[i], seg.l0_m[s], seg.k_n_m[s], seg.c_n_s_m[s]);
             let v_ij = ws.v[j] - ws.v[i];
             let allowances_n = (near_taut_n, snapped_n);
-            let snapped = &mut jac.snapped_before[s];
+            let snapped = &mut jac.snapped_to_edge[s];
             let blocks = thread_blocks(r_ij, v_ij, l0, (k, c), allowances_n, snapped);
             let (ks, cs) = blocks.unwrap_or((Mat3::zeros(), Mat3::zeros()));
             jac.stiffness.push(ks);
@@ -219,6 +221,32 @@ impl Dynamics<'_> {
             }
         }
         new
+    }
+
+    /// Mark in `marks` the threads `snapped` in a step of `h` \[s\] whose
+    /// Kelvin-Voigt law at the step's end (ends moved by h (v + dv)) lies
+    /// within [`SNAPPED_TENSION_FRACTION`] of the largest tension of zero:
+    /// they rest at the edge of taut. One that snapped and took up load is
+    /// not marked.
+    pub fn mark_snapped_to_edge(&self, dv: &[f64], h: f64, snapped: &[bool], marks: &mut [bool]) {
+        let (m, seg, ws) = (self.model, &self.rigging.segments, &*self.ws);
+        let at = |v: &[f64], p: usize| Vec3::new(v[3 * p], v[3 * p + 1], v[3 * p + 2]);
+        let largest_n = ws.tension.iter().fold(0.0f64, |a, &t| a.max(t));
+        let edge_n = SNAPPED_TENSION_FRACTION * largest_n;
+        for (s, _) in snapped.iter().enumerate().filter(|(_, f)| **f) {
+            let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
+            let (pa, pb) = (m.particle_of(i), m.particle_of(j));
+            let v_ij = ws.v[j] - ws.v[i] + at(dv, pb) - at(dv, pa);
+            let r_ij = ws.r[j] - ws.r[i] + h * v_ij;
+            let l = r_ij.norm();
+            if l == 0.0 {
+                continue;
+            }
+            let law_n = seg.k_n_m[s] * (l - seg.l0_m[s]) + seg.c_n_s_m[s] * v_ij.dot(&(r_ij / l));
+            if let Some(mark) = marks.get_mut(s) {
+                *mark |= law_n.abs() < edge_n;
+            }
+        }
     }
 
     /// The contacts of the last evaluation, on their particles' diagonals.

@@ -60,6 +60,10 @@ impl System for Dynamics<'_> {
         Dynamics::relinearise_snapped(self, dv, h, jac, b, snapped)
     }
 
+    fn mark_snapped_to_edge(&self, dv: &[f64], h: f64, snapped: &[bool], marks: &mut [bool]) {
+        Dynamics::mark_snapped_to_edge(self, dv, h, snapped, marks)
+    }
+
     fn react_contacts(&mut self, y: &mut [f64], impulses: &[(u32, Vec3)]) {
         let records = &self.ws.contact.records;
         let masses = &self.rigging.masses;
