@@ -184,8 +184,7 @@ impl Dynamics<'_> {
         b: &mut [f64],
         snapped: &mut [bool],
     ) -> usize {
-        let (m, seg, ws) = (self.model, &self.rigging.segments, &*self.ws);
-        let at = |v: &[f64], p: usize| Vec3::new(v[3 * p], v[3 * p + 1], v[3 * p + 2]);
+        let (seg, ws) = (&self.rigging.segments, &*self.ws);
         // a thread creeping taut builds little tension within a step; one
         // snapping taut at speed overshoots: only those are corrected
         let largest_n = ws.tension.iter().fold(0.0f64, |a, &t| a.max(t));
@@ -196,11 +195,7 @@ impl Dynamics<'_> {
             if !*flagged && jac.stiffness[s] != Mat3::zeros() {
                 continue;
             }
-            let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
-            let (pa, pb) = (m.particle_of(i), m.particle_of(j));
-            let ddv = at(dv, pb) - at(dv, pa);
-            let v_ij = ws.v[j] - ws.v[i] + ddv;
-            let r_ij = ws.r[j] - ws.r[i] + h * v_ij;
+            let ((pa, pb), ddv, r_ij, v_ij) = self.predicted_end(dv, h, s);
             let (l0, k, c) = (seg.l0_m[s], seg.k_n_m[s], seg.c_n_s_m[s]);
             let (t, u, _) = tension::kelvin_voigt(r_ij, v_ij, l0, k, c);
             if !*flagged {
@@ -223,21 +218,31 @@ impl Dynamics<'_> {
         new
     }
 
+    /// Segment `s` at the end of a step of `h` \[s\] whose solution is `dv`
+    /// (per particle): its particles (a, b), dv_b - dv_a, and its ends'
+    /// separation and relative velocity there (ends moved by h (v + dv)).
+    fn predicted_end(&self, dv: &[f64], h: f64, s: usize) -> ((usize, usize), Vec3, Vec3, Vec3) {
+        let (m, seg, ws) = (self.model, &self.rigging.segments, &*self.ws);
+        let at = |p: usize| Vec3::new(dv[3 * p], dv[3 * p + 1], dv[3 * p + 2]);
+        let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
+        let (pa, pb) = (m.particle_of(i), m.particle_of(j));
+        let ddv = at(pb) - at(pa);
+        let v_ij = ws.v[j] - ws.v[i] + ddv;
+        let r_ij = ws.r[j] - ws.r[i] + h * v_ij;
+        ((pa, pb), ddv, r_ij, v_ij)
+    }
+
     /// Mark in `marks` the threads `snapped` in a step of `h` \[s\] whose
     /// Kelvin-Voigt law at the step's end (ends moved by h (v + dv)) lies
     /// within [`SNAPPED_TENSION_FRACTION`] of the largest tension of zero:
     /// they rest at the edge of taut. One that snapped and took up load is
     /// not marked.
     pub fn mark_snapped_to_edge(&self, dv: &[f64], h: f64, snapped: &[bool], marks: &mut [bool]) {
-        let (m, seg, ws) = (self.model, &self.rigging.segments, &*self.ws);
-        let at = |v: &[f64], p: usize| Vec3::new(v[3 * p], v[3 * p + 1], v[3 * p + 2]);
+        let (seg, ws) = (&self.rigging.segments, &*self.ws);
         let largest_n = ws.tension.iter().fold(0.0f64, |a, &t| a.max(t));
         let edge_n = SNAPPED_TENSION_FRACTION * largest_n;
         for (s, _) in snapped.iter().enumerate().filter(|(_, f)| **f) {
-            let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
-            let (pa, pb) = (m.particle_of(i), m.particle_of(j));
-            let v_ij = ws.v[j] - ws.v[i] + at(dv, pb) - at(dv, pa);
-            let r_ij = ws.r[j] - ws.r[i] + h * v_ij;
+            let (_, _, r_ij, v_ij) = self.predicted_end(dv, h, s);
             let l = r_ij.norm();
             if l == 0.0 {
                 continue;
