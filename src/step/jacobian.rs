@@ -57,17 +57,23 @@ fn near_taut_blocks(
     (k, c): (f64, f64),
     near_taut_n: f64,
 ) -> Option<(Mat3, Mat3)> {
-    let l = r_ij.norm();
-    if l == 0.0 {
-        return None;
-    }
-    let u = r_ij / l;
-    let unclamped_n = k * (l - l0) + c * v_ij.dot(&u);
+    let (unclamped_n, u) = unclamped_law(r_ij, v_ij, l0, (k, c))?;
     if unclamped_n.abs() >= near_taut_n {
         return None;
     }
     let uu = u * u.transpose();
     Some((k * uu, c * uu))
+}
+
+/// The Kelvin-Voigt law without its clamp, k (l - l0) + c l_dot \[N\], and
+/// the unit vector from i to j; None for coincident ends.
+fn unclamped_law(r_ij: Vec3, v_ij: Vec3, l0: f64, (k, c): (f64, f64)) -> Option<(f64, Vec3)> {
+    let l = r_ij.norm();
+    if l == 0.0 {
+        return None;
+    }
+    let u = r_ij / l;
+    Some((k * (l - l0) + c * v_ij.dot(&u), u))
 }
 
 /// A segment's blocks in the first linearisation: the taut ones, else the
@@ -243,11 +249,10 @@ impl Dynamics<'_> {
         let edge_n = SNAPPED_TENSION_FRACTION * largest_n;
         for (s, _) in snapped.iter().enumerate().filter(|(_, f)| **f) {
             let (_, _, r_ij, v_ij) = self.predicted_end(dv, h, s);
-            let l = r_ij.norm();
-            if l == 0.0 {
+            let kc = (seg.k_n_m[s], seg.c_n_s_m[s]);
+            let Some((law_n, _)) = unclamped_law(r_ij, v_ij, seg.l0_m[s], kc) else {
                 continue;
-            }
-            let law_n = seg.k_n_m[s] * (l - seg.l0_m[s]) + seg.c_n_s_m[s] * v_ij.dot(&(r_ij / l));
+            };
             if let Some(mark) = marks.get_mut(s) {
                 *mark |= law_n.abs() < edge_n;
             }
