@@ -113,8 +113,8 @@ pub const NEAR_TAUT_TENSION_FRACTION: f64 = 0.01;
 /// blocks' solution anyway. Other threads keep the tighter allowance:
 /// taut blocks on a slack thread resist its ends' parting too (at 5% for
 /// every thread the IOD tow's ensemble |h| fell by 3.3 standard errors;
-/// for every snapped one, the peak tension of a capture under the
-/// implicit scheme by 1.7).
+/// at 5% for every snapped one, the peak tension of captures under the
+/// implicit scheme throughout by 1.7).
 pub const SNAPPED_TENSION_FRACTION: f64 = 0.05;
 
 /// The predicted tension, as a fraction of the largest thread tension at
@@ -141,7 +141,9 @@ impl Dynamics<'_> {
     /// One pair of blocks per segment in segment order: zero without
     /// tension, the taut axial ones when its unclamped law is within
     /// [`NEAR_TAUT_TENSION_FRACTION`] of the largest tension of the last
-    /// evaluation ([`near_taut_blocks`]). Why: under a light load a thread
+    /// evaluation ([`near_taut_blocks`]), or within
+    /// [`SNAPPED_TENSION_FRACTION`] for a thread marked in
+    /// [`Jacobian::snapped_to_edge`] ([`thread_blocks`]). Why: under a light load a thread
     /// rests at the edge of taut; with zero blocks it flies free for a
     /// step, snaps taut (a Newton pass, [`Dynamics::relinearise_snapped`])
     /// and ends a hair slack again, every other step. Any Jacobian keeps
@@ -156,7 +158,7 @@ impl Dynamics<'_> {
         let ws = &*self.ws;
         let largest_n = ws.tension.iter().fold(0.0f64, |a, &t| a.max(t));
         let near_taut_n = NEAR_TAUT_TENSION_FRACTION * largest_n;
-        let snapped_n = SNAPPED_TENSION_FRACTION * largest_n;
+        let allowances_n = (near_taut_n, SNAPPED_TENSION_FRACTION * largest_n);
         jac.snapped_to_edge.resize(seg.len(), false);
         for s in 0..seg.len() {
             let (i, j) = (seg.i[s] as usize, seg.j[s] as usize);
@@ -164,7 +166,6 @@ impl Dynamics<'_> {
                 .push((m.particle_of(i) as u32, m.particle_of(j) as u32));
             let (r_ij, l0, k, c) = (ws.r[j] - ws.r[i], seg.l0_m[s], seg.k_n_m[s], seg.c_n_s_m[s]);
             let v_ij = ws.v[j] - ws.v[i];
-            let allowances_n = (near_taut_n, snapped_n);
             let snapped = &mut jac.snapped_to_edge[s];
             let blocks = thread_blocks(r_ij, v_ij, l0, (k, c), allowances_n, snapped);
             let (ks, cs) = blocks.unwrap_or((Mat3::zeros(), Mat3::zeros()));
