@@ -114,3 +114,71 @@ fn far_net_costs_one_root_test_per_query() {
     // refits only when the drift eats the ~55 m gap: the first one, at most
     assert!(p.broad_refits <= 2, "{} refits", p.broad_refits);
 }
+
+/// The `envisat` preset with a deployed `cells` x `cells` net (1 m mesh,
+/// bullets on its corners, not shot) 1.5 m before the target, centred
+/// `x_m` along LVLH x and moving onto it at 1 m/s.
+fn compound_scene(cells: usize, x_m: f64) -> Simulation {
+    let n = cells + 1;
+    let corners = [0, n - 1, n * (n - 1), n * n - 1];
+    let mut sets = format!(
+        "net.size_m = {cells}.0; net.initial.fold_scale = 1.0; \
+         net.initial.center_m = [{x_m}, 69.9, 0.0]; net.initial.velocity_m_s = [0.0, 1.0, 0.0]"
+    );
+    for (k, c) in corners.iter().enumerate() {
+        sets += &format!("; bullet[{k}].node = {c}; bullet[{k}].speed_m_s = 0.0");
+    }
+    let ov = scene::Overrides {
+        sets: scene::parse_assignments(&sets).unwrap(),
+        ..Default::default()
+    };
+    Simulation::from_source("envisat", None, &ov).unwrap()
+}
+
+/// The body box a contact's surface point (body axes) lies on, from the
+/// preset's shape: main body x in [-5, 5], boom [-6.5, -5), array beyond.
+fn box_of(arm_body_m: &tethernet::math::Vec3) -> usize {
+    if arm_body_m.x >= -5.0 - 1e-9 {
+        0
+    } else if arm_body_m.x >= -6.5 - 1e-9 {
+        1
+    } else {
+        2
+    }
+}
+
+/// A compound target (the `envisat` body, boom and array): the point
+/// cache keeps, per point, only the boxes it came near at the query; the
+/// run gives the brute-force trajectory bit for bit while the net touches
+/// more than one box.
+#[test]
+fn tree_equals_brute_force_on_a_compound_target() {
+    let (mut tree, mut brute) = (compound_scene(21, 6.0), compound_scene(21, 6.0));
+    brute.set_contact_brute_force(true);
+    let mut touched = [0usize; 3];
+    for k in 1..=25 {
+        let t = 0.1 * k as f64;
+        tree.advance_to(t).unwrap();
+        brute.advance_to(t).unwrap();
+        let (a, b) = (tree.state(), brute.state());
+        assert!(
+            a.y.iter()
+                .zip(&b.y)
+                .all(|(x, y)| x.to_bits() == y.to_bits()),
+            "states differ at t = {t} s"
+        );
+        let (ra, rb) = (
+            &tree.contact_scratch().records,
+            &brute.contact_scratch().records,
+        );
+        assert_eq!(ra, rb, "contact records differ at t = {t} s");
+        for rec in ra.iter().filter(|r| r.point == r.other) {
+            touched[box_of(&rec.arm_body_m)] += 1;
+        }
+    }
+    eprintln!("knot contacts on body, boom, array: {touched:?}");
+    assert!(
+        touched.iter().filter(|&&c| c > 0).count() >= 2,
+        "knots touched more than one box: {touched:?}"
+    );
+}

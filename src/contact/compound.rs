@@ -107,8 +107,23 @@ impl Compound {
     /// Every contact of a sphere at `p_body` (body axes, from the centre of
     /// mass) \[m\] of radius `radius_m`, passed to `out`.
     #[inline]
-    pub fn contacts(&self, p_body: &Vec3, radius_m: f64, mut out: impl FnMut(BodyContact)) {
+    pub fn contacts(&self, p_body: &Vec3, radius_m: f64, out: impl FnMut(BodyContact)) {
+        self.contacts_in(p_body, radius_m, ALL_BOXES, out);
+    }
+
+    /// [`Self::contacts`] with the boxes in `boxes` only.
+    #[inline]
+    pub fn contacts_in(
+        &self,
+        p_body: &Vec3,
+        radius_m: f64,
+        boxes: BoxMask,
+        mut out: impl FnMut(BodyContact),
+    ) {
         for (k, (b, &plain)) in self.boxes.iter().zip(&self.plain).enumerate() {
+            if boxes & box_bit(k) == 0 {
+                continue;
+            }
             // a plain box skips the two identity transforms: same values up
             // to the sign of a zero
             let p_box = if plain {

@@ -15,6 +15,9 @@ use crate::math::{Mat3, Vec3};
 pub(crate) struct BodyCache {
     /// Point indices, ascending.
     pub(crate) points: Vec<u32>,
+    /// Per point of `points`, the boxes whose sphere + node radius + margin
+    /// it was within (a single box: all).
+    pub(crate) boxes: Vec<BoxMask>,
     /// Body position at the query \[m\].
     pub(crate) centre_m: Vec3,
     /// Body rotation ECI -> body at the query.
@@ -105,6 +108,8 @@ pub struct Scratch {
     pub(crate) thread_cache: Vec<ThreadCache>,
     /// Candidates of the body being handled (kept to reuse the allocation).
     pub(crate) candidates: Vec<u32>,
+    /// Per candidate, the boxes to test.
+    pub(crate) candidate_boxes: Vec<BoxMask>,
     /// Self-contact pairs of the tree (likewise).
     pub(crate) pairs: Vec<(u32, u32)>,
 }

@@ -17,7 +17,7 @@
 //! (tests/contact_broad_equivalence.rs).
 
 use super::broad::SphereTree;
-use super::compound::Compound;
+use super::compound::{ALL_BOXES, BoxMask, Compound, box_bit};
 use super::hunt_crossley;
 use super::query::{candidates, pose, within};
 use super::scratch::{BodyCache, Record, Scratch, ThreadCache};
@@ -79,11 +79,13 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
     begin(sc, cm, r, drift_m);
     let refits0 = sc.tree.as_ref().map_or(0, SphereTree::refit_count);
     let mut cand = std::mem::take(&mut sc.candidates);
+    let mut cand_boxes = std::mem::take(&mut sc.candidate_boxes);
     let mut records = std::mem::take(&mut sc.records);
     records.clear();
     for (si, (b, shape)) in cm.shapes.iter().enumerate() {
         let on = shaped(model, y, (si, *b), shape, &body_c[*b]);
-        body_candidates(sc, cm, &on, r, drift_m, &mut cand, &mut counts);
+        let cands = (&mut cand, &mut cand_boxes);
+        body_candidates(sc, cm, &on, r, drift_m, cands, &mut counts);
         counts.narrow_points += cand.len() as u64;
         counts.t_broad += lap.lap();
         let threads = !cm.threads.is_empty();
@@ -93,7 +95,8 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
         if threads {
             thread_pass(cm, &on, (r, v), drift_m, &mut sink, sc, &mut records);
         }
-        narrow(cm, &on, &cand, (r, v), &mut sink, sc, &mut records);
+        let cands = (&cand[..], &cand_boxes[..]);
+        narrow(cm, &on, cands, (r, v), &mut sink, sc, &mut records);
         counts.t_narrow += lap.lap();
     }
     if cm.self_contact {
@@ -113,6 +116,7 @@ pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
     sc.target_seen |= sc.target_count > 0;
     sc.records = records;
     sc.candidates = cand;
+    sc.candidate_boxes = cand_boxes;
 }
 
 /// The shape body a pass handles: its index among the shapes and the
@@ -186,25 +190,28 @@ fn begin(sc: &mut Scratch, cm: &ContactModel, r: &[Vec3], drift_m: f64) {
     }
 }
 
-/// The points within reach of shape body `on`, ascending: from
-/// its cache (re-queried from the tree when drift ate the margin, and kept
-/// to the points near one of its boxes' bounding spheres), or by brute
-/// force. A point the cache leaves out cannot touch a box, so the contacts
-/// and their order are the brute-force ones.
+/// The points within reach of shape body `on`, ascending, each with the
+/// boxes it may touch: from its cache (re-queried from the tree when drift
+/// ate the margin, and kept to the points near one of its boxes' bounding
+/// spheres, with those boxes), or by brute force. A point or box the cache
+/// leaves out cannot touch, so the contacts and their order are the
+/// brute-force ones.
 fn body_candidates(
     sc: &mut Scratch,
     cm: &ContactModel,
     on: &Shaped,
     r: &[Vec3],
     drift_m: f64,
-    cand: &mut Vec<u32>,
+    (cand, cand_boxes): (&mut Vec<u32>, &mut Vec<BoxMask>),
     counts: &mut Counts,
 ) {
     let (si, shape, r_b, c_b) = (on.si, on.shape, &on.at.r, &on.at.c);
     let reach = cm.node_radius_m + shape.bound_radius_m;
     cand.clear();
+    cand_boxes.clear();
     let Some(tree) = &mut sc.tree else {
         candidates(&cm.points, r, r_b, reach, cand);
+        cand_boxes.resize(cand.len(), ALL_BOXES);
         return;
     };
     let margin_m = CACHE_MARGIN_RADII * cm.node_radius_m;
@@ -224,28 +231,53 @@ fn body_candidates(
             shape.bound_radius_m + margin_m,
             &mut cache.points,
         );
-        if shape.boxes.len() > 1 {
-            let reach = |rad: f64| rad + cm.node_radius_m + margin_m;
-            let boxes = || shape.boxes.iter().zip(&shape.box_radius_m);
-            cache.points.retain(|&p| {
-                let p_body = c_b * (r[p as usize] - r_b);
-                boxes().any(|(bx, &rad)| (p_body - bx.center_body_m).norm() <= reach(rad))
-            });
-        }
         // ascending point index: the brute-force summation order
         cache.points.sort_unstable();
+        let reach = |rad: f64| rad + cm.node_radius_m + margin_m;
+        near_boxes(cache, shape, (r, r_b, c_b), reach);
         (cache.centre_m, cache.c_query, cache.drift_m, cache.valid) = (*r_b, *c_b, 0.0, true);
         counts.queries += 1;
         counts.misses += u64::from(tested == 1 && cache.points.is_empty());
     }
     // the brute-force test on the few cached points
-    cand.extend(
-        cache
-            .points
-            .iter()
-            .copied()
-            .filter(|&p| within(&r[p as usize], r_b, reach)),
-    );
+    for (&p, &boxes) in cache.points.iter().zip(&cache.boxes) {
+        if within(&r[p as usize], r_b, reach) {
+            cand.push(p);
+            cand_boxes.push(boxes);
+        }
+    }
+}
+
+/// Keep the cached points within `reach(radius)` of one of `shape`'s
+/// boxes' centres, each with those boxes (a single box: every point, all
+/// boxes); `(r, r_b, c_b)`: the points, the body's position and rotation.
+fn near_boxes(
+    cache: &mut BodyCache,
+    shape: &Compound,
+    (r, r_b, c_b): (&[Vec3], &Vec3, &Mat3),
+    reach: impl Fn(f64) -> f64,
+) {
+    cache.boxes.clear();
+    if shape.boxes.len() == 1 {
+        cache.boxes.resize(cache.points.len(), ALL_BOXES);
+        return;
+    }
+    let boxes = || shape.boxes.iter().zip(&shape.box_radius_m).enumerate();
+    let mut kept = 0;
+    for k in 0..cache.points.len() {
+        let p = cache.points[k];
+        let p_body = c_b * (r[p as usize] - r_b);
+        let mask = boxes().fold(0, |mask, (kb, (bx, &rad))| {
+            let near = (p_body - bx.center_body_m).norm() <= reach(rad);
+            if near { mask | box_bit(kb) } else { mask }
+        });
+        if mask != 0 {
+            cache.points[kept] = p;
+            cache.boxes.push(mask);
+            kept += 1;
+        }
+    }
+    cache.points.truncate(kept);
 }
 
 /// Normal law and friction of every candidate of shape body `on` (its target flag:
@@ -253,7 +285,7 @@ fn body_candidates(
 fn narrow(
     cm: &ContactModel,
     on: &Shaped,
-    cand: &[u32],
+    (cand, cand_boxes): (&[u32], &[BoxMask]),
     (r, v): (&[Vec3], &[Vec3]),
     sink: &mut Sink,
     sc: &mut Scratch,
@@ -261,10 +293,10 @@ fn narrow(
 ) {
     let (b, shape, at, target) = (on.b, on.shape, &on.at, on.target);
     let ct = at.c.transpose();
-    for &p in cand {
+    for (&p, &boxes) in cand.iter().zip(cand_boxes) {
         let p = p as usize;
         let p_body = at.c * (r[p] - at.r);
-        shape.contacts(&p_body, cm.node_radius_m, |k| {
+        shape.contacts_in(&p_body, cm.node_radius_m, boxes, |k| {
             let n = ct * k.normal_body;
             let v_a = at.v + ct * at.w.cross(&p_body);
             let (f_n, p_n, f_t, p_t) = law(cm, &n, k.depth_m, &(v[p] - v_a));
