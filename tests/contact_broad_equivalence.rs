@@ -7,6 +7,7 @@
 //! must hold for any evaluation pattern). Far from every body the stage is
 //! the fat-root test alone.
 
+use tethernet::contact::scratch::Record;
 use tethernet::scene;
 use tethernet::sim::Simulation;
 
@@ -32,32 +33,35 @@ fn sim(text: &str, brute: bool) -> Simulation {
     s
 }
 
-/// Advance both runs in steps of `dt` to `t_end`; assert bit-identical
-/// states and equal contact records; return (target contacts seen, body
-/// contact records summed over the steps).
+/// Advance both runs to `t` \[s\]; assert bit-identical states, equal
+/// work and equal contact records; return the records.
+fn advance_both(tree: &mut Simulation, brute: &mut Simulation, t: f64) -> Vec<Record> {
+    tree.advance_to(t).unwrap();
+    brute.advance_to(t).unwrap();
+    let (a, b) = (tree.state(), brute.state());
+    assert!(
+        a.y.iter()
+            .zip(&b.y)
+            .all(|(x, y)| x.to_bits() == y.to_bits()),
+        "states differ at t = {t} s"
+    );
+    assert_eq!(a.work, b.work, "work differs at t = {t} s");
+    let (ra, rb) = (
+        &tree.contact_scratch().records,
+        &brute.contact_scratch().records,
+    );
+    assert_eq!(ra, rb, "contact records differ at t = {t} s");
+    ra.clone()
+}
+
+/// Advance both runs in steps of `dt` to `t_end` ([`advance_both`]);
+/// return (target contacts seen, body contact records summed over the steps).
 fn compare(text: &str, dt: f64, t_end: f64) -> (bool, usize) {
     let (mut tree, mut brute) = (sim(text, false), sim(text, true));
     let steps = (t_end / dt).round() as usize;
-    let mut records = 0;
-    for k in 1..=steps {
-        let t = k as f64 * dt;
-        tree.advance_to(t).unwrap();
-        brute.advance_to(t).unwrap();
-        let (a, b) = (tree.state(), brute.state());
-        assert!(
-            a.y.iter()
-                .zip(&b.y)
-                .all(|(x, y)| x.to_bits() == y.to_bits()),
-            "states differ at t = {t} s"
-        );
-        assert_eq!(a.work, b.work, "work differs at t = {t} s");
-        let (ra, rb) = (
-            &tree.contact_scratch().records,
-            &brute.contact_scratch().records,
-        );
-        assert_eq!(ra, rb, "contact records differ at t = {t} s");
-        records += ra.len();
-    }
+    let records = (1..=steps)
+        .map(|k| advance_both(&mut tree, &mut brute, k as f64 * dt).len())
+        .sum();
     (tree.state().contact_impact, records)
 }
 
@@ -157,22 +161,8 @@ fn tree_equals_brute_force_on_a_compound_target() {
     brute.set_contact_brute_force(true);
     let mut touched = [0usize; 3];
     for k in 1..=25 {
-        let t = 0.1 * k as f64;
-        tree.advance_to(t).unwrap();
-        brute.advance_to(t).unwrap();
-        let (a, b) = (tree.state(), brute.state());
-        assert!(
-            a.y.iter()
-                .zip(&b.y)
-                .all(|(x, y)| x.to_bits() == y.to_bits()),
-            "states differ at t = {t} s"
-        );
-        let (ra, rb) = (
-            &tree.contact_scratch().records,
-            &brute.contact_scratch().records,
-        );
-        assert_eq!(ra, rb, "contact records differ at t = {t} s");
-        for rec in ra.iter().filter(|r| r.point == r.other) {
+        let records = advance_both(&mut tree, &mut brute, 0.1 * k as f64);
+        for rec in records.iter().filter(|r| r.point == r.other) {
             touched[box_of(&rec.arm_body_m)] += 1;
         }
     }
