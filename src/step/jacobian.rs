@@ -65,6 +65,12 @@ fn near_taut_blocks(
     Some((k * uu, c * uu))
 }
 
+/// The largest of the last evaluation's thread tensions `tension` \[N\]:
+/// the scale of the near-taut, snap and edge allowances.
+fn largest_tension_n(tension: &[f64]) -> f64 {
+    tension.iter().fold(0.0f64, |a, &t| a.max(t))
+}
+
 /// The Kelvin-Voigt law without its clamp, k (l - l0) + c l_dot \[N\], and
 /// the unit vector from i to j; None for coincident ends.
 fn unclamped_law(r_ij: Vec3, v_ij: Vec3, l0: f64, (k, c): (f64, f64)) -> Option<(f64, Vec3)> {
@@ -156,7 +162,7 @@ impl Dynamics<'_> {
         jac.stiffness.clear();
         jac.damping.clear();
         let ws = &*self.ws;
-        let largest_n = ws.tension.iter().fold(0.0f64, |a, &t| a.max(t));
+        let largest_n = largest_tension_n(&ws.tension);
         let near_taut_n = NEAR_TAUT_TENSION_FRACTION * largest_n;
         let allowances_n = (near_taut_n, SNAPPED_TENSION_FRACTION * largest_n);
         jac.snapped_to_edge.resize(seg.len(), false);
@@ -194,7 +200,7 @@ impl Dynamics<'_> {
         let (seg, ws) = (&self.rigging.segments, &*self.ws);
         // a thread creeping taut builds little tension within a step; one
         // snapping taut at speed overshoots: only those are corrected
-        let largest_n = ws.tension.iter().fold(0.0f64, |a, &t| a.max(t));
+        let largest_n = largest_tension_n(&ws.tension);
         let floor_n = SNAP_TENSION_FRACTION * largest_n;
         let mut new = 0;
         for (s, flagged) in snapped.iter_mut().enumerate() {
@@ -246,7 +252,7 @@ impl Dynamics<'_> {
     /// not marked.
     pub fn mark_snapped_to_edge(&self, dv: &[f64], h: f64, snapped: &[bool], marks: &mut [bool]) {
         let (seg, ws) = (&self.rigging.segments, &*self.ws);
-        let largest_n = ws.tension.iter().fold(0.0f64, |a, &t| a.max(t));
+        let largest_n = largest_tension_n(&ws.tension);
         let edge_n = SNAPPED_TENSION_FRACTION * largest_n;
         for (s, _) in snapped.iter().enumerate().filter(|(_, f)| **f) {
             let (_, _, r_ij, v_ij) = self.predicted_end(dv, h, s);
