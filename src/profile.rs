@@ -24,7 +24,7 @@ pub struct StageProfile {
     pub derivatives_s: f64,
     /// Stability bound of verlet, once per macro step \[s\].
     pub stable_step_s: f64,
-    /// Locally implicit friction kicks and body-rate kicks \[s\].
+    /// Locally implicit contact kicks and body-rate kicks \[s\].
     pub kicks_s: f64,
     /// Everything inside `Simulation::advance_to` \[s\].
     pub advance_s: f64,

@@ -100,25 +100,36 @@ fn ledger_closes_with_friction_on_a_tumbling_box_and_momentum_is_conserved() {
 }
 
 #[test]
-fn verlet_with_implicit_friction_keeps_the_ledger_and_momentum() {
-    // 1 ms substeps (70 per impact): the ledger error is verlet's O(h^2), and
-    // the implicit friction kick adds no drift of its own
-    let verlet = "method = \"verlet\"\nstep_s = 1e-3";
-    let mut s = thrown(&scene_text("\"contact\"", 0.0, verlet));
-    let (rel_frictionless, _, _) = run(&mut s, 0.5, 50);
-    let mut s = thrown(&scene_text("\"contact\", \"friction\"", 0.4, verlet));
-    let (p0, _) = momentum(s.model(), &s.rigging().masses, &s.state().y);
-    let (rel, _, _) = run(&mut s, 0.5, 50);
+fn verlet_with_implicit_contact_kicks_keeps_the_ledger_and_momentum() {
+    // 1 ms and 0.5 ms substeps (70 and 140 per impact): the normal damping
+    // and the friction are kicked backward Euler, and the ledger's drift is
+    // the integrator's error, shrinking with h (the normal's about as h^2,
+    // friction's as h), not a bias of the kicks' energy accounting
+    let drift = |effects: &str, mu: f64, h: f64| {
+        let verlet = format!("method = \"verlet\"\nstep_s = {h:e}");
+        let mut s = thrown(&scene_text(effects, mu, &verlet));
+        let (p0, _) = momentum(s.model(), &s.rigging().masses, &s.state().y);
+        let (rel, _, _) = run(&mut s, 0.5, 50);
+        let (p1, _) = momentum(s.model(), &s.rigging().masses, &s.state().y);
+        assert!((p1 - p0).norm() < 1e-9, "linear momentum {p0:?} -> {p1:?}");
+        rel
+    };
+    let frictionless = [1e-3, 5e-4].map(|h| drift("\"contact\"", 0.0, h));
+    let friction = [1e-3, 5e-4].map(|h| drift("\"contact\", \"friction\"", 0.4, h));
+    eprintln!("drift at 1 and 0.5 ms: frictionless {frictionless:?}, friction {friction:?}");
     assert!(
-        rel < 1e-2,
-        "verlet balance drift {rel} of the kinetic energy"
+        friction[0] < 1e-2,
+        "verlet balance drift {} of the kinetic energy",
+        friction[0]
     );
     assert!(
-        rel < 2.0 * rel_frictionless + 1e-4,
-        "friction adds drift: {rel} vs frictionless {rel_frictionless}"
+        frictionless[1] < 0.4 * frictionless[0],
+        "frictionless drift {frictionless:?} not second order in h"
     );
-    let (p1, _) = momentum(s.model(), &s.rigging().masses, &s.state().y);
-    assert!((p1 - p0).norm() < 1e-9, "linear momentum {p0:?} -> {p1:?}");
+    assert!(
+        friction[1] < 0.6 * friction[0],
+        "friction drift {friction:?} not first order in h"
+    );
 }
 
 fn err(text: &str) -> String {

@@ -17,6 +17,11 @@ const K_C: f64 = 1e4;
 /// A 10 x 10 x 1 m box at the origin, a far chaser, a slack 2-segment
 /// tether between them whose bead is the test node.
 fn bead_scene(alpha: f64) -> String {
+    bead_scene_with(alpha, "method = \"dopri5\"\nrtol = 1e-10\natol_m = 1e-12")
+}
+
+/// The bead scene with the `[integrator]` body `integrator`.
+fn bead_scene_with(alpha: f64, integrator: &str) -> String {
     format!(
         r#"
 name = "bead-drop"
@@ -46,9 +51,7 @@ youngs_modulus_pa = 1e9
 density_kg_m3 = 1000.0
 damping_n_s_m = 0.0
 [integrator]
-method = "dopri5"
-rtol = 1e-10
-atol_m = 1e-12
+{integrator}
 "#
     )
 }
@@ -71,7 +74,11 @@ fn vz(s: &Simulation) -> f64 {
 }
 
 fn bounce(alpha: f64, v: f64) -> f64 {
-    let mut s = sim(&bead_scene(alpha));
+    bounce_in(&bead_scene(alpha), v)
+}
+
+fn bounce_in(toml: &str, v: f64) -> f64 {
+    let mut s = sim(toml);
     let top = 0.5 + R_NODE;
     place(&mut s, top + 1e-4, -v);
     s.advance_to(1e-4 / v + 0.2).unwrap();
@@ -85,6 +92,27 @@ fn bounce(alpha: f64, v: f64) -> f64 {
 #[test]
 fn restitution_follows_one_minus_alpha_v() {
     common::assert_restitution_law(bounce, 0.2, &[0.02, 0.05, 0.1, 0.15], 0.05);
+}
+
+#[test]
+fn verlet_bounce_converges_to_the_first_integral() {
+    // verlet kicks the normal damping backward Euler after each velocity
+    // kick: at 1 ms (about 40 substeps per impact at 0.3 m/s) and 0.1 ms
+    // the rebound meets the first integral's; measured worst 1.1e-4 and
+    // 3.8e-7 (alpha 2 s/m, 0.3 m/s)
+    for alpha in [0.2, 2.0] {
+        for v in [0.05, 0.15, 0.3] {
+            let truth = common::hunt_crossley_restitution(alpha, v);
+            for (step_s, tol) in [(1e-3, 5e-4), (1e-4, 2e-6)] {
+                let verlet = format!("method = \"verlet\"\nstep_s = {step_s:e}");
+                let e = bounce_in(&bead_scene_with(alpha, &verlet), v);
+                assert!(
+                    (e - truth).abs() < tol,
+                    "alpha {alpha} s/m, v {v} m/s, h {step_s} s: e = {e}, first integral {truth}"
+                );
+            }
+        }
+    }
 }
 
 #[test]

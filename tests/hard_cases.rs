@@ -34,6 +34,8 @@ struct Case {
     friction: bool,
     /// Friction threshold v_s [m/s].
     v_s_m_s: f64,
+    /// Hunt-Crossley hysteresis alpha [s/m].
+    alpha_s_m: f64,
     /// Target centre [m].
     target_r_m: [f64; 3],
     /// Bullet shooting speed [m/s].
@@ -49,6 +51,7 @@ impl Default for Case {
             e_factor: 1.0,
             friction: true,
             v_s_m_s: 1e-4,
+            alpha_s_m: 0.5,
             // front face 2 m ahead of the folded net at y = 0.55 m
             target_r_m: [0.0, 2.8, 0.0],
             bullet_speed_m_s: 2.0,
@@ -69,6 +72,7 @@ fn scene(c: &Case) -> String {
     let [wx, wy, wz] = c.omega_deg_s;
     let [tx, ty, tz] = c.target_r_m;
     let v_s = c.v_s_m_s;
+    let alpha = c.alpha_s_m;
     let integrator = &c.integrator;
     let speed = c.bullet_speed_m_s;
     let mut bullets = String::new();
@@ -84,7 +88,7 @@ effects = {effects}
 [contact]
 node_radius_m = 0.01
 stiffness_n_m1_5 = 500.0
-hysteresis_alpha_s_m = 0.5
+hysteresis_alpha_s_m = {alpha}
 friction_mu = {mu}
 friction_v_s_m_s = {v_s}
 [chaser]
@@ -337,6 +341,48 @@ fn tiny_friction_threshold_does_not_bound_the_verlet_substep() {
     // friction acted: the target spins differently
     let dw = (target_omega(&sim_f) - target_omega(&sim_0)).norm();
     assert!(dw > 1e-4, "friction changed the target rate by {dw} rad/s");
+}
+
+/// Largest contact damping over point mass, lambda x^1.5 / m [1/s], among
+/// the knot contacts of the last evaluation.
+fn damping_rate(sim: &Simulation, alpha_s_m: f64, k_c: f64) -> f64 {
+    let masses = &sim.rigging().masses.node_kg;
+    let lambda = 1.5 * alpha_s_m * k_c;
+    sim.contact_scratch()
+        .records
+        .iter()
+        .filter(|r| r.w_other == 0.0 && (r.point as usize) < masses.len())
+        .map(|r| lambda * r.depth_m.powf(1.5) / masses[r.point as usize])
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn heavy_contact_damping_does_not_bound_the_verlet_substep() {
+    // verlet kicks the normal damping backward Euler: with alpha 800x the
+    // base's (a plastic surface: e = 1 - alpha v is 0 at 2.5 mm/s), the
+    // substep stays where the threads and the contact stiffness put it,
+    // beyond what an explicit damping kick allows (h c / m < 2)
+    let alpha = 400.0;
+    let heavy = Case {
+        alpha_s_m: alpha,
+        ..Default::default()
+    };
+    let mut sim = build(&heavy);
+    // per communication step: the damping rate at its start, its substeps
+    let mut marks = vec![];
+    let r = run(&mut sim, T_END_S, N_COMM, |s, _| {
+        marks.push((damping_rate(s, alpha, 500.0), s.state().work.steps))
+    });
+    assert_capture("alpha x 800", &r);
+    marks.push((0.0, sim.state().work.steps));
+    let h_c_m = marks
+        .windows(2)
+        .map(|w| w[0].0 * (T_END_S / N_COMM as f64) / (w[1].1 - w[0].1) as f64)
+        .fold(0.0, f64::max);
+    let ratio = r.steps as f64 / base().steps as f64;
+    eprintln!("largest h c/m {h_c_m}, substep ratio {ratio}");
+    assert!(h_c_m > 2.0, "h c / m = {h_c_m}");
+    assert!((ratio - 1.0).abs() < 0.02, "substep ratio {ratio}");
 }
 
 #[test]

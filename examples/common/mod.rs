@@ -27,7 +27,7 @@ pub fn stage_rows(p: &tethernet::profile::StageProfile) -> [(&'static str, f64);
         ("contact narrow phase + friction", p.narrow_s),
         ("derivatives (attachments, Newton, Euler)", p.derivatives_s),
         ("stability bound (per macro step)", p.stable_step_s),
-        ("friction + rate kicks", p.kicks_s),
+        ("contact + rate kicks", p.kicks_s),
         (
             "integration (verlet kicks, drifts)",
             p.advance_s - p.total_s(),

@@ -1,12 +1,14 @@
 //! The contact stiffness a point may meet within the coming macro step,
-//! for the verlet stability bound (docs/design.md, "Step bound").
+//! for the verlet stability bound (docs/design.md, "Step bound"). The
+//! contact damping is not in the bound: verlet kicks it backward Euler
+//! ([`super::kick`]).
 //!
 //! The depth is not known ahead, so it is estimated as 2 x the largest of:
 //! the current depth, the depth that stops the point's approach speed
 //! (k_c x^2.5 / 2.5 = m v^2 / 2, v = |v_p - v_b| + |w| min(|r_p - r_b|, reach)),
 //! and the depth that balances the thread tension on it ((T/k_c)^(2/3)).
 //! dF_n/dx = 1.5 x^0.5 (k_c + lambda v) grows only as the square root of
-//! that estimate, so the factor 2 costs 30% of the step. Half of each
+//! that estimate, so the factor 2 costs 30% of the step. Half of the
 //! value is added: the bound's sums count a two-sided spring, a contact
 //! has one side. Pairs that cannot meet within the macro step are skipped.
 
@@ -19,8 +21,6 @@ use crate::workspace::Workspace;
 pub struct BoundSums<'a> {
     /// Stiffness \[N/m\], added to.
     pub ksum: &'a mut [f64],
-    /// Damping \[N s/m\], added to.
-    pub csum: &'a mut [f64],
     /// Thread tension on each point \[N\], read.
     pub tsum: &'a [f64],
     /// Contact depth \[m\]: zeros on entry, scratch.
@@ -29,7 +29,7 @@ pub struct BoundSums<'a> {
     pub cand: &'a mut Vec<u32>,
 }
 
-/// Add to `bs.ksum`/`bs.csum` the stiffness and damping a contact may reach
+/// Add to `bs.ksum` the stiffness a contact may reach
 /// at each point within the next macro step (`ws.horizon_s`; 0: unknown,
 /// every pair counts); `mass(p)` is the point's effective mass \[kg\].
 pub fn stiffness_estimate(
@@ -78,9 +78,8 @@ pub fn stiffness_estimate(
             let x_kin = (1.25 * m * v * v / cm.k_c).powf(0.4);
             let x_static = (t_sum / cm.k_c).powf(2.0 / 3.0);
             let x = (2.0 * depth[p].max(x_kin).max(x_static)).min(2.0 * x_max);
-            let (k, c) = hunt_crossley::tangent(x, v, cm.k_c, cm.lambda);
+            let (k, _) = hunt_crossley::tangent(x, v, cm.k_c, cm.lambda);
             bs.ksum[p] += 0.5 * k;
-            bs.csum[p] += 0.5 * c;
         }
     }
 }

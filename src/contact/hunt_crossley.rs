@@ -50,7 +50,9 @@ pub fn elastic_energy(x_m: f64, k_c: f64) -> f64 {
 }
 
 /// Normal stiffness dF_n/dx = 1.5 x^0.5 (k_c + lambda x_dot) [N/m] and
-/// damping dF_n/dx_dot = lambda x^1.5 [N s/m], for the explicit step bound.
+/// damping dF_n/dx_dot = lambda x^1.5 [N s/m]: both for the implicit
+/// scheme's Jacobian, the stiffness for verlet's step bound (verlet kicks
+/// the damping implicitly, [`super::kick`]).
 #[inline]
 pub fn tangent(x_m: f64, x_dot_abs_m_s: f64, k_c: f64, lambda: f64) -> (f64, f64) {
     if x_m <= 0.0 {

@@ -1,6 +1,9 @@
-//! Locally implicit friction after a verlet velocity kick (see
-//! [`super::friction`]): each contact of the last evaluation trades its
-//! explicit friction impulse for the backward-Euler one.
+//! Locally implicit contact after a verlet velocity kick: each contact of
+//! the last evaluation trades its explicit normal-damping and friction
+//! impulses for backward-Euler ones, so neither the contact damping nor a
+//! tiny friction threshold bounds the step (docs/design.md, "Step bound"
+//! and "Friction and the integrators"). The elastic part k_c x^1.5 stays
+//! explicit: its stiffness is in the bound.
 
 use super::friction;
 use super::scratch::Record;
@@ -9,10 +12,12 @@ use crate::model::{ContactModel, Masses, Model};
 use crate::workspace::Workspace;
 
 /// After a velocity kick of length `c` \[s\]: for each contact of the last
-/// evaluation, replace the explicit friction impulse `c f_t` by the
-/// backward-Euler one, give the difference back to the body at the contact
-/// point, and correct the dissipated-energy entry of `y`.
-pub fn kick_friction(
+/// evaluation, replace the explicit contact impulse `c (f_n n + f_t)` by
+/// the one with the normal damping and the friction backward Euler, give
+/// the difference back to the body at the contact point, and correct the
+/// dissipated-energy entry of `y`. Without hysteresis the normal impulse
+/// stays the explicit one.
+pub fn kick_contacts(
     model: &Model,
     masses: &Masses,
     cm: &ContactModel,
@@ -20,7 +25,7 @@ pub fn kick_friction(
     y: &mut [f64],
     c: f64,
 ) {
-    if cm.mu <= 0.0 {
+    if cm.mu <= 0.0 && cm.lambda <= 0.0 {
         return;
     }
     let lay = &model.layout;
@@ -36,17 +41,19 @@ pub fn kick_friction(
         }
     };
     for rec in &ws.contact.records {
-        if rec.f_n <= 0.0 {
-            continue;
+        if cm.lambda <= 0.0 && rec.f_n <= 0.0 {
+            continue; // no normal impulse, so no friction either
         }
+        let law = Implicit { rec, cm, c };
         let impulse = if rec.w_other == 0.0 {
-            point_kick(rec, slot(rec.point as usize, y), cm, y, c, lay.dissipated())
+            point_kick(&law, slot(rec.point as usize, y), y, lay.dissipated())
         } else {
             let ends = [slot(rec.point as usize, y), slot(rec.other as usize, y)];
-            thread_kick(rec, ends, cm, y, c, lay.dissipated())
+            thread_kick(&law, ends, y, lay.dissipated())
         };
-        // the body's explicit reaction was -c f_t: move it to -impulse
-        react(model, masses, ws, y, rec, impulse - rec.f_t_eci * c);
+        // the body's explicit reaction was -c (f_n n + f_t): move it to -impulse
+        let explicit = (rec.normal_eci * rec.f_n + rec.f_t_eci) * c;
+        react(model, masses, ws, y, rec, impulse - explicit);
     }
 }
 
@@ -72,35 +79,81 @@ pub fn react(
     y[ow..ow + 3].copy_from_slice(wb.as_slice());
 }
 
-/// The backward-Euler friction impulse of a slip `s0` \[m/s\] at a contact
-/// of effective mass `m` \[kg\], and the dissipated-energy correction.
-fn implicit_impulse(rec: &Record, s0: Vec3, m: f64, cm: &ContactModel, c: f64) -> (Vec3, f64) {
-    let sigma0 = s0.norm();
-    let beta = c * cm.mu * rec.f_n / m;
-    let sigma1 = friction::implicit_slip(sigma0, beta, cm.v_s_m_s);
-    let impulse = if sigma0 > 0.0 {
-        s0 * (m * (sigma1 - sigma0) / sigma0)
-    } else {
-        Vec3::zeros()
-    };
-    let de = impulse.norm() * 0.5 * (sigma0 + sigma1) - c * rec.p_friction_w;
-    (impulse, de)
+/// One contact's implicit kick of length `c` \[s\].
+struct Implicit<'a> {
+    rec: &'a Record,
+    cm: &'a ContactModel,
+    c: f64,
+}
+
+impl Implicit<'_> {
+    /// The explicit impulse the kick gave the contact point \[N s\]: the
+    /// normal one only when it is replaced.
+    fn explicit(&self) -> Vec3 {
+        let normal = if self.cm.lambda > 0.0 {
+            self.rec.normal_eci * self.rec.f_n
+        } else {
+            Vec3::zeros()
+        };
+        (normal + self.rec.f_t_eci) * self.c
+    }
+
+    /// The implicit impulse on a contact point of effective mass `m` \[kg\]
+    /// moving at `rel` \[m/s\] against the surface once the explicit impulse
+    /// is taken back, and the dissipated-energy correction \[J\].
+    fn impulse(&self, rel: Vec3, m: f64) -> (Vec3, f64) {
+        let (rec, cm, c) = (self.rec, self.cm, self.c);
+        let n = rec.normal_eci;
+        let (j_n, de_n) = if cm.lambda > 0.0 {
+            self.normal(-n.dot(&rel), m)
+        } else {
+            (c * rec.f_n, 0.0)
+        };
+        if cm.mu <= 0.0 || j_n <= 0.0 {
+            return (n * j_n, de_n);
+        }
+        let (j_t, de_t) = self.friction(rel - n * n.dot(&rel), m, j_n / c);
+        (n * j_n + j_t, de_n + de_t)
+    }
+
+    /// Backward Euler in the damping of F_n = k_c x^1.5 + lambda x^1.5 x_dot
+    /// (x at the evaluation, clamped F_n >= 0) from the approach rate
+    /// `x_dot0` \[m/s\]: the impulse J = c F_n(x_dot1), x_dot1 = x_dot0 - J/m
+    /// \[N s\], and the dissipated-energy correction: the non-elastic
+    /// impulse's work at the mean rate, less the explicit power's.
+    fn normal(&self, x_dot0: f64, m: f64) -> (f64, f64) {
+        let (rec, cm, c) = (self.rec, self.cm, self.c);
+        let x15 = rec.depth_m * rec.depth_m.sqrt();
+        let elastic = cm.k_c * x15;
+        let damping = cm.lambda * x15;
+        let j = (c * (elastic + damping * x_dot0) / (1.0 + c * damping / m)).max(0.0);
+        let x_dot1 = x_dot0 - j / m;
+        let de = (j - c * elastic) * 0.5 * (x_dot0 + x_dot1) - c * rec.p_normal_w;
+        (j, de)
+    }
+
+    /// The backward-Euler friction impulse of a slip `s0` \[m/s\] under the
+    /// normal force `f_n` \[N\], and the dissipated-energy correction.
+    fn friction(&self, s0: Vec3, m: f64, f_n: f64) -> (Vec3, f64) {
+        let (rec, cm, c) = (self.rec, self.cm, self.c);
+        let sigma0 = s0.norm();
+        let beta = c * cm.mu * f_n / m;
+        let sigma1 = friction::implicit_slip(sigma0, beta, cm.v_s_m_s);
+        let impulse = if sigma0 > 0.0 {
+            s0 * (m * (sigma1 - sigma0) / sigma0)
+        } else {
+            Vec3::zeros()
+        };
+        let de = impulse.norm() * 0.5 * (sigma0 + sigma1) - c * rec.p_friction_w;
+        (impulse, de)
+    }
 }
 
 /// A knot's contact: its velocity at slot `o` of mass `m` gets the implicit
 /// impulse instead of the explicit one; returns the impulse.
-fn point_kick(
-    rec: &Record,
-    (o, m): (usize, f64),
-    cm: &ContactModel,
-    y: &mut [f64],
-    c: f64,
-    dissipated: usize,
-) -> Vec3 {
-    let n = rec.normal_eci;
-    let v_pre = vec3_at(y, o) - rec.f_t_eci * (c / m);
-    let rel = v_pre - rec.v_surface_eci;
-    let (impulse, de) = implicit_impulse(rec, rel - n * n.dot(&rel), m, cm, c);
+fn point_kick(law: &Implicit, (o, m): (usize, f64), y: &mut [f64], dissipated: usize) -> Vec3 {
+    let v_pre = vec3_at(y, o) - law.explicit() / m;
+    let (impulse, de) = law.impulse(v_pre - law.rec.v_surface_eci, m);
     let v1 = v_pre + impulse / m;
     y[o..o + 3].copy_from_slice(v1.as_slice());
     y[dissipated] += de;
@@ -110,20 +163,13 @@ fn point_kick(
 /// A thread's contact: the point at t between its ends (slots and masses
 /// `ends`) has the effective mass 1 / ((1 - t)^2 / m_i + t^2 / m_j); the
 /// implicit impulse replaces the explicit one, shared by the same weights.
-fn thread_kick(
-    rec: &Record,
-    ends: [(usize, f64); 2],
-    cm: &ContactModel,
-    y: &mut [f64],
-    c: f64,
-    dissipated: usize,
-) -> Vec3 {
-    let w = [1.0 - rec.w_other, rec.w_other];
-    let n = rec.normal_eci;
-    let v_pre = [0, 1].map(|k| vec3_at(y, ends[k].0) - rec.f_t_eci * (w[k] * c / ends[k].1));
+fn thread_kick(law: &Implicit, ends: [(usize, f64); 2], y: &mut [f64], dissipated: usize) -> Vec3 {
+    let w = [1.0 - law.rec.w_other, law.rec.w_other];
+    let explicit = law.explicit();
+    let v_pre = [0, 1].map(|k| vec3_at(y, ends[k].0) - explicit * (w[k] / ends[k].1));
     let m_eff = 1.0 / (w[0] * w[0] / ends[0].1 + w[1] * w[1] / ends[1].1);
-    let rel = w[0] * v_pre[0] + w[1] * v_pre[1] - rec.v_surface_eci;
-    let (impulse, de) = implicit_impulse(rec, rel - n * n.dot(&rel), m_eff, cm, c);
+    let rel = w[0] * v_pre[0] + w[1] * v_pre[1] - law.rec.v_surface_eci;
+    let (impulse, de) = law.impulse(rel, m_eff);
     for k in 0..2 {
         let o = ends[k].0;
         let v1 = v_pre[k] + impulse * (w[k] / ends[k].1);

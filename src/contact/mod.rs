@@ -4,7 +4,7 @@
 //! the Hunt-Crossley normal law ([`hunt_crossley`]), regularised Coulomb
 //! friction ([`friction`]). Around them: the broad phase ([`broad`]), the
 //! stage in the right-hand side ([`stage`]) with its memory ([`scratch`]),
-//! the locally implicit friction kick ([`kick`]), and what the ledger and
+//! the locally implicit contact kick ([`kick`]), and what the ledger and
 //! the step bound ask of a configuration ([`query`], [`estimate`]).
 
 pub mod body_pair;

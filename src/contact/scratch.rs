@@ -47,6 +47,8 @@ pub struct Record {
     pub depth_m: f64,
     /// Normal force magnitude \[N\].
     pub f_n: f64,
+    /// Power the normal law dissipates at `f_n` \[W\].
+    pub p_normal_w: f64,
     /// Explicit friction force on the point, ECI axes \[N\].
     pub f_t_eci: Vec3,
     /// Velocity of the body's surface point, ECI axes \[m/s\].

@@ -52,7 +52,7 @@ struct Counts {
 
 /// The stage: contact forces on points (attachments pass them to their
 /// bodies in the next stage), reactions on the shape bodies, dissipated
-/// power into `ws.p_dissipated`, records for the verlet friction kick.
+/// power into `ws.p_dissipated`, records for the verlet contact kick.
 pub fn apply(model: &Model, cm: &ContactModel, y: &[f64], ws: &mut Workspace) {
     let Workspace {
         r,
@@ -312,6 +312,7 @@ fn narrow(
                 arm_body_m: p_body,
                 depth_m: k.depth_m,
                 f_n,
+                p_normal_w: p_n,
                 f_t_eci: f_t,
                 v_surface_eci: v_a,
                 p_friction_w: p_t,

@@ -252,6 +252,7 @@ pub(super) fn apply(
             arm_body_m: arm,
             depth_m: k.depth_m,
             f_n,
+            p_normal_w: p_n,
             f_t_eci: f_t,
             v_surface_eci: v_a,
             p_friction_w: p_t,

@@ -27,8 +27,8 @@ pub trait System {
         false
     }
     /// Locally implicit velocity corrections right after a verlet velocity
-    /// kick of length `c` \[s\] (contact friction, see
-    /// [`crate::contact::friction`]); default none.
+    /// kick of length `c` \[s\] (contact friction and normal damping, see
+    /// [`crate::contact::kick`]); default none.
     fn kick_implicit(&mut self, _y: &mut [f64], _c: f64) {}
     /// Newton for the threads that snap taut within a linearly implicit
     /// step of `h` \[s\] whose solution was `dv`: see

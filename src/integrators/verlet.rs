@@ -11,10 +11,10 @@
 //! stability near the bound. Body rates close their kick implicitly in the
 //! gyroscopic term w x I w ([`System::kick_rates`]), which also refreshes the
 //! rate derivative for the next opening kick: with the explicit kick
-//! rotation was first order (tests/rigid_body.rs). Contact friction is
-//! kicked locally implicitly after each velocity kick
-//! ([`System::kick_implicit`]), so a tiny friction threshold v_s does not
-//! bound the step. Slow forces (the gravity field, drag, solar pressure)
+//! rotation was first order (tests/rigid_body.rs). Contact friction and
+//! the contact's normal damping are kicked locally implicitly after each
+//! velocity kick ([`System::kick_implicit`]), so neither a tiny friction
+//! threshold v_s nor a lossy contact bounds the step. Slow forces (the gravity field, drag, solar pressure)
 //! may instead be kicked once per interval of several substeps
 //! ([`SlowKicks`]): one slow evaluation per interval, not counted in
 //! `rhs_evals`.

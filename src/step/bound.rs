@@ -75,8 +75,8 @@ impl Dynamics<'_> {
         1.0 / inv
     }
 
-    /// Contact normal stiffness, estimated ahead (friction is implicit in
-    /// verlet); attachments' effective masses capped by their body's mass.
+    /// Contact normal stiffness, estimated ahead (the contact damping and
+    /// friction are implicit in verlet); attachments' effective masses capped by their body's mass.
     fn contact_sums(&self, y: &[f64], bs: &mut BoundScratch) {
         let m = self.model;
         let Some(cm) = &m.contact else { return };
@@ -84,11 +84,11 @@ impl Dynamics<'_> {
         let masses = &self.rigging.masses;
         let BoundScratch {
             ksum,
-            csum,
             meff,
             tsum,
             depth,
             cand,
+            ..
         } = bs;
         let mass = |p: usize| {
             if p < n {
@@ -99,7 +99,6 @@ impl Dynamics<'_> {
         };
         let sums = BoundSums {
             ksum,
-            csum,
             tsum,
             depth,
             cand,

@@ -76,7 +76,7 @@ impl System for Dynamics<'_> {
         if let Some(cm) = &self.model.contact {
             let mut lap = Lap::start(self.ws.profile.is_some());
             let masses = &self.rigging.masses;
-            crate::contact::kick::kick_friction(self.model, masses, cm, self.ws, y, c);
+            crate::contact::kick::kick_contacts(self.model, masses, cm, self.ws, y, c);
             if let Some(p) = &mut self.ws.profile {
                 p.kicks_s += lap.lap();
             }
