@@ -178,3 +178,121 @@ fn thread_kick(law: &Implicit, ends: [(usize, f64); 2], y: &mut [f64], dissipate
     y[dissipated] += de;
     impulse
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::hunt_crossley::normal_force;
+
+    const K_C: f64 = 500.0;
+    const LAMBDA: f64 = 1.5 * 0.5 * K_C;
+
+    fn contact_model() -> ContactModel {
+        ContactModel {
+            node_radius_m: 0.01,
+            k_c: K_C,
+            lambda: LAMBDA,
+            alpha_s_m: 0.5,
+            mu: 0.0,
+            v_s_m_s: 1e-3,
+            self_contact: false,
+            shapes: Vec::new(),
+            points: Vec::new(),
+            threads: Vec::new(),
+            threads_end_at_points: false,
+            thickest_thread_m: 0.0,
+            point_thread_start: Vec::new(),
+            point_threads: Vec::new(),
+        }
+    }
+
+    /// A knot's contact at `depth_m` evaluated at approach rate `x_dot_e`.
+    fn record(depth_m: f64, x_dot_e: f64) -> Record {
+        let (f_n, p_n) = normal_force(depth_m, x_dot_e, K_C, LAMBDA);
+        Record {
+            point: 0,
+            other: 0,
+            w_other: 0.0,
+            body: 0,
+            normal_eci: Vec3::z(),
+            arm_body_m: Vec3::zeros(),
+            depth_m,
+            f_n,
+            p_normal_w: p_n,
+            f_t_eci: Vec3::zeros(),
+            v_surface_eci: Vec3::zeros(),
+            p_friction_w: 0.0,
+        }
+    }
+
+    #[test]
+    fn normal_impulse_is_the_backward_euler_root_and_books_its_work() {
+        let cm = contact_model();
+        let m = 1.2e-3;
+        for depth in [1e-5, 1e-3, 2e-2] {
+            for x_dot0 in [-2.0, -0.3, -1e-3, 0.0, 1e-3, 0.3, 2.0] {
+                for c in [1e-6, 1e-4, 1e-2] {
+                    let rec = record(depth, x_dot0);
+                    let law = Implicit {
+                        rec: &rec,
+                        cm: &cm,
+                        c,
+                    };
+                    let (j, de) = law.normal(x_dot0, m);
+                    let x_dot1 = x_dot0 - j / m;
+                    // the root of J = c F_n(x_dot1), clamp included
+                    let (f1, _) = normal_force(depth, x_dot1, K_C, LAMBDA);
+                    let scale = c * (K_C + LAMBDA * x_dot0.abs()) * depth.powf(1.5);
+                    assert!(j >= 0.0, "J = {j}");
+                    assert!(
+                        (j - c * f1).abs() <= 1e-12 * scale,
+                        "J {j} vs c F_n(x_dot1) {}",
+                        c * f1
+                    );
+                    // booked: the kinetic energy the impulse removes less the
+                    // elastic part's share, the explicit power taken back
+                    let elastic = K_C * depth.powf(1.5);
+                    let ke_loss = 0.5 * m * (x_dot0 * x_dot0 - x_dot1 * x_dot1);
+                    let booked = de + c * rec.p_normal_w + c * elastic * 0.5 * (x_dot0 + x_dot1);
+                    let ke = 0.5 * m * (x_dot0 * x_dot0 + x_dot1 * x_dot1);
+                    assert!(
+                        (booked - ke_loss).abs() <= 1e-12 * (ke + c * elastic * x_dot0.abs()),
+                        "booked {booked} J, kinetic energy removed {ke_loss} J"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn short_kicks_give_the_explicit_impulse_and_damping_never_reverses_the_approach() {
+        let cm = contact_model();
+        let m = 1.2e-3;
+        // consistency: J / c -> F_n(x_dot0) as c -> 0
+        let rec = record(1e-3, 0.3);
+        let law = Implicit {
+            rec: &rec,
+            cm: &cm,
+            c: 1e-9,
+        };
+        let (j, _) = law.normal(0.3, m);
+        assert!(
+            (j / 1e-9 - rec.f_n).abs() < 1e-5 * rec.f_n,
+            "{} vs {}",
+            j / 1e-9,
+            rec.f_n
+        );
+        // at a vanishing depth the elastic part is nil: however long the
+        // kick, the damping alone stops the approach at most
+        let rec = record(1e-12, 1.0);
+        for c in [1e-4, 1.0, 1e4] {
+            let law = Implicit {
+                rec: &rec,
+                cm: &cm,
+                c,
+            };
+            let (j, _) = law.normal(1.0, m);
+            assert!(1.0 - j / m >= 0.0, "c = {c}: x_dot1 = {}", 1.0 - j / m);
+        }
+    }
+}
