@@ -99,20 +99,22 @@ impl Implicit<'_> {
     }
 
     /// The implicit impulse on a contact point of effective mass `m` \[kg\]
-    /// moving at `rel` \[m/s\] against the surface once the explicit impulse
-    /// is taken back, and the dissipated-energy correction \[J\].
-    fn impulse(&self, rel: Vec3, m: f64) -> (Vec3, f64) {
+    /// (`inv_m` = 1 / m) moving at `rel` \[m/s\] against the surface once
+    /// the explicit impulse is taken back, and the dissipated-energy
+    /// correction \[J\]. Reciprocals instead of divisions: at some 40
+    /// contacts an evaluation the divider's throughput is what the kick costs.
+    fn impulse(&self, rel: Vec3, (m, inv_m): (f64, f64)) -> (Vec3, f64) {
         let (rec, cm, c) = (self.rec, self.cm, self.c);
         let n = rec.normal_eci;
         let (j_n, de_n) = if cm.lambda > 0.0 {
-            self.normal(-n.dot(&rel), m)
+            self.normal(-n.dot(&rel), inv_m)
         } else {
             (c * rec.f_n, 0.0)
         };
         if cm.mu <= 0.0 || j_n <= 0.0 {
             return (n * j_n, de_n);
         }
-        let (j_t, de_t) = self.friction(rel - n * n.dot(&rel), m, j_n / c);
+        let (j_t, de_t) = self.friction(rel - n * n.dot(&rel), (m, inv_m), j_n);
         (n * j_n + j_t, de_n + de_t)
     }
 
@@ -121,40 +123,45 @@ impl Implicit<'_> {
     /// `x_dot0` \[m/s\]: the impulse J = c F_n(x_dot1), x_dot1 = x_dot0 - J/m
     /// \[N s\], and the dissipated-energy correction: the non-elastic
     /// impulse's work at the mean rate, less the explicit power's.
-    fn normal(&self, x_dot0: f64, m: f64) -> (f64, f64) {
+    fn normal(&self, x_dot0: f64, inv_m: f64) -> (f64, f64) {
         let (rec, cm, c) = (self.rec, self.cm, self.c);
         let x15 = rec.depth_m * rec.depth_m.sqrt();
         let elastic = cm.k_c * x15;
         let damping = cm.lambda * x15;
-        let j = (c * (elastic + damping * x_dot0) / (1.0 + c * damping / m)).max(0.0);
-        let x_dot1 = x_dot0 - j / m;
+        let j = (c * (elastic + damping * x_dot0) / (1.0 + c * damping * inv_m)).max(0.0);
+        let x_dot1 = x_dot0 - j * inv_m;
         let de = (j - c * elastic) * 0.5 * (x_dot0 + x_dot1) - c * rec.p_normal_w;
         (j, de)
     }
 
     /// The backward-Euler friction impulse of a slip `s0` \[m/s\] under the
-    /// normal force `f_n` \[N\], and the dissipated-energy correction.
-    fn friction(&self, s0: Vec3, m: f64, f_n: f64) -> (Vec3, f64) {
+    /// normal impulse `j_n` \[N s\] of this kick, and the dissipated-energy
+    /// correction.
+    fn friction(&self, s0: Vec3, (m, inv_m): (f64, f64), j_n: f64) -> (Vec3, f64) {
         let (rec, cm, c) = (self.rec, self.cm, self.c);
         let sigma0 = s0.norm();
-        let beta = c * cm.mu * f_n / m;
+        let beta = cm.mu * j_n * inv_m;
         let sigma1 = friction::implicit_slip(sigma0, beta, cm.v_s_m_s);
-        let impulse = if sigma0 > 0.0 {
-            s0 * (m * (sigma1 - sigma0) / sigma0)
-        } else {
-            Vec3::zeros()
-        };
-        let de = impulse.norm() * 0.5 * (sigma0 + sigma1) - c * rec.p_friction_w;
-        (impulse, de)
+        if sigma0 <= 0.0 {
+            return (Vec3::zeros(), -c * rec.p_friction_w);
+        }
+        // |impulse| = m (sigma0 - sigma1): 0 <= sigma1 <= sigma0
+        let loss = m * (sigma0 - sigma1);
+        let impulse = s0 * (-loss / sigma0);
+        (
+            impulse,
+            loss * 0.5 * (sigma0 + sigma1) - c * rec.p_friction_w,
+        )
     }
 }
 
 /// A knot's contact: its velocity at slot `o` of mass `m` gets the implicit
 /// impulse instead of the explicit one; returns the impulse.
 fn point_kick(law: &Implicit, (o, m): (usize, f64), y: &mut [f64], dissipated: usize) -> Vec3 {
-    let v_pre = vec3_at(y, o) - law.explicit() / m;
-    let (impulse, de) = law.impulse(v_pre - law.rec.v_surface_eci, m);
-    let v1 = v_pre + impulse / m;
+    let inv_m = 1.0 / m;
+    let v_pre = vec3_at(y, o) - law.explicit() * inv_m;
+    let (impulse, de) = law.impulse(v_pre - law.rec.v_surface_eci, (m, inv_m));
+    let v1 = v_pre + impulse * inv_m;
     y[o..o + 3].copy_from_slice(v1.as_slice());
     y[dissipated] += de;
     impulse
@@ -165,14 +172,16 @@ fn point_kick(law: &Implicit, (o, m): (usize, f64), y: &mut [f64], dissipated: u
 /// implicit impulse replaces the explicit one, shared by the same weights.
 fn thread_kick(law: &Implicit, ends: [(usize, f64); 2], y: &mut [f64], dissipated: usize) -> Vec3 {
     let w = [1.0 - law.rec.w_other, law.rec.w_other];
+    // each end's share of an impulse at the point, w_k / m_k
+    let share = [0, 1].map(|k| w[k] / ends[k].1);
     let explicit = law.explicit();
-    let v_pre = [0, 1].map(|k| vec3_at(y, ends[k].0) - explicit * (w[k] / ends[k].1));
-    let m_eff = 1.0 / (w[0] * w[0] / ends[0].1 + w[1] * w[1] / ends[1].1);
+    let v_pre = [0, 1].map(|k| vec3_at(y, ends[k].0) - explicit * share[k]);
+    let inv_m = w[0] * share[0] + w[1] * share[1];
     let rel = w[0] * v_pre[0] + w[1] * v_pre[1] - law.rec.v_surface_eci;
-    let (impulse, de) = law.impulse(rel, m_eff);
+    let (impulse, de) = law.impulse(rel, (1.0 / inv_m, inv_m));
     for k in 0..2 {
         let o = ends[k].0;
-        let v1 = v_pre[k] + impulse * (w[k] / ends[k].1);
+        let v1 = v_pre[k] + impulse * share[k];
         y[o..o + 3].copy_from_slice(v1.as_slice());
     }
     y[dissipated] += de;
@@ -238,7 +247,7 @@ mod tests {
                         cm: &cm,
                         c,
                     };
-                    let (j, de) = law.normal(x_dot0, m);
+                    let (j, de) = law.normal(x_dot0, 1.0 / m);
                     let x_dot1 = x_dot0 - j / m;
                     // the root of J = c F_n(x_dot1), clamp included
                     let (f1, _) = normal_force(depth, x_dot1, K_C, LAMBDA);
@@ -275,7 +284,7 @@ mod tests {
             cm: &cm,
             c: 1e-9,
         };
-        let (j, _) = law.normal(0.3, m);
+        let (j, _) = law.normal(0.3, 1.0 / m);
         assert!(
             (j / 1e-9 - rec.f_n).abs() < 1e-5 * rec.f_n,
             "{} vs {}",
@@ -291,7 +300,7 @@ mod tests {
                 cm: &cm,
                 c,
             };
-            let (j, _) = law.normal(1.0, m);
+            let (j, _) = law.normal(1.0, 1.0 / m);
             assert!(1.0 - j / m >= 0.0, "c = {c}: x_dot1 = {}", 1.0 - j / m);
         }
     }
