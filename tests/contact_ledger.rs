@@ -132,6 +132,26 @@ fn verlet_with_implicit_contact_kicks_keeps_the_ledger_and_momentum() {
     );
 }
 
+#[test]
+fn verlet_friction_without_hysteresis_conserves_momentum_and_closes_the_ledger() {
+    // alpha = 0: the normal impulse stays the explicit one and only the
+    // friction is kicked backward Euler; the point and the box exchange
+    // equal impulses, and the ledger's drift is verlet's
+    let verlet = "method = \"verlet\"\nstep_s = 1e-3";
+    let text = scene_text("\"contact\", \"friction\"", 0.4, verlet)
+        .replace("hysteresis_alpha_s_m = 0.2", "hysteresis_alpha_s_m = 0.0");
+    let mut s = thrown(&text);
+    let (p0, _) = momentum(s.model(), &s.rigging().masses, &s.state().y);
+    let (rel, diss, _) = run(&mut s, 0.5, 50);
+    let (p1, _) = momentum(s.model(), &s.rigging().masses, &s.state().y);
+    assert!((p1 - p0).norm() < 1e-9, "linear momentum {p0:?} -> {p1:?}");
+    assert!(
+        rel < 1e-2,
+        "verlet balance drift {rel} of the kinetic energy"
+    );
+    assert!(diss > 0.0, "friction dissipated {diss} J");
+}
+
 fn err(text: &str) -> String {
     match Simulation::new(&scene::parse(text, "t").unwrap()) {
         Ok(_) => panic!("scene accepted"),

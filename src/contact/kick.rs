@@ -87,15 +87,11 @@ struct Implicit<'a> {
 }
 
 impl Implicit<'_> {
-    /// The explicit impulse the kick gave the contact point \[N s\]: the
-    /// normal one only when it is replaced.
+    /// The explicit impulse the kick gave the contact point \[N s\], taken
+    /// back whole: [`Self::impulse`] gives the normal one back (as it was
+    /// without hysteresis).
     fn explicit(&self) -> Vec3 {
-        let normal = if self.cm.lambda > 0.0 {
-            self.rec.normal_eci * self.rec.f_n
-        } else {
-            Vec3::zeros()
-        };
-        (normal + self.rec.f_t_eci) * self.c
+        (self.rec.normal_eci * self.rec.f_n + self.rec.f_t_eci) * self.c
     }
 
     /// The implicit impulse on a contact point of effective mass `m` \[kg\]
