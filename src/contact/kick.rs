@@ -108,7 +108,8 @@ impl Implicit<'_> {
             (c * rec.f_n, 0.0)
         };
         if cm.mu <= 0.0 || j_n <= 0.0 {
-            return (n * j_n, de_n);
+            // no friction impulse: the explicit one's booked power goes too
+            return (n * j_n, de_n - c * rec.p_friction_w);
         }
         let (j_t, de_t) = self.friction(rel - n * n.dot(&rel), (m, inv_m), j_n);
         (n * j_n + j_t, de_n + de_t)
