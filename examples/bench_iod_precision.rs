@@ -19,13 +19,11 @@
 //! rtol 1e-6, 3.5 s CPU per simulated second through the impact and far
 //! more in the tow: 8 runs of a 20 s tow did not end in 20 minutes).
 
-use std::sync::Mutex;
-
 use tethernet::scene::{Method, Overrides};
 use tethernet::sim::Simulation;
 
 mod common;
-use common::{IOD_COMM_S, IodHostLaw, arg, cpu_seconds};
+use common::{IOD_COMM_S, IodHostLaw, arg, cpu_seconds, stats, welch};
 
 /// One run's figures.
 #[derive(Clone, Copy, Default)]
@@ -139,20 +137,6 @@ fn run(case: &Case, offset_m: f64, tow_s: f64) -> Run {
     }
 }
 
-/// Mean and sample standard deviation.
-fn stats(x: &[f64]) -> (f64, f64) {
-    let n = x.len() as f64;
-    let mean = x.iter().sum::<f64>() / n;
-    let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
-    (mean, var.sqrt())
-}
-
-/// Welch's t of the means of `a` and `b`.
-fn welch(a: &[f64], b: &[f64]) -> f64 {
-    let ((ma, sa), (mb, sb)) = (stats(a), stats(b));
-    (ma - mb) / (sa * sa / a.len() as f64 + sb * sb / b.len() as f64).sqrt()
-}
-
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let runs = arg(&args, "--runs").unwrap_or(6.0) as usize;
@@ -166,33 +150,18 @@ fn main() {
         .filter(|(i, c)| *i == 0 || c.0.contains(only))
         .map(|(_, c)| c)
         .collect();
-    let jobs: Vec<(usize, usize)> = (0..cases.len())
-        .flat_map(|c| (0..runs).map(move |k| (c, k)))
-        .collect();
-    let queue = Mutex::new(jobs.into_iter());
-    let results = Mutex::new(vec![vec![Run::default(); runs]; cases.len()]);
-    std::thread::scope(|s| {
-        for _ in 0..2 {
-            s.spawn(|| {
-                loop {
-                    let Some((c, k)) = queue.lock().unwrap().next() else {
-                        break;
-                    };
-                    let r = run(&cases[c], 1e-9 * (k + 1) as f64, tow_s);
-                    eprintln!(
-                        "{} run {k}: |h| {:.4} N m s, peak {:.2} N, {:.1} s CPU{}",
-                        cases[c].0,
-                        r.h_end_n_m_s,
-                        r.peak_tension_n,
-                        r.cpu_s,
-                        if r.failed { ", failed" } else { "" }
-                    );
-                    results.lock().unwrap()[c][k] = r;
-                }
-            });
-        }
+    let results = common::on_two_workers(cases.len(), runs, |c, k| {
+        let r = run(&cases[c], 1e-9 * (k + 1) as f64, tow_s);
+        eprintln!(
+            "{} run {k}: |h| {:.4} N m s, peak {:.2} N, {:.1} s CPU{}",
+            cases[c].0,
+            r.h_end_n_m_s,
+            r.peak_tension_n,
+            r.cpu_s,
+            if r.failed { ", failed" } else { "" }
+        );
+        r
     });
-    let results = results.into_inner().unwrap();
     report(&cases, &results, runs, tow_s);
     if let Some(path) = csv {
         write_csv(&path, &cases, &results);

@@ -11,13 +11,11 @@
 //! `cargo run --release --example bench_iod_wrap [-- --runs 8 --tow 100 --captures rk4,verlet,verlet-0.25]`
 //! (the defaults: about 75 s on both cores).
 
-use std::sync::Mutex;
-
 use tethernet::scene::{Method, Overrides};
 use tethernet::sim::Simulation;
 
 mod common;
-use common::{IOD_COMM_S, IodHostLaw, arg, text_arg};
+use common::{IOD_COMM_S, IodHostLaw, arg, stats, text_arg, welch};
 
 /// The capture's integrator overrides by `--capture` name.
 fn capture(name: &str) -> Overrides {
@@ -63,14 +61,6 @@ fn run(ov: &Overrides, k: usize, tow_s: f64) -> f64 {
     sum / samples
 }
 
-/// Mean and sample standard deviation.
-fn stats(x: &[f64]) -> (f64, f64) {
-    let n = x.len() as f64;
-    let mean = x.iter().sum::<f64>() / n;
-    let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
-    (mean, var.sqrt())
-}
-
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let runs = arg(&args, "--runs").unwrap_or(8.0) as usize;
@@ -80,27 +70,11 @@ fn main() {
         .split(',')
         .collect();
     let cases: Vec<Overrides> = names.iter().map(|n| capture(n)).collect();
-    let jobs = Mutex::new((0..names.len()).flat_map(|c| (0..runs).map(move |k| (c, k))));
-    let counts = Mutex::new(vec![vec![0.0; runs]; names.len()]);
-    std::thread::scope(|s| {
-        for _ in 0..2 {
-            s.spawn(|| {
-                loop {
-                    let Some((c, k)) = jobs.lock().unwrap().next() else {
-                        break;
-                    };
-                    let n = run(&cases[c], k, tow_s);
-                    counts.lock().unwrap()[c][k] = n;
-                }
-            });
-        }
-    });
-    let counts = counts.into_inner().unwrap();
+    let counts = common::on_two_workers(names.len(), runs, |c, k| run(&cases[c], k, tow_s));
     println!("IOD capture + {tow_s} s tow (implicit, 3 ms), {runs} runs per capture integrator");
-    let (m0, s0) = stats(&counts[0]);
     for (name, c) in names.iter().zip(&counts) {
         let (mean, sd) = stats(c);
-        let t = (mean - m0) / (sd * sd / runs as f64 + s0 * s0 / runs as f64).sqrt();
+        let t = welch(c, &counts[0]);
         let list: Vec<String> = c.iter().map(|x| format!("{x:.1}")).collect();
         println!(
             "{name:<12} contacts over the tow's second half {mean:5.1} +- {sd:4.1}, t against {} {t:6.2}  ({})",

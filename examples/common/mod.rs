@@ -147,3 +147,42 @@ impl IodHostLaw {
         Some(self.inputs.clone())
     }
 }
+
+/// Mean and sample standard deviation.
+pub fn stats(x: &[f64]) -> (f64, f64) {
+    let n = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
+    (mean, var.sqrt())
+}
+
+/// Welch's t of the means of `a` and `b`.
+pub fn welch(a: &[f64], b: &[f64]) -> f64 {
+    let ((ma, sa), (mb, sb)) = (stats(a), stats(b));
+    (ma - mb) / (sa * sa / a.len() as f64 + sb * sb / b.len() as f64).sqrt()
+}
+
+/// `job(c, k)` for every case c < `cases` and run k < `runs` on two worker
+/// threads (the machine's two cores); the results by case and run.
+pub fn on_two_workers<R: Clone + Default + Send>(
+    cases: usize,
+    runs: usize,
+    job: impl Fn(usize, usize) -> R + Sync,
+) -> Vec<Vec<R>> {
+    let queue = std::sync::Mutex::new((0..cases).flat_map(|c| (0..runs).map(move |k| (c, k))));
+    let results = std::sync::Mutex::new(vec![vec![R::default(); runs]; cases]);
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| {
+                loop {
+                    let Some((c, k)) = queue.lock().unwrap().next() else {
+                        break;
+                    };
+                    let r = job(c, k);
+                    results.lock().unwrap()[c][k] = r;
+                }
+            });
+        }
+    });
+    results.into_inner().unwrap()
+}
