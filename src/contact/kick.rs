@@ -52,8 +52,7 @@ pub fn kick_contacts(
             thread_kick(&law, ends, y, lay.dissipated())
         };
         // the body's explicit reaction was -c (f_n n + f_t): move it to -impulse
-        let explicit = (rec.normal_eci * rec.f_n + rec.f_t_eci) * c;
-        react(model, masses, ws, y, rec, impulse - explicit);
+        react(model, masses, ws, y, rec, impulse - law.explicit());
     }
 }
 
