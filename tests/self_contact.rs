@@ -103,3 +103,80 @@ fn a_net_folded_onto_itself_does_not_pass_through_itself() {
         "without self contact the upper half passes through: {gap} m"
     );
 }
+
+/// The `deploy` preset with node-node contact of stiffness `k_c`
+/// \[N/m^1.5\] between knot spheres of 9 mm (the folded net's 2 cm mesh
+/// keeps them apart at t = 0), no damping, verlet at its default safety;
+/// `None`: no contact at all.
+fn deploy(k_c: Option<f64>) -> Simulation {
+    let preset = include_str!("../src/scene/presets/deploy.toml");
+    let (body, _) = preset.split_once("[integrator]").unwrap();
+    let mut text = body.replace("effects = []", "effects = [\"contact\"]");
+    match k_c {
+        Some(k_c) => {
+            text += &format!(
+                "[contact]\nnode_radius_m = 0.009\nstiffness_n_m1_5 = {k_c:e}\nbodies = []\nself_contact = true\n"
+            )
+        }
+        None => text = text.replace("effects = [\"contact\"]", "effects = []"),
+    }
+    text += "[integrator]\nmethod = \"verlet\"\n";
+    Simulation::new(&scene::parse(&text, "deploy with self contact").unwrap()).unwrap()
+}
+
+/// Over stops of 0.01 s to `until`: the largest |ledger(t) - ledger(0)|
+/// relative to the shot's kinetic energy, and the least centre distance of
+/// two knots no thread joins \[m\].
+fn ledger_and_closest(s: &mut Simulation, until: f64) -> (f64, f64) {
+    let e0 = s.energy();
+    let n = s.model().n_nodes();
+    let seg = s.rigging().segments.clone();
+    let joined: std::collections::HashSet<(u32, u32)> = (0..seg.len())
+        .map(|k| (seg.i[k].min(seg.j[k]), seg.i[k].max(seg.j[k])))
+        .collect();
+    let (mut drift, mut closest) = (0.0f64, f64::INFINITY);
+    for k in 1..=(until / 0.01).round() as usize {
+        s.advance_to(k as f64 * 0.01).unwrap();
+        drift = drift.max((s.energy().balance_j() - e0.balance_j()).abs() / e0.kinetic_j);
+        let y = &s.state().y;
+        let r = |p: usize| tethernet::math::Vec3::new(y[3 * p], y[3 * p + 1], y[3 * p + 2]);
+        for i in 0..n {
+            for j in i + 1..n {
+                if !joined.contains(&(i as u32, j as u32)) {
+                    closest = closest.min((r(j) - r(i)).norm());
+                }
+            }
+        }
+    }
+    (drift, closest)
+}
+
+/// Stiff node-node contact in the stability bound: with k_c = 3e9 N/m^1.5
+/// (what Hertz gives two Technora knots of 9 mm, E = 70 GPa) the knots of
+/// the unfolding `deploy` net collide at up to metres per second; a bound
+/// that left self contact out kept the threads' substep and the run blew
+/// up (ledger 0.57 -> 39 J by 0.55 s at k_c = 1e9). The truths: the
+/// ledger closes, and the contact acts (without it knots pass closer than
+/// the two radii).
+#[test]
+fn stiff_self_contact_keeps_verlet_stable_in_a_deployment() {
+    let mut stiff = deploy(Some(3e9));
+    let (drift, closest) = ledger_and_closest(&mut stiff, 0.55);
+    let steps = stiff.state().work.steps;
+    println!(
+        "k_c 3e9: ledger drift {drift:.2e} of E_k0, closest knots {closest:.4} m, {steps} substeps"
+    );
+    assert!(
+        drift < 0.1,
+        "the ledger closes with stiff self contact: {drift:.3e} of E_k0"
+    );
+    assert!(closest > 0.9 * 0.018, "the knots stay apart: {closest} m");
+    let mut free = deploy(None);
+    let (_, closest_free) = ledger_and_closest(&mut free, 0.55);
+    let free_steps = free.state().work.steps;
+    println!("no contact: closest knots {closest_free:.4} m, {free_steps} substeps");
+    assert!(
+        closest_free < 0.5 * 0.018,
+        "without contact knots pass within a radius of each other, so the contact acted: {closest_free} m"
+    );
+}

@@ -12,6 +12,7 @@
 //! value is added: the bound's sums count a two-sided spring, a contact
 //! has one side. Pairs that cannot meet within the macro step are skipped.
 
+use super::broad::SphereTree;
 use super::hunt_crossley;
 use super::query::{each_contact, pose};
 use crate::model::{ContactModel, Model};
@@ -82,4 +83,64 @@ pub fn stiffness_estimate(
             bs.ksum[p] += 0.5 * k;
         }
     }
+    if cm.self_contact {
+        self_estimate(model, cm, ws, mass, h, bs.ksum, bs.tsum);
+    }
 }
+
+/// Node-node contact (`self_contact`): the same estimate per pair of free
+/// nodes that may meet within `h_s`, with the pair's reduced mass and
+/// relative speed; the depth is capped at the overlap of coincident
+/// spheres. A pair is a two-sided spring, as a thread: its whole
+/// stiffness goes to both sums.
+fn self_estimate(
+    model: &Model,
+    cm: &ContactModel,
+    ws: &Workspace,
+    mass: &dyn Fn(usize) -> f64,
+    h_s: f64,
+    ksum: &mut [f64],
+    tsum: &[f64],
+) {
+    let n = model.n_nodes();
+    let (r, v) = (&ws.r[..n], &ws.v[..n]);
+    // how far a node may move toward another within the macro step
+    let reach = |p: usize| v[p].norm() * h_s + 0.5 * (tsum[p] / mass(p)) * h_s * h_s;
+    let farthest = (0..n).map(reach).fold(0.0, f64::max);
+    let d = 2.0 * cm.node_radius_m;
+    let nodes: Vec<u32> = (0..n as u32).collect();
+    let mut tree = SphereTree::build(&nodes, r);
+    // leaves of radius r_node + farthest: every pair within d + 2 farthest
+    tree.refit(r, cm.node_radius_m + farthest.min(f64::MAX));
+    let mut pairs = Vec::new();
+    tree.self_pairs(&|_, _| false, &mut pairs);
+    let mut stiff = Vec::with_capacity(2 * pairs.len());
+    for (i, j) in pairs {
+        let (i, j) = (i as usize, j as usize);
+        let gap = (r[j] - r[i]).norm() - d;
+        if gap > 2.0 * (reach(i) + reach(j)) {
+            continue;
+        }
+        let (m_i, m_j) = (mass(i), mass(j));
+        let mu = m_i * m_j / (m_i + m_j);
+        let v_rel = (v[j] - v[i]).norm();
+        let x_kin = (1.25 * mu * v_rel * v_rel / cm.k_c).powf(0.4);
+        let x_static = (tsum[i].max(tsum[j]) / cm.k_c).powf(2.0 / 3.0);
+        let x = (2.0 * (-gap).max(x_kin).max(x_static)).min(d);
+        let (k, _) = hunt_crossley::tangent(x, v_rel, cm.k_c, cm.lambda);
+        stiff.push((i as u32, k));
+        stiff.push((j as u32, k));
+    }
+    // at most KISSING equal spheres touch one at a time: its stiffest candidates
+    stiff.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(b.1.total_cmp(&a.1)));
+    let mut run = (u32::MAX, 0);
+    for (p, k) in stiff {
+        run = if run.0 == p { (p, run.1 + 1) } else { (p, 1) };
+        if run.1 <= KISSING {
+            ksum[p as usize] += k;
+        }
+    }
+}
+
+/// The kissing number: how many equal spheres can touch one without overlapping each other.
+const KISSING: usize = 12;
