@@ -173,3 +173,41 @@ fn a_corner_first_impact_stays_finite_and_keeps_the_books() {
     assert!(cube_v(&s).z > 0.0, "the cube bounced: v = {:?}", cube_v(&s));
     assert!(e1.kinetic_j < e0.kinetic_j);
 }
+
+/// `bounce` under verlet with contact stiffness `k_c` \[N/m^1.5\].
+fn bounce_verlet(alpha: f64, v: f64, k_c: f64) -> f64 {
+    let text = scene(alpha, 0.0, TOP + 1e-4, -v, FLAT)
+        .replace(
+            &format!("stiffness_n_m1_5 = {K_C}"),
+            &format!("stiffness_n_m1_5 = {k_c:e}"),
+        )
+        .replace(
+            "method = \"dopri5\"\nrtol = 1e-10\natol_m = 1e-12",
+            "method = \"verlet\"",
+        );
+    let mut s = common::sim(&text);
+    s.advance_to(1e-4 / v + 0.2).unwrap();
+    assert!(cube_r(&s).z > TOP, "the cube left the slab");
+    cube_v(&s).z / v
+}
+
+/// Body contact in verlet's step bound: the substep of this scene is set
+/// by its soft tether (about 0.025 s), far beyond what the contact
+/// allows, and without the pair in the bound the cube left the slab
+/// faster than it came (e = 1.8 at k_c = 1e6 and 0.5 m/s; 139 m/s from
+/// 0.5 at 1e8). The truth is the Hunt-Crossley first integral, as for
+/// dopri5 above, to the accuracy of a leapfrog that resolves the impact.
+#[test]
+fn verlet_bounces_a_box_as_hunt_crossley_predicts_at_any_stiffness() {
+    for k_c in [1e6, 1e8, 1e10] {
+        for (alpha, v) in [(0.0, 0.5), (0.2, 0.1), (0.2, 0.4)] {
+            let e = bounce_verlet(alpha, v, k_c);
+            let ex = common::hunt_crossley_restitution(alpha, v);
+            println!("k_c {k_c:e}, alpha {alpha}, v {v}: e = {e:.5}, first integral {ex:.5}");
+            assert!(
+                (e - ex).abs() < 0.02,
+                "k_c = {k_c:e}, alpha = {alpha}, v = {v} m/s: e = {e}, first integral gives {ex}"
+            );
+        }
+    }
+}

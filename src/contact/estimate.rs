@@ -11,11 +11,13 @@
 //! that estimate, so the factor 2 costs 30% of the step. Half of the
 //! value is added: the bound's sums count a two-sided spring, a contact
 //! has one side. Pairs that cannot meet within the macro step are skipped.
+//! Node-node contact and body-body contact are estimated alike
+//! ([`body_pair_step`] as a step of its own: the bodies are not points).
 
 use super::broad::SphereTree;
 use super::hunt_crossley;
 use super::query::{each_contact, pose};
-use crate::model::{ContactModel, Model};
+use crate::model::{ContactModel, Masses, Model};
 use crate::workspace::Workspace;
 
 /// The verlet bound's per-point sums the estimate reads and adds to.
@@ -144,3 +146,53 @@ fn self_estimate(
 
 /// The kissing number: how many equal spheres can touch one without overlapping each other.
 const KISSING: usize = 12;
+
+/// Most manifold points one pair of boxes gives (two faces clipped).
+const BOX_PAIR_POINTS: usize = 8;
+
+/// Body-body contact (`body_contact`): the largest stable leapfrog step
+/// \[s\] the pair's contact allows within the coming macro step, infinite
+/// when their bounding spheres cannot meet. Every manifold point the
+/// boxes can give shares the approach (the depth that stops it, 2 x the
+/// largest of that, the current depth and the depth the bodies' loads
+/// hold, as for a node) on the pair's reduced mass along the normal,
+/// each body's at its bounding radius (1 / (1/m + R^2 |I^-1|)); the
+/// contact damping is explicit here, so it is in the bound.
+pub fn body_pair_step(model: &Model, masses: &Masses, y: &[f64], ws: &Workspace) -> f64 {
+    let (Some(law), Some(pair)) = (&model.body_contact, &model.pair) else {
+        return f64::INFINITY;
+    };
+    let h = if ws.horizon_s > 0.0 {
+        ws.horizon_s
+    } else {
+        f64::INFINITY
+    };
+    let [a, b] = pair.bodies;
+    let ((r_a, v_a, w_a), (r_b, v_b, w_b)) = (pose(model, y, a), pose(model, y, b));
+    let [rad_a, rad_b] = [0, 1].map(|k| pair.shapes[k].bound_radius_m);
+    let v = (v_b - v_a).norm() + w_a.norm() * rad_a + w_b.norm() * rad_b;
+    let props = [a, b].map(|k| model.body_props(masses, y, k));
+    let push = ws.body_f[a].norm() + ws.body_f[b].norm();
+    let accel = ws.body_f[a].norm() / props[0].mass_kg + ws.body_f[b].norm() / props[1].mass_kg;
+    let gap = (r_b - r_a).norm() - rad_a - rad_b;
+    if gap > 2.0 * (v * h + 0.5 * accel * h * h) {
+        return f64::INFINITY;
+    }
+    let inv_m = |k: usize, rad: f64| {
+        let p = &props[k];
+        // |I^-1| by its largest row sum (Gershgorin)
+        let inv_i =
+            p.with_matrices(|_, inv| (0..3).map(|r| inv.row(r).abs().sum()).fold(0.0, f64::max));
+        1.0 / p.mass_kg + rad * rad * inv_i
+    };
+    let mu = 1.0 / (inv_m(0, rad_a) + inv_m(1, rad_b));
+    let n = (BOX_PAIR_POINTS * pair.shapes[0].boxes.len() * pair.shapes[1].boxes.len()) as f64;
+    let depth = ws.touches.iter().map(|t| t.depth_m).fold(0.0, f64::max);
+    let x_kin = (1.25 * mu * v * v / (n * law.k_c)).powf(0.4);
+    let x_static = (push / (n * law.k_c)).powf(2.0 / 3.0);
+    let x = 2.0 * depth.max(x_kin).max(x_static);
+    let (k, c) = hunt_crossley::tangent(x, v, law.k_c, law.lambda);
+    let w = (n * k / mu).sqrt();
+    let zeta = n * c / (2.0 * mu * w);
+    2.0 * ((1.0 + zeta * zeta).sqrt() - zeta) / w
+}

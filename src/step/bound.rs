@@ -6,7 +6,7 @@
 //! stiffness they may reach ([`crate::contact::estimate`]).
 
 use super::Dynamics;
-use crate::contact::estimate::{BoundSums, stiffness_estimate};
+use crate::contact::estimate::{BoundSums, body_pair_step, stiffness_estimate};
 use crate::forces::tension;
 use crate::math::Vec3;
 use crate::profile::Lap;
@@ -24,7 +24,12 @@ impl Dynamics<'_> {
         bs.reset(self.model.n_points());
         self.thread_sums(y, &mut bs);
         self.contact_sums(y, &mut bs);
-        let h = self.smallest_step(&bs);
+        let h = self.smallest_step(&bs).min(body_pair_step(
+            self.model,
+            &self.rigging.masses,
+            y,
+            self.ws,
+        ));
         self.ws.bound = bs;
         if let Some(p) = &mut self.ws.profile {
             p.stable_step_s += lap.lap();
