@@ -174,8 +174,9 @@ fn a_corner_first_impact_stays_finite_and_keeps_the_books() {
     assert!(e1.kinetic_j < e0.kinetic_j);
 }
 
-/// `bounce` under verlet with contact stiffness `k_c` \[N/m^1.5\].
-fn bounce_verlet(alpha: f64, v: f64, k_c: f64) -> f64 {
+/// `bounce` with contact stiffness `k_c` \[N/m^1.5\] under the
+/// `[integrator]` body `integrator`.
+fn bounce_with(alpha: f64, v: f64, k_c: f64, integrator: &str) -> f64 {
     let text = scene(alpha, 0.0, TOP + 1e-4, -v, FLAT)
         .replace(
             &format!("stiffness_n_m1_5 = {K_C}"),
@@ -183,7 +184,7 @@ fn bounce_verlet(alpha: f64, v: f64, k_c: f64) -> f64 {
         )
         .replace(
             "method = \"dopri5\"\nrtol = 1e-10\natol_m = 1e-12",
-            "method = \"verlet\"",
+            integrator,
         );
     let mut s = common::sim(&text);
     s.advance_to(1e-4 / v + 0.2).unwrap();
@@ -201,7 +202,26 @@ fn bounce_verlet(alpha: f64, v: f64, k_c: f64) -> f64 {
 fn verlet_bounces_a_box_as_hunt_crossley_predicts_at_any_stiffness() {
     for k_c in [1e6, 1e8, 1e10] {
         for (alpha, v) in [(0.0, 0.5), (0.2, 0.1), (0.2, 0.4)] {
-            let e = bounce_verlet(alpha, v, k_c);
+            let e = bounce_with(alpha, v, k_c, "method = \"verlet\"");
+            let ex = common::hunt_crossley_restitution(alpha, v);
+            println!("k_c {k_c:e}, alpha {alpha}, v {v}: e = {e:.5}, first integral {ex:.5}");
+            assert!(
+                (e - ex).abs() < 0.02,
+                "k_c = {k_c:e}, alpha = {alpha}, v = {v} m/s: e = {e}, first integral gives {ex}"
+            );
+        }
+    }
+}
+
+/// The implicit scheme takes body contact explicitly (its Jacobian holds
+/// the threads), so the contact's bound caps its step as it does
+/// verlet's: at the scene's 1 ms step and k_c = 1e10 a cube dropped from
+/// 1.1 m gained 12.5 -> 789 J before.
+#[test]
+fn implicit_bounces_a_box_as_hunt_crossley_predicts_at_any_stiffness() {
+    for k_c in [1e6, 1e8, 1e10] {
+        for (alpha, v) in [(0.0, 0.5), (0.2, 0.1), (0.2, 0.4)] {
+            let e = bounce_with(alpha, v, k_c, "method = \"implicit\"\nstep_s = 1e-3");
             let ex = common::hunt_crossley_restitution(alpha, v);
             println!("k_c {k_c:e}, alpha {alpha}, v {v}: e = {e:.5}, first integral {ex:.5}");
             assert!(

@@ -107,8 +107,8 @@ fn a_net_folded_onto_itself_does_not_pass_through_itself() {
 /// The `deploy` preset with node-node contact of stiffness `k_c`
 /// \[N/m^1.5\] between knot spheres of 9 mm (the folded net's 2 cm mesh
 /// keeps them apart at t = 0), no damping, verlet at its default safety;
-/// `None`: no contact at all.
-fn deploy(k_c: Option<f64>) -> Simulation {
+/// `None`: no contact at all; `integrator` is the `[integrator]` body.
+fn deploy(k_c: Option<f64>, integrator: &str) -> Simulation {
     let preset = include_str!("../src/scene/presets/deploy.toml");
     let (body, _) = preset.split_once("[integrator]").unwrap();
     let mut text = body.replace("effects = []", "effects = [\"contact\"]");
@@ -120,7 +120,7 @@ fn deploy(k_c: Option<f64>) -> Simulation {
         }
         None => text = text.replace("effects = [\"contact\"]", "effects = []"),
     }
-    text += "[integrator]\nmethod = \"verlet\"\n";
+    text += &format!("[integrator]\n{integrator}\n");
     Simulation::new(&scene::parse(&text, "deploy with self contact").unwrap()).unwrap()
 }
 
@@ -160,7 +160,7 @@ fn ledger_and_closest(s: &mut Simulation, until: f64) -> (f64, f64) {
 /// the two radii).
 #[test]
 fn stiff_self_contact_keeps_verlet_stable_in_a_deployment() {
-    let mut stiff = deploy(Some(3e9));
+    let mut stiff = deploy(Some(3e9), "method = \"verlet\"");
     let (drift, closest) = ledger_and_closest(&mut stiff, 0.55);
     let steps = stiff.state().work.steps;
     println!(
@@ -171,7 +171,7 @@ fn stiff_self_contact_keeps_verlet_stable_in_a_deployment() {
         "the ledger closes with stiff self contact: {drift:.3e} of E_k0"
     );
     assert!(closest > 0.9 * 0.018, "the knots stay apart: {closest} m");
-    let mut free = deploy(None);
+    let mut free = deploy(None, "method = \"verlet\"");
     let (_, closest_free) = ledger_and_closest(&mut free, 0.55);
     let free_steps = free.state().work.steps;
     println!("no contact: closest knots {closest_free:.4} m, {free_steps} substeps");
@@ -179,4 +179,24 @@ fn stiff_self_contact_keeps_verlet_stable_in_a_deployment() {
         closest_free < 0.5 * 0.018,
         "without contact knots pass within a radius of each other, so the contact acted: {closest_free} m"
     );
+}
+
+/// The implicit scheme takes node-node contact explicitly (its Jacobian
+/// holds the threads), so the contact's bound caps its step: at its
+/// default 1e-4 s and k_c = 3e9 the same deployment blew up by 0.4 s
+/// before (ledger 0.57 -> 2e9 J).
+#[test]
+fn stiff_self_contact_keeps_the_implicit_scheme_stable() {
+    let mut stiff = deploy(Some(3e9), "method = \"implicit\"");
+    let (drift, closest) = ledger_and_closest(&mut stiff, 0.4);
+    println!("implicit, k_c 3e9: ledger drift {drift:.2e} of E_k0, closest knots {closest:.4} m");
+    // backward Euler's own damping is not booked: the ledger loses some
+    // per cent of the shot's energy (6.1e-2 here), a blow-up gains 1e9
+    assert!(drift < 0.2, "the ledger stays bounded: {drift:.3e} of E_k0");
+    assert!(
+        stiff.energy().balance_j()
+            < deploy(None, "method = \"implicit\"").energy().balance_j() * 1.01,
+        "no energy gained"
+    );
+    assert!(closest > 0.9 * 0.018, "the knots stay apart: {closest} m");
 }

@@ -47,11 +47,7 @@ pub fn stiffness_estimate(
     each_contact(model, cm, y, &ws.r, &ws.body_c, bs.cand, |p, _, k, _| {
         depth[p] = f64::max(depth[p], k.depth_m);
     });
-    let h = if ws.horizon_s > 0.0 {
-        ws.horizon_s
-    } else {
-        f64::INFINITY
-    };
+    let h = horizon(ws);
     for (b, shape) in &cm.shapes {
         let (r_b, v_b, w_b) = pose(model, y, *b);
         let reach = shape.bound_radius_m + cm.node_radius_m;
@@ -86,24 +82,33 @@ pub fn stiffness_estimate(
         }
     }
     if cm.self_contact {
-        self_estimate(model, cm, ws, mass, h, bs.ksum, bs.tsum);
+        self_estimate(model, cm, ws, mass, bs.ksum, bs.tsum);
+    }
+}
+
+/// The coming macro step \[s\] (`ws.horizon_s`; 0: unknown, infinite).
+fn horizon(ws: &Workspace) -> f64 {
+    if ws.horizon_s > 0.0 {
+        ws.horizon_s
+    } else {
+        f64::INFINITY
     }
 }
 
 /// Node-node contact (`self_contact`): the same estimate per pair of free
-/// nodes that may meet within `h_s`, with the pair's reduced mass and
+/// nodes that may meet within the macro step, with the pair's reduced mass and
 /// relative speed; the depth is capped at the overlap of coincident
 /// spheres. A pair is a two-sided spring, as a thread: its whole
 /// stiffness goes to both sums.
-fn self_estimate(
+pub fn self_estimate(
     model: &Model,
     cm: &ContactModel,
     ws: &Workspace,
     mass: &dyn Fn(usize) -> f64,
-    h_s: f64,
     ksum: &mut [f64],
     tsum: &[f64],
 ) {
+    let h_s = horizon(ws);
     let n = model.n_nodes();
     let (r, v) = (&ws.r[..n], &ws.v[..n]);
     // how far a node may move toward another within the macro step
@@ -162,11 +167,7 @@ pub fn body_pair_step(model: &Model, masses: &Masses, y: &[f64], ws: &Workspace)
     let (Some(law), Some(pair)) = (&model.body_contact, &model.pair) else {
         return f64::INFINITY;
     };
-    let h = if ws.horizon_s > 0.0 {
-        ws.horizon_s
-    } else {
-        f64::INFINITY
-    };
+    let h = horizon(ws);
     let [a, b] = pair.bodies;
     let ((r_a, v_a, w_a), (r_b, v_b, w_b)) = (pose(model, y, a), pose(model, y, b));
     let [rad_a, rad_b] = [0, 1].map(|k| pair.shapes[k].bound_radius_m);

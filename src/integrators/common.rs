@@ -21,6 +21,11 @@ pub trait System {
     }
     /// Largest stable explicit (leapfrog) step at this state \[s\].
     fn stable_step(&mut self, t: f64, y: &[f64]) -> f64;
+    /// Largest stable step of what [`System::jacobian`] leaves out (taken
+    /// explicitly by a linearly implicit scheme) \[s\]; default: nothing is.
+    fn explicit_step(&mut self, _t: f64, _y: &[f64]) -> f64 {
+        f64::INFINITY
+    }
     /// Translational stiffness and damping blocks for linearly implicit
     /// schemes, see [`Jacobian`]; `None` when the system has none.
     fn jacobian(&mut self, _t: f64, _y: &[f64], _jac: &mut Jacobian) -> bool {

@@ -139,6 +139,8 @@ const SNAP_PASSES: usize = 1;
 const LOW_RANK_MAX_PAIRS: usize = 5;
 /// Longest pause of the conjugate gradients after failures \[steps\].
 const CG_MAX_PAUSE: u32 = 64;
+/// Fraction of [`System::explicit_step`] the step may take (verlet's default safety).
+const EXPLICIT_SAFETY: f64 = 0.9;
 
 /// A = M - h D - h^2 K of one step as blocks: applied matrix-free by the
 /// conjugate gradients, assembled into the envelope for a factorization.
@@ -258,7 +260,9 @@ impl Integrator for Implicit {
     ) -> Result<(), IntegrationError> {
         let lay = sys.layout();
         let t0 = *t;
-        let steps = substeps(t_end - t0, self.step_s);
+        // node-node and body-body contact are explicit here: their bound caps the step
+        let h_max = self.step_s.min(EXPLICIT_SAFETY * sys.explicit_step(t0, y));
+        let steps = substeps(t_end - t0, h_max);
         let h = (t_end - t0) / steps as f64;
         let mut dy = vec![0.0; y.len()];
         let mut step = StepScratch::new(3 * lay.n_particles());

@@ -6,7 +6,7 @@
 //! stiffness they may reach ([`crate::contact::estimate`]).
 
 use super::Dynamics;
-use crate::contact::estimate::{BoundSums, body_pair_step, stiffness_estimate};
+use crate::contact::estimate::{BoundSums, body_pair_step, self_estimate, stiffness_estimate};
 use crate::forces::tension;
 use crate::math::Vec3;
 use crate::profile::Lap;
@@ -33,6 +33,33 @@ impl Dynamics<'_> {
         self.ws.bound = bs;
         if let Some(p) = &mut self.ws.profile {
             p.stable_step_s += lap.lap();
+        }
+        h
+    }
+
+    /// The largest stable step \[s\] of what the implicit scheme's Jacobian
+    /// leaves out and takes explicitly, node-node and body-body contact, at
+    /// `y`; infinite without them (and then nothing is evaluated).
+    pub fn explicit_step(&mut self, y: &[f64]) -> f64 {
+        let m = self.model;
+        let self_contact = m.contact.as_ref().filter(|c| c.self_contact);
+        if self_contact.is_none() && m.body_contact.is_none() {
+            return f64::INFINITY;
+        }
+        self.kinematics(y);
+        let masses = &self.rigging.masses;
+        let mut h = body_pair_step(m, masses, y, self.ws);
+        if let Some(cm) = self_contact {
+            let mut bs = std::mem::take(&mut self.ws.bound);
+            bs.reset(m.n_points());
+            self.thread_sums(y, &mut bs);
+            // the nodes' own contact stiffness alone: the threads are implicit
+            bs.ksum.fill(0.0);
+            bs.csum.fill(0.0);
+            let mass = |p: usize| masses.node_kg[p];
+            self_estimate(m, cm, self.ws, &mass, &mut bs.ksum, &bs.tsum);
+            h = h.min(self.smallest_step(&bs));
+            self.ws.bound = bs;
         }
         h
     }

@@ -29,6 +29,10 @@ impl System for Dynamics<'_> {
         Dynamics::stable_step(self, y)
     }
 
+    fn explicit_step(&mut self, _t: f64, y: &[f64]) -> f64 {
+        Dynamics::explicit_step(self, y)
+    }
+
     fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut Jacobian) -> bool {
         Dynamics::jacobian(self, t, y, jac)
     }
