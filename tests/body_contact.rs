@@ -192,42 +192,38 @@ fn bounce_with(alpha: f64, v: f64, k_c: f64, integrator: &str) -> f64 {
     cube_v(&s).z / v
 }
 
-/// Body contact in verlet's step bound: the substep of this scene is set
-/// by its soft tether (about 0.025 s), far beyond what the contact
-/// allows, and without the pair in the bound the cube left the slab
-/// faster than it came (e = 1.8 at k_c = 1e6 and 0.5 m/s; 139 m/s from
-/// 0.5 at 1e8). The truth is the Hunt-Crossley first integral, as for
-/// dopri5 above, to the accuracy of a leapfrog that resolves the impact.
-#[test]
-fn verlet_bounces_a_box_as_hunt_crossley_predicts_at_any_stiffness() {
+/// The rebound under `integrator` against the Hunt-Crossley first
+/// integral, within 0.02, for k_c 1e6..1e10 N/m^1.5, elastic and lossy.
+fn assert_bounces(integrator: &str) {
     for k_c in [1e6, 1e8, 1e10] {
         for (alpha, v) in [(0.0, 0.5), (0.2, 0.1), (0.2, 0.4)] {
-            let e = bounce_with(alpha, v, k_c, "method = \"verlet\"");
+            let e = bounce_with(alpha, v, k_c, integrator);
             let ex = common::hunt_crossley_restitution(alpha, v);
             println!("k_c {k_c:e}, alpha {alpha}, v {v}: e = {e:.5}, first integral {ex:.5}");
             assert!(
                 (e - ex).abs() < 0.02,
-                "k_c = {k_c:e}, alpha = {alpha}, v = {v} m/s: e = {e}, first integral gives {ex}"
+                "{integrator}: k_c = {k_c:e}, alpha = {alpha}, v = {v} m/s: e = {e}, first integral gives {ex}"
             );
         }
     }
 }
 
+/// Body contact in verlet's step bound: the substep of this scene is set
+/// by its soft tether (about 0.025 s), far beyond what the contact
+/// allows, and without the pair in the bound the cube left the slab
+/// faster than it came (e = 8.0 at k_c = 1e6 and 0.5 m/s). The truth is
+/// the Hunt-Crossley first integral, as for dopri5 above, to the accuracy
+/// of a leapfrog that resolves the impact.
+#[test]
+fn verlet_bounces_a_box_as_hunt_crossley_predicts_at_any_stiffness() {
+    assert_bounces("method = \"verlet\"");
+}
+
 /// The implicit scheme takes body contact explicitly (its Jacobian holds
 /// the threads), so the contact's bound caps its step as it does
-/// verlet's: at the scene's 1 ms step and k_c = 1e10 a cube dropped from
-/// 1.1 m gained 12.5 -> 789 J before.
+/// verlet's: at the scene's 1 ms step and k_c = 1e10 the cube left at
+/// e = 5.3 before.
 #[test]
 fn implicit_bounces_a_box_as_hunt_crossley_predicts_at_any_stiffness() {
-    for k_c in [1e6, 1e8, 1e10] {
-        for (alpha, v) in [(0.0, 0.5), (0.2, 0.1), (0.2, 0.4)] {
-            let e = bounce_with(alpha, v, k_c, "method = \"implicit\"\nstep_s = 1e-3");
-            let ex = common::hunt_crossley_restitution(alpha, v);
-            println!("k_c {k_c:e}, alpha {alpha}, v {v}: e = {e:.5}, first integral {ex:.5}");
-            assert!(
-                (e - ex).abs() < 0.02,
-                "k_c = {k_c:e}, alpha = {alpha}, v = {v} m/s: e = {e}, first integral gives {ex}"
-            );
-        }
-    }
+    assert_bounces("method = \"implicit\"\nstep_s = 1e-3");
 }
