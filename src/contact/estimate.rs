@@ -71,12 +71,10 @@ pub fn stiffness_estimate(
             // acceleration) adds nothing: a far net must not shrink the step
             let gap = dist - reach;
             let t_sum = bs.tsum[p];
-            if gap > 2.0 * (v * h + 0.5 * (t_sum / m) * h * h) {
+            if out_of_reach(gap, v, t_sum / m, h) {
                 continue;
             }
-            let x_kin = (1.25 * m * v * v / cm.k_c).powf(0.4);
-            let x_static = (t_sum / cm.k_c).powf(2.0 / 3.0);
-            let x = (2.0 * depth[p].max(x_kin).max(x_static)).min(2.0 * x_max);
+            let x = depth_estimate(depth[p], m, v, t_sum, cm.k_c).min(2.0 * x_max);
             let (k, _) = hunt_crossley::tangent(x, v, cm.k_c, cm.lambda);
             bs.ksum[p] += 0.5 * k;
         }
@@ -84,6 +82,21 @@ pub fn stiffness_estimate(
     if cm.self_contact {
         self_estimate(model, cm, ws, mass, bs.ksum, bs.tsum);
     }
+}
+
+/// Whether a gap of `gap_m` closing at up to `v` \[m/s\] under an
+/// acceleration `accel` \[m/s^2\] stays open over `h_s` with a margin of 2.
+fn out_of_reach(gap_m: f64, v: f64, accel: f64, h_s: f64) -> bool {
+    gap_m > 2.0 * (v * h_s + 0.5 * accel * h_s * h_s)
+}
+
+/// 2 x the largest of the current depth `depth_m`, the depth that stops
+/// `mass_kg` approaching at `v` (k x^2.5 / 2.5 = m v^2 / 2) and the depth
+/// that holds `push_n`, for a Hunt-Crossley stiffness `k_c` \[m\].
+fn depth_estimate(depth_m: f64, mass_kg: f64, v: f64, push_n: f64, k_c: f64) -> f64 {
+    let x_kin = (1.25 * mass_kg * v * v / k_c).powf(0.4);
+    let x_static = (push_n / k_c).powf(2.0 / 3.0);
+    2.0 * depth_m.max(x_kin).max(x_static)
 }
 
 /// The coming macro step \[s\] (`ws.horizon_s`; 0: unknown, infinite).
@@ -131,9 +144,7 @@ pub fn self_estimate(
         let (m_i, m_j) = (mass(i), mass(j));
         let mu = m_i * m_j / (m_i + m_j);
         let v_rel = (v[j] - v[i]).norm();
-        let x_kin = (1.25 * mu * v_rel * v_rel / cm.k_c).powf(0.4);
-        let x_static = (tsum[i].max(tsum[j]) / cm.k_c).powf(2.0 / 3.0);
-        let x = (2.0 * (-gap).max(x_kin).max(x_static)).min(d);
+        let x = depth_estimate(-gap, mu, v_rel, tsum[i].max(tsum[j]), cm.k_c).min(d);
         let (k, _) = hunt_crossley::tangent(x, v_rel, cm.k_c, cm.lambda);
         stiff.push((i as u32, k));
         stiff.push((j as u32, k));
@@ -176,7 +187,7 @@ pub fn body_pair_step(model: &Model, masses: &Masses, y: &[f64], ws: &Workspace)
     let push = ws.body_f[a].norm() + ws.body_f[b].norm();
     let accel = ws.body_f[a].norm() / props[0].mass_kg + ws.body_f[b].norm() / props[1].mass_kg;
     let gap = (r_b - r_a).norm() - rad_a - rad_b;
-    if gap > 2.0 * (v * h + 0.5 * accel * h * h) {
+    if out_of_reach(gap, v, accel, h) {
         return f64::INFINITY;
     }
     let inv_m = |k: usize, rad: f64| {
@@ -189,9 +200,7 @@ pub fn body_pair_step(model: &Model, masses: &Masses, y: &[f64], ws: &Workspace)
     let mu = 1.0 / (inv_m(0, rad_a) + inv_m(1, rad_b));
     let n = (BOX_PAIR_POINTS * pair.shapes[0].boxes.len() * pair.shapes[1].boxes.len()) as f64;
     let depth = ws.touches.iter().map(|t| t.depth_m).fold(0.0, f64::max);
-    let x_kin = (1.25 * mu * v * v / (n * law.k_c)).powf(0.4);
-    let x_static = (push / (n * law.k_c)).powf(2.0 / 3.0);
-    let x = 2.0 * depth.max(x_kin).max(x_static);
+    let x = depth_estimate(depth, mu, v, push, n * law.k_c);
     let (k, c) = hunt_crossley::tangent(x, v, law.k_c, law.lambda);
     let w = (n * k / mu).sqrt();
     let zeta = n * c / (2.0 * mu * w);
