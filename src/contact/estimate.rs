@@ -130,8 +130,9 @@ pub fn self_estimate(
     let d = 2.0 * cm.node_radius_m;
     let nodes: Vec<u32> = (0..n as u32).collect();
     let mut tree = SphereTree::build(&nodes, r);
-    // leaves of radius r_node + farthest: every pair within d + 2 farthest
-    tree.refit(r, cm.node_radius_m + farthest.min(f64::MAX));
+    // leaves of radius r_node + 2 farthest: every pair within d + 4
+    // farthest, the most the margin of 2 below lets through
+    tree.refit(r, cm.node_radius_m + (2.0 * farthest).min(f64::MAX));
     let mut pairs = Vec::new();
     tree.self_pairs(&|_, _| false, &mut pairs);
     let mut stiff = Vec::with_capacity(2 * pairs.len());
